@@ -1,0 +1,3 @@
+# CO2 concentration at the robot's sensor.
+std_msgs/Header header
+float32 ppm   # concentration [parts per million]
