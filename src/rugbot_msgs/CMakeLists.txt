@@ -18,6 +18,7 @@ add_message_files(FILES
 add_service_files(FILES
   ConfirmVictim.srv
   SaveMap.srv
+  Screenshot.srv
 )
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 

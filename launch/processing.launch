@@ -1,0 +1,7 @@
+<launch>
+  <!-- The processing nodelets, loaded into an existing manager (image_proc.launch style). -->
+  <arg name="manager"/>
+  <arg name="bond" default="--no-bond"/>
+  <node pkg="nodelet" type="nodelet" name="situation"
+        args="load rugbot_perception/situation $(arg manager) $(arg bond)"/>
+</launch>

@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(rugbot_operator)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp rviz pluginlib rugbot_msgs)
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+)
+
+###########
+## Build ##
+###########
+
+add_library(${PROJECT_NAME}_core src/screenshot_request.cpp)
+target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+
+# rviz plugins (no Q_OBJECT classes yet, so no moc).
+add_library(${PROJECT_NAME}_rviz src/rviz/screenshot_display.cpp)
+target_include_directories(${PROJECT_NAME}_rviz PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_rviz ${PROJECT_NAME}_core ${catkin_LIBRARIES} Qt5::Widgets)
+add_dependencies(${PROJECT_NAME}_rviz ${catkin_EXPORTED_TARGETS})
+
+#############
+## Testing ##
+#############
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(${PROJECT_NAME}_core_test test/screenshot_request_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
+  add_rostest(test/screenshot.test)
+endif()
+
+#############
+## Install ##
+#############
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_rviz
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/rviz_screenshot scripts/png_check
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,0 +1,7 @@
+<library path="lib/librugbot_operator_rviz">
+  <class name="rugbot_operator/Screenshot" type="rugbot_operator::ScreenshotDisplay"
+         base_class_type="rviz::Display">
+    <description>Saves a PNG of the 3D view on the ~screenshot service once the other displays have
+      data; used by the off-screen screenshot tool.</description>
+  </class>
+</library>

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// rviz display that saves a PNG of the 3D view on request (service `~screenshot`), once the
+// other displays have data. rviz has no screenshot service of its own; this one renders
+// in-process through the render window, so it needs no window grabber and no real display.
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <OgreRenderWindow.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <rviz/display.h>
+#include <rviz/display_context.h>
+#include <rviz/display_group.h>
+#include <rviz/properties/status_property.h>
+#include <rviz/render_panel.h>
+#include <rviz/visualization_manager.h>
+
+#include "rugbot_msgs/Screenshot.h"
+#include "rugbot_operator/screenshot_request.h"
+
+namespace rugbot_operator {
+
+class ScreenshotDisplay : public rviz::Display {
+ public:
+  ScreenshotDisplay() = default;
+  ~ScreenshotDisplay() override {
+    if (spinner_) spinner_->stop();
+    service_.shutdown();
+  }
+
+ protected:
+  void onInitialize() override {
+    // The service runs on its own queue and thread: its callback blocks until the GUI thread,
+    // in update(), has taken the picture, so rviz keeps rendering meanwhile.
+    ros::NodeHandle pnh("~");
+    pnh.setCallbackQueue(&queue_);
+    service_ = pnh.advertiseService("screenshot", &ScreenshotDisplay::screenshotCb, this);
+    spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
+    spinner_->start();
+    setStatus(rviz::StatusProperty::Ok, "Service", QString::fromStdString(service_.getService()));
+  }
+
+  void update(float /*wall_dt*/, float /*ros_dt*/) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!pending_ || result_) return;
+    const ScreenshotRequest::Step step = pending_->update(displayStates(), context_->getFrameCount(), now());
+    if (step == ScreenshotRequest::Step::kTimedOut) {
+      result_ = Result{false, pending_->failure()};
+    } else if (step == ScreenshotRequest::Step::kCapture) {
+      result_ = capture(path_);
+    }
+    if (result_) done_.notify_all();
+    context_->queueRender();  // keep frames coming while a request waits
+  }
+
+ private:
+  struct Result {
+    bool success;
+    std::string message;
+  };
+
+  static double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+
+  std::vector<DisplayState> displayStates() const {
+    std::vector<DisplayState> out;
+    collect(context_->getRootDisplayGroup(), &out);
+    return out;
+  }
+
+  void collect(rviz::DisplayGroup* group, std::vector<DisplayState>* out) const {
+    for (int i = 0; i < group->numDisplays(); ++i) {
+      rviz::Display* d = group->getDisplayAt(i);
+      if (d == this) continue;
+      if (auto* sub = dynamic_cast<rviz::DisplayGroup*>(d)) {
+        if (d->isEnabled()) collect(sub, out);
+        continue;
+      }
+      DisplayState s;
+      s.name = d->getName().toStdString();
+      s.enabled = d->isEnabled();
+      auto* status = dynamic_cast<rviz::StatusProperty*>(d->subProp("Status"));
+      s.ok = !status || status->getLevel() == rviz::StatusProperty::Ok;
+      if (status && !s.ok) {
+        for (int c = 0; c < status->numChildren(); ++c) {
+          auto* child = dynamic_cast<rviz::StatusProperty*>(status->childAt(c));
+          if (child && child->getLevel() != rviz::StatusProperty::Ok)
+            s.status_text += (s.status_text.empty() ? "" : ", ") + child->getName().toStdString() +
+                             " (" + child->getValue().toString().toStdString() + ")";
+        }
+      }
+      out->push_back(s);
+    }
+  }
+
+  Result capture(const std::string& path) {
+    auto* manager = dynamic_cast<rviz::VisualizationManager*>(context_);
+    if (!manager || !manager->getRenderPanel() || !manager->getRenderPanel()->getRenderWindow())
+      return {false, "rviz has no render window"};
+    // Write beside the target and rename, so a waiting reader never sees half a file.
+    const std::string part = path + ".part.png";
+    try {
+      Ogre::RenderWindow* window = manager->getRenderPanel()->getRenderWindow();
+      window->update();
+      window->writeContentsToFile(part);
+    } catch (const std::exception& e) {
+      return {false, std::string("could not write ") + path + ": " + e.what()};
+    }
+    if (std::rename(part.c_str(), path.c_str()) != 0)
+      return {false, "could not move " + part + " to " + path};
+    return {true, path};
+  }
+
+  bool screenshotCb(rugbot_msgs::Screenshot::Request& req, rugbot_msgs::Screenshot::Response& res) {
+    const double timeout = req.timeout > 0.0 ? req.timeout : 30.0;
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (pending_) {
+      res.success = false;
+      res.message = "another screenshot is in progress";
+      return true;
+    }
+    if (req.path.empty()) {
+      res.success = false;
+      res.message = "no path given";
+      return true;
+    }
+    pending_.emplace(req.wait_for, now() + timeout);
+    path_ = req.path;
+    result_.reset();
+    const bool answered = done_.wait_for(lock, std::chrono::duration<double>(timeout + 10.0),
+                                         [this] { return result_.has_value(); });
+    res.success = answered && result_->success;
+    res.message = answered ? result_->message : "rviz stopped rendering (no frames)";
+    pending_.reset();
+    result_.reset();
+    return true;
+  }
+
+  ros::CallbackQueue queue_;
+  std::unique_ptr<ros::AsyncSpinner> spinner_;
+  ros::ServiceServer service_;
+
+  std::mutex mutex_;  // guards the request between the service thread and the GUI thread
+  std::condition_variable done_;
+  std::optional<ScreenshotRequest> pending_;
+  std::optional<Result> result_;
+  std::string path_;
+};
+
+}  // namespace rugbot_operator
+
+#include <pluginlib/class_list_macros.hpp>
+PLUGINLIB_EXPORT_CLASS(rugbot_operator::ScreenshotDisplay, rviz::Display)

@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(rugbot_perception)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib rugbot_msgs sensor_msgs std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
+  CATKIN_DEPENDS rugbot_msgs sensor_msgs
+)
+
+###########
+## Build ##
+###########
+
+# ROS-free core.
+add_library(${PROJECT_NAME}_core
+  src/situation.cpp
+  src/front_laser_severity.cpp
+  src/situation_builder.cpp
+)
+target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+
+# Message <-> core conversions, shared with the autonomy.
+add_library(${PROJECT_NAME}_conversions src/conversions.cpp)
+target_include_directories(${PROJECT_NAME}_conversions PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_conversions ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
+
+add_library(${PROJECT_NAME}_nodelets src/nodelets/situation_nodelet.cpp)
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
+
+#############
+## Testing ##
+#############
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(${PROJECT_NAME}_core_test test/front_laser_severity_test.cpp
+    test/situation_builder_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
+
+  add_rostest_gtest(${PROJECT_NAME}_situation_rostest test/situation.test test/situation_rostest.cpp)
+  target_link_libraries(${PROJECT_NAME}_situation_rostest ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
+endif()
+
+#############
+## Install ##
+#############
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions ${PROJECT_NAME}_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rugbot_perception/situation_builder.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace rugbot_perception {
+
+void SituationParams::validate() const {
+  for (std::size_t i = 0; i < kNumFlags; ++i)
+    if (!(priorities[i] >= 0.0 && priorities[i] <= 1.0))
+      throw std::invalid_argument(std::string("priority of ") + flagName(static_cast<Flag>(i)) +
+                                  " must be in [0, 1]");
+}
+
+SituationBuilder::SituationBuilder(const SituationParams& params) : params_(params) {
+  params_.validate();
+}
+
+Situation SituationBuilder::empty() const {
+  Situation s;
+  for (std::size_t i = 0; i < kNumFlags; ++i) s.flags[i].priority = params_.priorities[i];
+  return s;
+}
+
+void SituationBuilder::applyFrontLaser(const FrontSeverities& front, Situation* situation) {
+  FlagState& f = (*situation)[Flag::kObstacle];
+  f[Direction::kFront] = front.front;
+  f[Direction::kLeft] = front.left;
+  f[Direction::kRight] = front.right;
+  f.set = front.obstacle;
+  f.severity = *std::max_element(f.directional.begin(), f.directional.end());
+}
+
+}  // namespace rugbot_perception

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rugbot_perception/situation_builder.h"
+
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+using namespace rugbot_perception;
+
+TEST(SituationBuilder, EveryFlagCarriesItsStaticPriority) {
+  SituationParams p;
+  p.priorities[static_cast<std::size_t>(Flag::kStuck)] = 0.75;
+  const Situation s = SituationBuilder(p).empty();
+  EXPECT_DOUBLE_EQ(s[Flag::kStuck].priority, 0.75);
+  EXPECT_DOUBLE_EQ(s[Flag::kObstacle].priority, 0.5);
+  for (const FlagState& f : s.flags) EXPECT_FALSE(f.set);
+}
+
+TEST(SituationBuilder, FrontLaserFillsTheObstacleFlag) {
+  Situation s = SituationBuilder(SituationParams{}).empty();
+  FrontSeverities front;
+  front.front = 0.4;
+  front.left = 0.7;
+  front.right = 0.1;
+  front.obstacle = true;
+  SituationBuilder::applyFrontLaser(front, &s);
+  EXPECT_TRUE(s[Flag::kObstacle].set);
+  EXPECT_DOUBLE_EQ(s[Flag::kObstacle][Direction::kLeft], 0.7);
+  EXPECT_DOUBLE_EQ(s[Flag::kObstacle][Direction::kBack], 0.0);
+  EXPECT_DOUBLE_EQ(s[Flag::kObstacle].severity, 0.7);
+}
+
+TEST(SituationBuilder, RejectsPrioritiesOutsideUnitRange) {
+  SituationParams p;
+  p.priorities[0] = 1.5;
+  EXPECT_THROW(SituationBuilder{p}, std::invalid_argument);
+}
+
+TEST(Situation, FlagNamesMatchTheConfigKeys) {
+  EXPECT_STREQ(flagName(Flag::kObstacle), "obstacle");
+  EXPECT_STREQ(flagName(Flag::kPlannerTimer), "planner_timer");
+  EXPECT_STREQ(flagName(Flag::kDetectedVictimWaitingForUser), "detected_victim_waiting_for_user");
+}

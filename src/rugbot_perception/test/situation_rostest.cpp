@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Wiring of the situation nodelet: a front scan in, a Situation out, with the config's values.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <ros/topic.h>
+#include <rugbot_msgs/Situation.h>
+#include <sensor_msgs/LaserScan.h>
+
+TEST(SituationNodelet, FrontObstacleGivesObstacleFlag) {
+  ros::NodeHandle nh;
+  ros::Publisher pub = nh.advertise<sensor_msgs::LaserScan>("scan_front", 1, /*latch=*/true);
+  sensor_msgs::LaserScan scan;
+  scan.header.frame_id = "laser_front";
+  scan.angle_min = -2.0944f;
+  scan.angle_increment = 4.1888f / 681;
+  scan.range_min = 0.02f;
+  scan.range_max = 5.6f;
+  scan.ranges.assign(682, 4.0f);
+  scan.ranges[341] = 0.40f;  // front ramp: (0.60 - 0.40) / (0.60 - 0.28)
+  pub.publish(scan);
+
+  auto msg = ros::topic::waitForMessage<rugbot_msgs::Situation>("situation", nh, ros::Duration(20.0));
+  ASSERT_TRUE(msg) << "no situation published";
+  ASSERT_EQ(msg->flags.size(), rugbot_msgs::SituationFlag::NUM_FLAGS);
+  const auto& obstacle = msg->flags[rugbot_msgs::SituationFlag::OBSTACLE];
+  EXPECT_TRUE(obstacle.set);
+  EXPECT_NEAR(obstacle.directional[rugbot_msgs::SituationFlag::FRONT], 0.625, 1e-5);
+  EXPECT_FLOAT_EQ(obstacle.priority, 0.5f);  // from config/rugbot.yaml
+  EXPECT_FALSE(msg->flags[rugbot_msgs::SituationFlag::STUCK].set);
+  EXPECT_FLOAT_EQ(msg->flags[rugbot_msgs::SituationFlag::DITCH].priority, 0.9f);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "situation_rostest");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
