@@ -25,3 +25,16 @@ situation:                  # rugbot_perception/situation
     motion_detector_detected_victim: 1.0
     detected_victim_waiting_for_user: 1.0
     planner_timer: 0.3
+
+autonomy:                   # rugbot_autonomy/autonomy
+  rate: 10.0                # [Hz] behaviour selection cycles
+  stale_timeout: 0.5        # [s] without a Situation: zero speed
+  last_repeat_priority: 0.5 # LastRepeatPriority of Algorithm III.3
+  default_behaviour: obstacle_avoidance
+  behaviours:
+    - {name: obstacle_avoidance, type: rugbot_autonomy/ObstacleAvoidance}
+  obstacle_avoidance:       # Eq. (2) and (3)
+    priority: 0.5
+    flags: {obstacle: 1.0}
+    v_fwd: 1.75             # V_Fwd [m/s], Table I
+    v_rot: 1.25             # V_Rot [m/s], Table I

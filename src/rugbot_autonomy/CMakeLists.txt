@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(rugbot_autonomy)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib rugbot_msgs rugbot_perception sensor_msgs std_srvs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS rugbot_perception
+)
+
+###########
+## Build ##
+###########
+
+# ROS-free core: the base class, the selector, the supervisor and the behaviours. It sees only
+# rugbot_perception's include directory (its ROS-free core headers).
+add_library(${PROJECT_NAME}_core
+  src/behaviour.cpp
+  src/behaviour_selector.cpp
+  src/supervisor.cpp
+  src/behaviours/obstacle_avoidance.cpp
+)
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${rugbot_perception_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_core rugbot_perception_core)
+
+# pluginlib exports of the behaviours.
+add_library(${PROJECT_NAME}_behaviours src/behaviours/plugins.cpp)
+target_include_directories(${PROJECT_NAME}_behaviours PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_behaviours ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+
+add_library(${PROJECT_NAME}_nodelets src/nodelets/autonomy_nodelet.cpp)
+target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
+
+#############
+## Testing ##
+#############
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(${PROJECT_NAME}_core_test
+    test/behaviour_selector_test.cpp
+    test/obstacle_avoidance_test.cpp
+    test/supervisor_test.cpp
+  )
+  target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
+
+  add_rostest_gtest(${PROJECT_NAME}_autonomy_rostest test/autonomy.test test/autonomy_rostest.cpp)
+  target_include_directories(${PROJECT_NAME}_autonomy_rostest PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_autonomy_rostest ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_autonomy_rostest ${catkin_EXPORTED_TARGETS})
+endif()
+
+#############
+## Install ##
+#############
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_behaviours ${PROJECT_NAME}_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml behaviour_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

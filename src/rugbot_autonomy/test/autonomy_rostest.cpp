@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Wiring of the autonomy nodelet: stopped at launch, start, Eq. (2)/(3) from a Situation,
+// teleop override, stale data, stop.
+#include <mutex>
+
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <rugbot_msgs/AutonomyState.h>
+#include <rugbot_msgs/Situation.h>
+#include <rugbot_msgs/TrackCommand.h>
+#include <std_srvs/Trigger.h>
+
+namespace {
+
+class AutonomyTest : public ::testing::Test {
+ protected:
+  AutonomyTest() {
+    situation_pub_ = nh_.advertise<rugbot_msgs::Situation>("situation", 1);
+    teleop_pub_ = nh_.advertise<rugbot_msgs::TrackCommand>("teleop/track_cmd", 1);
+    cmd_sub_ = nh_.subscribe<rugbot_msgs::TrackCommand>("track_cmd", 10, [this](const auto& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      cmd_ = *m;
+      ++cmds_;
+    });
+    state_sub_ = nh_.subscribe<rugbot_msgs::AutonomyState>("autonomy/state", 10, [this](const auto& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      state_ = *m;
+      ++states_;
+    });
+    situation_.flags.resize(rugbot_msgs::SituationFlag::NUM_FLAGS);
+    for (std::size_t i = 0; i < situation_.flags.size(); ++i) situation_.flags[i].type = i;
+    auto& o = situation_.flags[rugbot_msgs::SituationFlag::OBSTACLE];
+    o.set = true;
+    o.priority = 0.5;
+    o.directional[rugbot_msgs::SituationFlag::FRONT] = 0.4;
+    o.directional[rugbot_msgs::SituationFlag::LEFT] = 0.2;
+    o.directional[rugbot_msgs::SituationFlag::RIGHT] = 0.6;
+  }
+
+  // Waits (wall time) for pred, publishing the situation meanwhile when `feed`.
+  template <typename Pred>
+  bool waitFor(Pred pred, double timeout, bool feed = true) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+    while (ros::ok() && ros::WallTime::now() < end) {
+      if (feed) situation_pub_.publish(situation_);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (pred()) return true;
+      }
+      ros::WallDuration(0.02).sleep();
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pred();
+  }
+
+  bool call(const std::string& name) {
+    std_srvs::Trigger t;
+    return ros::service::waitForService(name, ros::Duration(10.0)) && ros::service::call(name, t) &&
+           t.response.success;
+  }
+
+  ros::NodeHandle nh_;
+  ros::Publisher situation_pub_, teleop_pub_;
+  ros::Subscriber cmd_sub_, state_sub_;
+  std::mutex mutex_;
+  rugbot_msgs::Situation situation_;
+  rugbot_msgs::TrackCommand cmd_;
+  rugbot_msgs::AutonomyState state_;
+  int cmds_ = 0, states_ = 0;
+};
+
+TEST_F(AutonomyTest, OperatorStartsStopsAndTeleopTakesOver) {
+  using State = rugbot_msgs::AutonomyState;
+  ASSERT_TRUE(waitFor([&] { return states_ > 3; }, 20.0)) << "no autonomy/state";
+  EXPECT_EQ(state_.mode, State::STOPPED);
+  EXPECT_EQ(cmds_, 0) << "a stopped autonomy must not drive";
+
+  ASSERT_TRUE(call("autonomy/start"));
+  ASSERT_TRUE(waitFor([&] { return state_.mode == State::RUNNING && cmds_ > 2; }, 10.0));
+  EXPECT_EQ(state_.behaviour, "obstacle_avoidance");
+  EXPECT_NEAR(cmd_.left, 1.75 * 0.6 - 1.25 * 0.6, 1e-6);
+  EXPECT_NEAR(cmd_.right, 1.75 * 0.6 - 1.25 * 0.2, 1e-6);
+
+  // Teleop: its command goes out at once and autonomy yields.
+  rugbot_msgs::TrackCommand teleop;
+  teleop.left = -0.3;
+  teleop.right = 0.3;
+  ASSERT_TRUE(waitFor([&] {
+    teleop_pub_.publish(teleop);
+    return state_.mode == State::TELEOP && cmd_.left == -0.3;
+  }, 10.0));
+  int before;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    before = cmds_;
+  }
+  // Half a second later autonomy still yields: no command but the teleop one.
+  EXPECT_FALSE(waitFor([&] { return cmds_ > before; }, 0.5));
+
+  // Back to autonomy, then data goes stale: zero speed.
+  ASSERT_TRUE(call("autonomy/start"));
+  ASSERT_TRUE(waitFor([&] { return state_.mode == State::RUNNING; }, 10.0));
+  ASSERT_TRUE(waitFor([&] { return state_.mode == State::STALE; }, 10.0, /*feed=*/false));
+  EXPECT_EQ(cmd_.left, 0.0);
+  EXPECT_EQ(cmd_.right, 0.0);
+
+  ASSERT_TRUE(call("autonomy/stop"));
+  EXPECT_TRUE(waitFor([&] { return state_.mode == State::STOPPED; }, 10.0));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "autonomy_rostest");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
