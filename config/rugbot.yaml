@@ -38,3 +38,7 @@ autonomy:                   # rugbot_autonomy/autonomy
     flags: {obstacle: 1.0}
     v_fwd: 1.75             # V_Fwd [m/s], Table I
     v_rot: 1.25             # V_Rot [m/s], Table I
+
+victim_tracker:             # rugbot_victims/victim_tracker
+  map_frame: odom           # 'map' once SLAM publishes map -> odom
+  merge_distance: 0.5       # [m]

@@ -4,4 +4,8 @@
   <arg name="bond" default="--no-bond"/>
   <node pkg="nodelet" type="nodelet" name="situation"
         args="load rugbot_perception/situation $(arg manager) $(arg bond)"/>
+  <node pkg="nodelet" type="nodelet" name="autonomy"
+        args="load rugbot_autonomy/autonomy $(arg manager) $(arg bond)"/>
+  <node pkg="nodelet" type="nodelet" name="victim_tracker"
+        args="load rugbot_victims/victim_tracker $(arg manager) $(arg bond)"/>
 </launch>

@@ -5,8 +5,12 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rviz pluginlib rugbot_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp rviz pluginlib rugbot_msgs topic_tools)
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
+
+# Full-stack scenarios live in the checkout's top-level test/ (package rugbot_scenarios).
+get_filename_component(RUGBOT_SCENARIOS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../test ABSOLUTE)
+catkin_add_env_hooks(50.rugbot_scenarios SHELLS sh DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/env-hooks)
 
 catkin_package(
   INCLUDE_DIRS include

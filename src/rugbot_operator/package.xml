@@ -13,6 +13,7 @@
   <depend>rospy</depend>
   <depend>rviz</depend>
   <depend>rugbot_msgs</depend>
+  <depend>topic_tools</depend>
   <build_depend>pluginlib</build_depend>
   <exec_depend>pluginlib</exec_depend>
   <test_depend>rostest</test_depend>

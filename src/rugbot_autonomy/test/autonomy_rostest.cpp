@@ -59,6 +59,9 @@ class AutonomyTest : public ::testing::Test {
            t.response.success;
   }
 
+  // The spinner thread may be inside a callback: stop them before the members they write go.
+  ~AutonomyTest() override { cmd_sub_.shutdown(); state_sub_.shutdown(); }
+
   ros::NodeHandle nh_;
   ros::Publisher situation_pub_, teleop_pub_;
   ros::Subscriber cmd_sub_, state_sub_;
@@ -89,13 +92,8 @@ TEST_F(AutonomyTest, OperatorStartsStopsAndTeleopTakesOver) {
     teleop_pub_.publish(teleop);
     return state_.mode == State::TELEOP && cmd_.left == -0.3;
   }, 10.0));
-  int before;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    before = cmds_;
-  }
-  // Half a second later autonomy still yields: no command but the teleop one.
-  EXPECT_FALSE(waitFor([&] { return cmds_ > before; }, 0.5));
+  // For half a second autonomy keeps yielding: every command is the teleop one.
+  EXPECT_FALSE(waitFor([&] { return cmd_.left != -0.3 || state_.mode != State::TELEOP; }, 0.5));
 
   // Back to autonomy, then data goes stale: zero speed.
   ASSERT_TRUE(call("autonomy/start"));

@@ -44,6 +44,9 @@ class KinematicBaseTest : public ::testing::Test {
     return pred();
   }
 
+  // The spinner thread may be inside a callback: stop them before the members they write go.
+  ~KinematicBaseTest() override { odom_sub_.shutdown(); joint_sub_.shutdown(); }
+
   ros::NodeHandle nh_;
   ros::Subscriber odom_sub_, joint_sub_;
   ros::Publisher cmd_pub_;

@@ -27,6 +27,8 @@ ScreenshotRequest::Step ScreenshotRequest::update(const std::vector<DisplayState
       missing += (missing.empty() ? "" : "; ") + d.name + ": disabled";
     else if (!d.ok)
       missing += (missing.empty() ? "" : "; ") + d.name + ": " + d.status_text;
+    else if (!d.topic.empty() && !d.received)
+      missing += (missing.empty() ? "" : "; ") + d.name + ": no message on " + d.topic;
   }
 
   if (!missing.empty()) {

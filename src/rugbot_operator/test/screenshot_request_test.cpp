@@ -44,3 +44,15 @@ TEST(ScreenshotRequest, RestartsSettlingWhenADisplayFallsBack) {
   EXPECT_EQ(r.update(d, 4, 0.3), Step::kWaiting);
   EXPECT_EQ(r.update(d, 5, 0.4), Step::kCapture);
 }
+
+TEST(ScreenshotRequest, DisplaysWithATopicNeedAMessage) {
+  ScreenshotRequest r({"Scan"}, 5.0, 0);
+  DisplayState scan{"Scan", true, true, ""};
+  scan.topic = "/scan_front";
+  EXPECT_EQ(r.update({scan}, 1, 1.0), Step::kWaiting);
+  EXPECT_EQ(r.update({scan}, 2, 5.0), Step::kTimedOut);
+  EXPECT_EQ(r.failure(), "displays not ready: Scan: no message on /scan_front");
+  ScreenshotRequest again({"Scan"}, 5.0, 0);
+  scan.received = true;
+  EXPECT_EQ(again.update({scan}, 3, 1.0), Step::kCapture);
+}

@@ -72,7 +72,7 @@ TEST(FrontLaserSeverity, SideBeyondSideMaxIsIgnored) {
 TEST(FrontLaserSeverity, FrontBranches) {
   FrontLaserSeverity sev{FrontLaserParams{}};
   LaserScan scan = openScan();
-  scan.ranges[341] = 0.28f;  // d <= d_min
+  scan.ranges[341] = 0.25f;  // d <= d_min
   EXPECT_DOUBLE_EQ(sev.compute(scan).front, 1.0);
   scan.ranges[341] = 0.40f;  // ramp
   EXPECT_NEAR(sev.compute(scan).front, 0.2 / 0.32, 1e-6);

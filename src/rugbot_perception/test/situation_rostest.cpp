@@ -1,14 +1,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Wiring of the situation nodelet: a front scan in, a Situation out, with the config's values.
+#include <mutex>
+
 #include <gtest/gtest.h>
 #include <ros/ros.h>
-#include <ros/topic.h>
 #include <rugbot_msgs/Situation.h>
 #include <sensor_msgs/LaserScan.h>
 
 TEST(SituationNodelet, FrontObstacleGivesObstacleFlag) {
   ros::NodeHandle nh;
-  ros::Publisher pub = nh.advertise<sensor_msgs::LaserScan>("scan_front", 1, /*latch=*/true);
+  std::mutex mutex;
+  rugbot_msgs::Situation::ConstPtr msg;
+  ros::Subscriber sub = nh.subscribe<rugbot_msgs::Situation>("situation", 1, [&](const auto& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    msg = m;
+  });
+  ros::Publisher pub = nh.advertise<sensor_msgs::LaserScan>("scan_front", 1);
   sensor_msgs::LaserScan scan;
   scan.header.frame_id = "laser_front";
   scan.angle_min = -2.0944f;
@@ -17,9 +24,14 @@ TEST(SituationNodelet, FrontObstacleGivesObstacleFlag) {
   scan.range_max = 5.6f;
   scan.ranges.assign(682, 4.0f);
   scan.ranges[341] = 0.40f;  // front ramp: (0.60 - 0.40) / (0.60 - 0.28)
-  pub.publish(scan);
-
-  auto msg = ros::topic::waitForMessage<rugbot_msgs::Situation>("situation", nh, ros::Duration(20.0));
+  // Publish until a Situation comes back: the first scans may go out before the connections.
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20.0);
+  for (bool got = false; !got && ros::WallTime::now() < end; ros::WallDuration(0.05).sleep()) {
+    pub.publish(scan);
+    std::lock_guard<std::mutex> lock(mutex);
+    got = static_cast<bool>(msg);
+  }
+  sub.shutdown();
   ASSERT_TRUE(msg) << "no situation published";
   ASSERT_EQ(msg->flags.size(), rugbot_msgs::SituationFlag::NUM_FLAGS);
   const auto& obstacle = msg->flags[rugbot_msgs::SituationFlag::OBSTACLE];

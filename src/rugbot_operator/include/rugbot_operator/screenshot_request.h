@@ -11,13 +11,16 @@ namespace rugbot_operator {
 struct DisplayState {
   std::string name;
   bool enabled = true;
-  bool ok = false;           ///< status level OK (has data, no warning or error)
+  bool ok = false;           ///< status level OK (no warning or error)
   std::string status_text;   ///< why not OK, for the error message
+  std::string topic;         ///< the display's topic; empty for displays without one
+  bool received = false;     ///< a message arrived on `topic` since the request
 };
 
 /**
  * Decides when a requested screenshot may be taken: once every awaited display reports OK
- * and a few more frames have been rendered (so the data is on screen, not just received),
+ * and, where it shows a topic, a message has arrived on it (many rviz displays stay OK
+ * without data), and a few more frames have been rendered (so the data is on screen, not just received),
  * or fails at the deadline naming the displays that never got ready.
  */
 class ScreenshotRequest {

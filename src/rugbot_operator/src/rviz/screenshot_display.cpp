@@ -2,6 +2,7 @@
 // rviz display that saves a PNG of the 3D view on request (service `~screenshot`), once the
 // other displays have data. rviz has no screenshot service of its own; this one renders
 // in-process through the render window, so it needs no window grabber and no real display.
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -11,13 +12,17 @@
 #include <string>
 #include <vector>
 
+#include <map>
+
 #include <OgreRenderWindow.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <rviz/display.h>
 #include <rviz/display_context.h>
 #include <rviz/display_group.h>
+#include <rviz/properties/ros_topic_property.h>
 #include <rviz/properties/status_property.h>
+#include <topic_tools/shape_shifter.h>
 #include <rviz/render_panel.h>
 #include <rviz/visualization_manager.h>
 
@@ -41,7 +46,8 @@ class ScreenshotDisplay : public rviz::Display {
     ros::NodeHandle pnh("~");
     pnh.setCallbackQueue(&queue_);
     service_ = pnh.advertiseService("screenshot", &ScreenshotDisplay::screenshotCb, this);
-    spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
+    // Two threads: one may block in the service while the other counts probed messages.
+    spinner_ = std::make_unique<ros::AsyncSpinner>(2, &queue_);
     spinner_->start();
     setStatus(rviz::StatusProperty::Ok, "Service", QString::fromStdString(service_.getService()));
   }
@@ -88,6 +94,7 @@ class ScreenshotDisplay : public rviz::Display {
       s.enabled = d->isEnabled();
       auto* status = dynamic_cast<rviz::StatusProperty*>(d->subProp("Status"));
       s.ok = !status || status->getLevel() == rviz::StatusProperty::Ok;
+      probe(d, &s);
       if (status && !s.ok) {
         for (int c = 0; c < status->numChildren(); ++c) {
           auto* child = dynamic_cast<rviz::StatusProperty*>(status->childAt(c));
@@ -98,6 +105,26 @@ class ScreenshotDisplay : public rviz::Display {
       }
       out->push_back(s);
     }
+  }
+
+  // Many displays (LaserScan, PointCloud2, MarkerArray) stay OK without any message, so the
+  // awaited topics are probed directly: any type, counted per topic since the request.
+  void probe(rviz::Display* d, DisplayState* s) const {
+    rviz::RosTopicProperty* topic = nullptr;
+    for (int c = 0; c < d->numChildren() && !topic; ++c)
+      topic = dynamic_cast<rviz::RosTopicProperty*>(d->childAt(c));
+    if (!topic || topic->getTopicStd().empty()) return;
+    s->topic = ros::names::resolve(topic->getTopicStd());
+    auto it = probes_.find(s->topic);
+    if (it == probes_.end()) {
+      auto counter = std::make_shared<std::atomic<bool>>(false);
+      ros::NodeHandle nh;
+      nh.setCallbackQueue(const_cast<ros::CallbackQueue*>(&queue_));
+      ros::Subscriber sub = nh.subscribe<topic_tools::ShapeShifter>(
+          s->topic, 1, [counter](const topic_tools::ShapeShifter::ConstPtr&) { *counter = true; });
+      it = probes_.emplace(s->topic, Probe{sub, counter}).first;
+    }
+    s->received = *it->second.received;
   }
 
   Result capture(const std::string& path) {
@@ -140,6 +167,7 @@ class ScreenshotDisplay : public rviz::Display {
     res.message = answered ? result_->message : "rviz stopped rendering (no frames)";
     pending_.reset();
     result_.reset();
+    probes_.clear();
     return true;
   }
 
@@ -152,6 +180,11 @@ class ScreenshotDisplay : public rviz::Display {
   std::optional<ScreenshotRequest> pending_;
   std::optional<Result> result_;
   std::string path_;
+  struct Probe {
+    ros::Subscriber sub;
+    std::shared_ptr<std::atomic<bool>> received;
+  };
+  mutable std::map<std::string, Probe> probes_;  // per request, created in the GUI thread
 };
 
 }  // namespace rugbot_operator

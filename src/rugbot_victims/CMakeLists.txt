@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(rugbot_victims)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib rugbot_msgs geometry_msgs visualization_msgs tf2_ros tf2_geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+)
+
+###########
+## Build ##
+###########
+
+add_library(${PROJECT_NAME}_core src/victim_tracker.cpp)
+target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+
+add_library(${PROJECT_NAME}_nodelets src/nodelets/victim_tracker_nodelet.cpp)
+target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
+
+#############
+## Testing ##
+#############
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(${PROJECT_NAME}_core_test test/victim_tracker_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
+
+  add_rostest_gtest(${PROJECT_NAME}_tracker_rostest test/victim_tracker.test test/victim_tracker_rostest.cpp)
+  target_include_directories(${PROJECT_NAME}_tracker_rostest PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_tracker_rostest ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_tracker_rostest ${catkin_EXPORTED_TARGETS})
+endif()
+
+#############
+## Install ##
+#############
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace rugbot_victims {
+
+enum class Source : std::uint8_t { kMotion = 0, kThermal = 1, kCo2 = 2 };  ///< VictimDetection order
+enum class VictimState : std::uint8_t { kPending = 0, kConfirmed = 1, kDiscarded = 2 };  ///< Victim order
+
+/** @brief One detector's evidence, located in the map frame [m]. */
+struct Detection {
+  Source source = Source::kThermal;
+  double x = 0.0, y = 0.0, z = 0.0;
+  double confidence = 1.0;          ///< [0..1]
+  double temperature = 0.0 / 0.0;   ///< [deg C], NaN when not measured
+  double time = 0.0;                ///< [s]
+};
+
+/** @brief A numbered victim on the map. */
+struct Victim {
+  std::uint32_t id = 0;
+  VictimState state = VictimState::kPending;
+  double x = 0.0, y = 0.0, z = 0.0;    ///< confidence-weighted mean of its detections [m]
+  std::array<double, 3> evidence{};    ///< per Source, 1 - prod(1 - confidence) [0..1]
+  std::uint32_t detections = 0;
+  double temperature = 0.0 / 0.0;      ///< highest seen [deg C]
+  double first_seen = 0.0, last_seen = 0.0;  ///< [s]
+};
+
+/** @brief Tracker parameters. */
+struct TrackerParams {
+  double merge_distance = 0.5;  ///< [m] a detection this close to a victim joins it
+  void validate() const;
+};
+
+/**
+ * Fuses located detections into victims with stable ids 1, 2, 3 ... A detection joins the
+ * nearest victim within merge_distance, whatever its state, so a confirmed or discarded victim
+ * is never reported again; otherwise it starts a new pending victim.
+ */
+class VictimTracker {
+ public:
+  explicit VictimTracker(const TrackerParams& params);
+
+  /** @brief Adds a detection; returns the id of the victim it joined or created. */
+  std::uint32_t add(const Detection& d);
+  /** @brief The operator's answer. Returns false for an unknown id. */
+  bool confirm(std::uint32_t id, bool accept);
+
+  const std::vector<Victim>& victims() const { return victims_; }
+  const Victim* find(std::uint32_t id) const;
+
+ private:
+  TrackerParams params_;
+  std::vector<Victim> victims_;
+  std::vector<double> weights_;  ///< summed confidences behind each victim's mean position
+};
+
+}  // namespace rugbot_victims

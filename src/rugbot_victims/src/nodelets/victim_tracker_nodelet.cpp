@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Fuses victim detections into numbered victims on the map, for the operator and rviz.
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <geometry_msgs/PointStamped.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <rugbot_msgs/ConfirmVictim.h>
+#include <rugbot_msgs/VictimArray.h>
+#include <rugbot_msgs/VictimDetection.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "rugbot_victims/victim_tracker.h"
+
+namespace rugbot_victims {
+
+class VictimTrackerNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override;
+  void detectionCb(const rugbot_msgs::VictimDetection::ConstPtr& msg);
+  bool confirmCb(rugbot_msgs::ConfirmVictim::Request& req, rugbot_msgs::ConfirmVictim::Response& res);
+  void publish(const ros::Time& stamp);  // caller holds mutex_
+
+  std::string map_frame_ = "map";
+  ros::Subscriber detection_sub_;
+  ros::Publisher victims_pub_, markers_pub_;
+  ros::ServiceServer confirm_srv_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+
+  std::mutex mutex_;
+  std::unique_ptr<VictimTracker> tracker_;
+};
+
+void VictimTrackerNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  TrackerParams p;
+  pnh.param("map_frame", map_frame_, map_frame_);
+  pnh.param("merge_distance", p.merge_distance, p.merge_distance);
+  try {
+    tracker_ = std::make_unique<VictimTracker>(p);
+  } catch (const std::exception& e) {
+    NODELET_FATAL("victim_tracker: bad parameter in %s: %s", pnh.getNamespace().c_str(), e.what());
+    return;
+  }
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+  victims_pub_ = nh.advertise<rugbot_msgs::VictimArray>("victims", 1, /*latch=*/true);
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("victims/markers", 1, /*latch=*/true);
+  detection_sub_ = nh.subscribe("victim_detections", 20, &VictimTrackerNodelet::detectionCb, this);
+  confirm_srv_ = nh.advertiseService("victims/confirm", &VictimTrackerNodelet::confirmCb, this);
+}
+
+void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::ConstPtr& msg) {
+  if (!msg->has_position) return;  // unlocated evidence (CO2) is not a victim by itself
+  if (msg->source > rugbot_msgs::VictimDetection::CO2) {
+    NODELET_WARN_THROTTLE(10.0, "victim_tracker: unknown detection source %d", msg->source);
+    return;
+  }
+  geometry_msgs::PointStamped in, out;
+  in.header = msg->header;
+  in.point = msg->position;
+  try {
+    out = in.header.frame_id == map_frame_
+              ? in
+              : tf_buffer_->transform(in, map_frame_, ros::Duration(0.2));
+  } catch (const tf2::TransformException& e) {
+    NODELET_WARN_THROTTLE(10.0, "victim_tracker: cannot place a detection from %s in %s: %s",
+                          in.header.frame_id.c_str(), map_frame_.c_str(), e.what());
+    return;
+  }
+  Detection d;
+  d.source = static_cast<Source>(msg->source);
+  d.x = out.point.x;
+  d.y = out.point.y;
+  d.z = out.point.z;
+  d.confidence = msg->confidence;
+  d.temperature = msg->temperature;
+  d.time = msg->header.stamp.toSec();
+  std::lock_guard<std::mutex> lock(mutex_);
+  tracker_->add(d);
+  publish(msg->header.stamp);
+}
+
+bool VictimTrackerNodelet::confirmCb(rugbot_msgs::ConfirmVictim::Request& req,
+                                     rugbot_msgs::ConfirmVictim::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  res.success = tracker_->confirm(req.id, req.accept);
+  res.message = res.success ? "victim " + std::to_string(req.id) + (req.accept ? " confirmed" : " discarded")
+                            : "no victim " + std::to_string(req.id);
+  if (res.success) publish(ros::Time::now());
+  return true;
+}
+
+void VictimTrackerNodelet::publish(const ros::Time& stamp) {
+  rugbot_msgs::VictimArray array;
+  array.header.stamp = stamp;
+  array.header.frame_id = map_frame_;
+  visualization_msgs::MarkerArray markers;
+  for (const Victim& v : tracker_->victims()) {
+    rugbot_msgs::Victim m;
+    m.id = v.id;
+    m.state = static_cast<uint8_t>(v.state);
+    m.position.x = v.x;
+    m.position.y = v.y;
+    m.position.z = v.z;
+    m.motion_evidence = v.evidence[0];
+    m.thermal_evidence = v.evidence[1];
+    m.co2_evidence = v.evidence[2];
+    m.detections = v.detections;
+    m.temperature = v.temperature;
+    m.first_seen = ros::Time(v.first_seen);
+    m.last_seen = ros::Time(v.last_seen);
+    array.victims.push_back(m);
+
+    // A sphere coloured by state and the victim's number above it (paper Fig. 2).
+    visualization_msgs::Marker sphere;
+    sphere.header = array.header;
+    sphere.ns = "victims";
+    sphere.id = static_cast<int>(v.id);
+    sphere.type = visualization_msgs::Marker::SPHERE;
+    sphere.pose.position = m.position;
+    sphere.pose.orientation.w = 1.0;
+    sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.3;
+    sphere.color.a = 0.9f;
+    sphere.color.r = v.state == VictimState::kDiscarded ? 0.5f : 1.0f;
+    sphere.color.g = v.state == VictimState::kConfirmed ? 0.9f : (v.state == VictimState::kDiscarded ? 0.5f : 0.1f);
+    sphere.color.b = v.state == VictimState::kDiscarded ? 0.5f : 0.1f;
+    visualization_msgs::Marker label = sphere;
+    label.ns = "victim_ids";
+    label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    label.text = std::to_string(v.id);
+    label.pose.position.z += 0.4;
+    label.scale.x = label.scale.y = 0.0;
+    label.scale.z = 0.35;
+    label.color.r = label.color.g = label.color.b = 1.0f;
+    markers.markers.push_back(sphere);
+    markers.markers.push_back(label);
+  }
+  victims_pub_.publish(array);
+  markers_pub_.publish(markers);
+}
+
+}  // namespace rugbot_victims
+
+#include <pluginlib/class_list_macros.hpp>
+PLUGINLIB_EXPORT_CLASS(rugbot_victims::VictimTrackerNodelet, nodelet::Nodelet)
