@@ -22,6 +22,8 @@ add_library(${PROJECT_NAME}_core
   src/situation.cpp
   src/front_laser_severity.cpp
   src/situation_builder.cpp
+  src/stuck_detector.cpp
+  src/attitude_monitor.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
@@ -41,7 +43,9 @@ target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_conversions ${cat
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(${PROJECT_NAME}_core_test test/front_laser_severity_test.cpp
-    test/situation_builder_test.cpp)
+    test/situation_builder_test.cpp
+    test/stuck_attitude_test.cpp
+    test/rep117_safety_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
   add_rostest_gtest(${PROJECT_NAME}_situation_rostest test/situation.test test/situation_rostest.cpp)
