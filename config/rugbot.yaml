@@ -15,6 +15,17 @@ situation:                  # rugbot_perception/situation
     d_sd: 0.31              # d^F_SD [m]
     d_shd: 0.60             # d^F_SHD [m]; gamma = 0.693 / (d_shd - d_sd)
     d_side_max: 0.70        # d^F_SideMax [m]
+  stuck:                    # Sec. III-D.1
+    sample_period: 0.5      # Delta T_S [s], Table I
+    window: 10              # N_w samples
+    min_translation: 0.05   # [m] over the window
+    min_rotation: 0.10      # [rad] over the window
+    min_drive_speed: 0.05   # [m/s] commanded speed below which the robot is not trying to move
+  attitude:                 # RollPitch from the gyro [rad]
+    roll_warn: 0.35
+    roll_max: 0.61
+    pitch_warn: 0.44
+    pitch_max: 0.70
   priorities:               # static flag priorities S.f_i.p
     obstacle: 0.5
     ditch: 0.9

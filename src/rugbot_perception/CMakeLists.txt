@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib rugbot_msgs sensor_msgs std_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib rugbot_msgs sensor_msgs std_msgs nav_msgs tf2)
 
 catkin_package(
   INCLUDE_DIRS include

@@ -33,4 +33,29 @@ void SituationBuilder::applyFrontLaser(const FrontSeverities& front, Situation* 
   f.severity = *std::max_element(f.directional.begin(), f.directional.end());
 }
 
+void SituationBuilder::applyStuck(bool stuck, Situation* situation) {
+  FlagState& f = (*situation)[Flag::kStuck];
+  f.set = stuck;
+  f.severity = stuck ? 1.0 : 0.0;
+}
+
+void SituationBuilder::applyAttitude(const AttitudeSeverity& a, Situation* situation) {
+  FlagState& f = (*situation)[Flag::kRollPitch];
+  f.set = a.set;
+  f.severity = a.severity;
+  f[Direction::kFront] = a.front;
+  f[Direction::kBack] = a.back;
+  f[Direction::kLeft] = a.left;
+  f[Direction::kRight] = a.right;
+}
+
+void SituationBuilder::applyStall(bool left, bool right, bool flipper, Situation* situation) {
+  FlagState& f = (*situation)[Flag::kMotorsStalling];
+  f.set = left || right || flipper;
+  f.severity = f.set ? 1.0 : 0.0;
+  f[Direction::kLeft] = left ? 1.0 : 0.0;
+  f[Direction::kRight] = right ? 1.0 : 0.0;
+  f[Direction::kFront] = flipper ? 1.0 : 0.0;
+}
+
 }  // namespace rugbot_perception

@@ -41,3 +41,22 @@ TEST(Situation, FlagNamesMatchTheConfigKeys) {
   EXPECT_STREQ(flagName(Flag::kPlannerTimer), "planner_timer");
   EXPECT_STREQ(flagName(Flag::kDetectedVictimWaitingForUser), "detected_victim_waiting_for_user");
 }
+
+TEST(SituationBuilder, StuckAttitudeAndStallFlags) {
+  Situation s = SituationBuilder(SituationParams{}).empty();
+  SituationBuilder::applyStuck(true, &s);
+  EXPECT_TRUE(s[Flag::kStuck].set);
+  EXPECT_DOUBLE_EQ(s[Flag::kStuck].severity, 1.0);
+  AttitudeSeverity a;
+  a.set = true;
+  a.severity = a.right = 0.5;
+  SituationBuilder::applyAttitude(a, &s);
+  EXPECT_TRUE(s[Flag::kRollPitch].set);
+  EXPECT_DOUBLE_EQ(s[Flag::kRollPitch][Direction::kRight], 0.5);
+  SituationBuilder::applyStall(false, true, false, &s);
+  EXPECT_TRUE(s[Flag::kMotorsStalling].set);
+  EXPECT_DOUBLE_EQ(s[Flag::kMotorsStalling][Direction::kRight], 1.0);
+  EXPECT_DOUBLE_EQ(s[Flag::kMotorsStalling][Direction::kLeft], 0.0);
+  SituationBuilder::applyStall(false, false, false, &s);
+  EXPECT_FALSE(s[Flag::kMotorsStalling].set);
+}

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Wiring of the situation nodelet: a front scan in, a Situation out, with the config's values.
+#include <cmath>
 #include <mutex>
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <rugbot_msgs/MotorStatus.h>
 #include <rugbot_msgs/Situation.h>
+#include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
 
 TEST(SituationNodelet, FrontObstacleGivesObstacleFlag) {
@@ -40,6 +43,36 @@ TEST(SituationNodelet, FrontObstacleGivesObstacleFlag) {
   EXPECT_FLOAT_EQ(obstacle.priority, 0.5f);  // from config/rugbot.yaml
   EXPECT_FALSE(msg->flags[rugbot_msgs::SituationFlag::STUCK].set);
   EXPECT_FLOAT_EQ(msg->flags[rugbot_msgs::SituationFlag::DITCH].priority, 0.9f);
+
+  // A 30 deg roll (left side up) and a stalled left track.
+  ros::Publisher imu_pub = nh.advertise<sensor_msgs::Imu>("imu/data", 1);
+  ros::Publisher motor_pub = nh.advertise<rugbot_msgs::MotorStatus>("motor_status", 1);
+  sensor_msgs::Imu imu;
+  imu.orientation.x = std::sin(0.5 * 0.5236);
+  imu.orientation.w = std::cos(0.5 * 0.5236);
+  rugbot_msgs::MotorStatus motors;
+  motors.left_stalled = true;
+  sub = nh.subscribe<rugbot_msgs::Situation>("situation", 1, [&](const auto& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    msg = m;
+  });
+  bool flagged = false;
+  const ros::WallTime end2 = ros::WallTime::now() + ros::WallDuration(20.0);
+  while (!flagged && ros::WallTime::now() < end2) {
+    imu_pub.publish(imu);
+    motor_pub.publish(motors);
+    pub.publish(scan);
+    ros::WallDuration(0.05).sleep();
+    std::lock_guard<std::mutex> lock(mutex);
+    flagged = msg->flags[rugbot_msgs::SituationFlag::ROLL_PITCH].set &&
+              msg->flags[rugbot_msgs::SituationFlag::MOTORS_STALLING].set;
+  }
+  sub.shutdown();
+  ASSERT_TRUE(flagged) << "no RollPitch and MotorsStalling flags";
+  const auto& rp = msg->flags[rugbot_msgs::SituationFlag::ROLL_PITCH];
+  EXPECT_NEAR(rp.directional[rugbot_msgs::SituationFlag::RIGHT], (0.5236 - 0.35) / (0.61 - 0.35), 1e-3);
+  EXPECT_FLOAT_EQ(msg->flags[rugbot_msgs::SituationFlag::MOTORS_STALLING]
+                      .directional[rugbot_msgs::SituationFlag::LEFT], 1.0f);
 }
 
 int main(int argc, char** argv) {

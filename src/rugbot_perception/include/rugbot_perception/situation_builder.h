@@ -3,6 +3,7 @@
 
 #include <array>
 
+#include "rugbot_perception/attitude_monitor.h"
 #include "rugbot_perception/front_laser_severity.h"
 #include "rugbot_perception/situation.h"
 
@@ -33,6 +34,12 @@ class SituationBuilder {
   Situation empty() const;
   /** @brief Sets the Obstacle flag from the front laser's severities. */
   static void applyFrontLaser(const FrontSeverities& front, Situation* situation);
+  /** @brief Sets Stuck (severity 1, no direction). */
+  static void applyStuck(bool stuck, Situation* situation);
+  /** @brief Sets RollPitch from the gyro's attitude. */
+  static void applyAttitude(const AttitudeSeverity& attitude, Situation* situation);
+  /** @brief Sets MotorsStalling: a stalled track blocks its side, the flipper the front. */
+  static void applyStall(bool left, bool right, bool flipper, Situation* situation);
 
  private:
   SituationParams params_;

@@ -1,15 +1,25 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Analyses the front laser into the Situation at the laser's rate.
+// Analyses the sensors into the Situation, published at the front laser's rate: front-laser
+// obstacles, Stuck from odometry, RollPitch from the gyro, MotorsStalling from motor_status.
+#include <cmath>
 #include <memory>
+#include <mutex>
 
+#include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rugbot_msgs/MotorStatus.h>
 #include <rugbot_msgs/Situation.h>
+#include <rugbot_msgs/TrackCommand.h>
+#include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
 
 #include "rugbot_perception/conversions.h"
 #include "rugbot_perception/front_laser_severity.h"
 #include "rugbot_perception/situation_builder.h"
+#include "rugbot_perception/stuck_detector.h"
 
 namespace rugbot_perception {
 
@@ -17,11 +27,24 @@ class SituationNodelet : public nodelet::Nodelet {
  private:
   void onInit() override;
   void frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
+  void imuCb(const sensor_msgs::Imu::ConstPtr& msg);
+  void motorCb(const rugbot_msgs::MotorStatus::ConstPtr& msg);
+  void trackCmdCb(const rugbot_msgs::TrackCommand::ConstPtr& msg);
 
-  ros::Subscriber front_sub_;
+  double min_drive_speed_ = 0.05;  // [m/s] below this command the robot is not trying to move
+
+  ros::Subscriber front_sub_, odom_sub_, imu_sub_, motor_sub_, cmd_sub_;
   ros::Publisher situation_pub_;
   std::unique_ptr<FrontLaserSeverity> front_;
   std::unique_ptr<SituationBuilder> builder_;
+  std::unique_ptr<AttitudeMonitor> attitude_monitor_;
+
+  std::mutex mutex_;  // guards what the sensor callbacks leave for the scan callback
+  std::unique_ptr<StuckDetector> stuck_;
+  bool driving_ = false;
+  AttitudeSeverity attitude_;
+  bool stall_left_ = false, stall_right_ = false, stall_flipper_ = false;
 };
 
 namespace {
@@ -42,6 +65,27 @@ FrontLaserParams loadFrontLaserParams(const ros::NodeHandle& nh) {
   return p;
 }
 
+StuckParams loadStuckParams(const ros::NodeHandle& nh) {
+  StuckParams p;
+  int window = static_cast<int>(p.window);
+  nh.param("sample_period", p.sample_period, p.sample_period);
+  nh.param("window", window, window);
+  nh.param("min_translation", p.min_translation, p.min_translation);
+  nh.param("min_rotation", p.min_rotation, p.min_rotation);
+  if (window < 0) throw std::invalid_argument("stuck/window must be >= 2");
+  p.window = static_cast<std::size_t>(window);
+  return p;
+}
+
+AttitudeParams loadAttitudeParams(const ros::NodeHandle& nh) {
+  AttitudeParams p;
+  nh.param("roll_warn", p.roll_warn, p.roll_warn);
+  nh.param("roll_max", p.roll_max, p.roll_max);
+  nh.param("pitch_warn", p.pitch_warn, p.pitch_warn);
+  nh.param("pitch_max", p.pitch_max, p.pitch_max);
+  return p;
+}
+
 SituationParams loadSituationParams(const ros::NodeHandle& nh) {
   SituationParams p;
   for (std::size_t i = 0; i < kNumFlags; ++i)
@@ -58,6 +102,10 @@ void SituationNodelet::onInit() {
         loadFrontLaserParams(ros::NodeHandle(pnh, "front_laser")));
     builder_ = std::make_unique<SituationBuilder>(
         loadSituationParams(ros::NodeHandle(pnh, "priorities")));
+    stuck_ = std::make_unique<StuckDetector>(loadStuckParams(ros::NodeHandle(pnh, "stuck")));
+    attitude_monitor_ =
+        std::make_unique<AttitudeMonitor>(loadAttitudeParams(ros::NodeHandle(pnh, "attitude")));
+    pnh.param("stuck/min_drive_speed", min_drive_speed_, min_drive_speed_);
   } catch (const std::exception& e) {
     NODELET_FATAL("situation: bad parameter in %s: %s; no situation will be published",
                   pnh.getNamespace().c_str(), e.what());
@@ -65,6 +113,43 @@ void SituationNodelet::onInit() {
   }
   situation_pub_ = nh.advertise<rugbot_msgs::Situation>("situation", 10);
   front_sub_ = nh.subscribe("scan_front", 5, &SituationNodelet::frontScanCb, this);
+  odom_sub_ = nh.subscribe("odom", 10, &SituationNodelet::odomCb, this);
+  imu_sub_ = nh.subscribe("imu/data", 10, &SituationNodelet::imuCb, this);
+  motor_sub_ = nh.subscribe("motor_status", 10, &SituationNodelet::motorCb, this);
+  cmd_sub_ = nh.subscribe("track_cmd", 10, &SituationNodelet::trackCmdCb, this);
+}
+
+void SituationNodelet::trackCmdCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // A robot that is not asked to move is standing, not stuck: restart the window.
+  driving_ = std::abs(msg->left) >= min_drive_speed_ || std::abs(msg->right) >= min_drive_speed_;
+  if (!driving_) stuck_->reset();
+}
+
+void SituationNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
+  const auto& q = msg->pose.pose.orientation;
+  double roll, pitch, yaw;
+  tf2::Matrix3x3(tf2::Quaternion(q.x, q.y, q.z, q.w)).getRPY(roll, pitch, yaw);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (driving_)
+    stuck_->addOdometry(msg->header.stamp.toSec(), msg->pose.pose.position.x,
+                        msg->pose.pose.position.y, yaw);
+}
+
+void SituationNodelet::imuCb(const sensor_msgs::Imu::ConstPtr& msg) {
+  const auto& q = msg->orientation;
+  double roll, pitch, yaw;
+  tf2::Matrix3x3(tf2::Quaternion(q.x, q.y, q.z, q.w)).getRPY(roll, pitch, yaw);
+  const AttitudeSeverity a = attitude_monitor_->evaluate(roll, pitch);
+  std::lock_guard<std::mutex> lock(mutex_);
+  attitude_ = a;
+}
+
+void SituationNodelet::motorCb(const rugbot_msgs::MotorStatus::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stall_left_ = msg->left_stalled;
+  stall_right_ = msg->right_stalled;
+  stall_flipper_ = msg->flipper_stalled;
 }
 
 void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -74,6 +159,12 @@ void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) 
                           "treating it as blocked", msg->ranges.size());
   Situation s = builder_->empty();
   SituationBuilder::applyFrontLaser(front, &s);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    SituationBuilder::applyStuck(stuck_->stuck(), &s);
+    SituationBuilder::applyAttitude(attitude_, &s);
+    SituationBuilder::applyStall(stall_left_, stall_right_, stall_flipper_, &s);
+  }
   std_msgs::Header header = msg->header;
   header.frame_id = "base_link";
   situation_pub_.publish(toMsg(s, header));
