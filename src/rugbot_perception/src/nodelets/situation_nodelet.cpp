@@ -86,6 +86,15 @@ AttitudeParams loadAttitudeParams(const ros::NodeHandle& nh) {
   return p;
 }
 
+/** Yaw of an orientation, and roll and pitch where wanted [rad]. */
+double rollPitchYaw(const geometry_msgs::Quaternion& q, double* roll = nullptr, double* pitch = nullptr) {
+  double r, p, y;
+  tf2::Matrix3x3(tf2::Quaternion(q.x, q.y, q.z, q.w)).getRPY(r, p, y);
+  if (roll) *roll = r;
+  if (pitch) *pitch = p;
+  return y;
+}
+
 SituationParams loadSituationParams(const ros::NodeHandle& nh) {
   SituationParams p;
   for (std::size_t i = 0; i < kNumFlags; ++i)
@@ -127,9 +136,7 @@ void SituationNodelet::trackCmdCb(const rugbot_msgs::TrackCommand::ConstPtr& msg
 }
 
 void SituationNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
-  const auto& q = msg->pose.pose.orientation;
-  double roll, pitch, yaw;
-  tf2::Matrix3x3(tf2::Quaternion(q.x, q.y, q.z, q.w)).getRPY(roll, pitch, yaw);
+  const double yaw = rollPitchYaw(msg->pose.pose.orientation);
   std::lock_guard<std::mutex> lock(mutex_);
   if (driving_)
     stuck_->addOdometry(msg->header.stamp.toSec(), msg->pose.pose.position.x,
@@ -137,9 +144,8 @@ void SituationNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
 }
 
 void SituationNodelet::imuCb(const sensor_msgs::Imu::ConstPtr& msg) {
-  const auto& q = msg->orientation;
-  double roll, pitch, yaw;
-  tf2::Matrix3x3(tf2::Quaternion(q.x, q.y, q.z, q.w)).getRPY(roll, pitch, yaw);
+  double roll, pitch;
+  rollPitchYaw(msg->orientation, &roll, &pitch);
   const AttitudeSeverity a = attitude_monitor_->evaluate(roll, pitch);
   std::lock_guard<std::mutex> lock(mutex_);
   attitude_ = a;
