@@ -75,13 +75,13 @@ class ScreenshotDisplay : public rviz::Display {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   }
 
-  std::vector<DisplayState> displayStates() const {
+  std::vector<DisplayState> displayStates() {
     std::vector<DisplayState> out;
     collect(context_->getRootDisplayGroup(), &out);
     return out;
   }
 
-  void collect(rviz::DisplayGroup* group, std::vector<DisplayState>* out) const {
+  void collect(rviz::DisplayGroup* group, std::vector<DisplayState>* out) {
     for (int i = 0; i < group->numDisplays(); ++i) {
       rviz::Display* d = group->getDisplayAt(i);
       if (d == this) continue;
@@ -109,7 +109,7 @@ class ScreenshotDisplay : public rviz::Display {
 
   // Many displays (LaserScan, PointCloud2, MarkerArray) stay OK without any message, so the
   // awaited topics are probed directly: any type, counted per topic since the request.
-  void probe(rviz::Display* d, DisplayState* s) const {
+  void probe(rviz::Display* d, DisplayState* s) {
     rviz::RosTopicProperty* topic = nullptr;
     for (int c = 0; c < d->numChildren() && !topic; ++c)
       topic = dynamic_cast<rviz::RosTopicProperty*>(d->childAt(c));
@@ -119,7 +119,7 @@ class ScreenshotDisplay : public rviz::Display {
     if (it == probes_.end()) {
       auto counter = std::make_shared<std::atomic<bool>>(false);
       ros::NodeHandle nh;
-      nh.setCallbackQueue(const_cast<ros::CallbackQueue*>(&queue_));
+      nh.setCallbackQueue(&queue_);
       ros::Subscriber sub = nh.subscribe<topic_tools::ShapeShifter>(
           s->topic, 1, [counter](const topic_tools::ShapeShifter::ConstPtr&) { *counter = true; });
       it = probes_.emplace(s->topic, Probe{sub, counter}).first;
@@ -184,7 +184,7 @@ class ScreenshotDisplay : public rviz::Display {
     ros::Subscriber sub;
     std::shared_ptr<std::atomic<bool>> received;
   };
-  mutable std::map<std::string, Probe> probes_;  // per request, created in the GUI thread
+  std::map<std::string, Probe> probes_;  // per request, created in the GUI thread
 };
 
 }  // namespace rugbot_operator
