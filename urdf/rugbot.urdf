@@ -12,11 +12,12 @@
 
   <link name="base_link"/>
 
-  <!-- Body between the tracks: 0.50 long, 0.34 wide, 0.25 high, 0.08 above the ground. -->
+  <!-- Body between the tracks: 0.40 long (the track wheels reach 5 cm past it, so they meet a
+       step first), 0.34 wide, 0.25 high, 0.08 above the ground. -->
   <link name="chassis_link">
-    <visual><origin xyz="0 0 0.125"/><geometry><box size="0.50 0.34 0.25"/></geometry>
+    <visual><origin xyz="0 0 0.125"/><geometry><box size="0.40 0.34 0.25"/></geometry>
       <material name="rugbot_orange"/></visual>
-    <collision><origin xyz="0 0 0.125"/><geometry><box size="0.50 0.34 0.25"/></geometry></collision>
+    <collision><origin xyz="0 0 0.125"/><geometry><box size="0.40 0.34 0.25"/></geometry></collision>
     <inertial><origin xyz="0 0 0.1"/><mass value="27.0"/>
       <inertia ixx="0.40" iyy="0.70" izz="0.82" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>

@@ -8,9 +8,21 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib rugbot_msgs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros)
 
+# Simulator libraries (Debian packages: libbullet-dev, libembree-dev, libsdformat-dev,
+# libassimp-dev, liburdfdom-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED bullet)  # Debian's BulletConfig.cmake gives relative paths
+find_package(embree 3 REQUIRED)
+find_package(sdformat12 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(urdfdom_headers QUIET)
+find_library(URDFDOM_MODEL_LIBRARY urdfdom_model REQUIRED)
+find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
+
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_sim
   CATKIN_DEPENDS rugbot_msgs
 )
 
@@ -24,6 +36,23 @@ add_library(${PROJECT_NAME}_core
   src/kinematic_base.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+
+# ROS-free simulator core: world loading, physics, ray-cast sensors. Bullet, Embree, sdformat
+# and assimp stay behind pimpl in the .cpp files; the public headers need only Eigen.
+add_library(${PROJECT_NAME}_sim
+  src/sim/world_loader.cpp
+  src/sim/ray_caster.cpp
+  src/sim/bullet_shapes.cpp
+  src/sim/bullet_ray_caster.cpp
+  src/sim/physics.cpp
+  src/sim/sensors.cpp
+  src/sim/sensor_mounts.cpp
+  src/sim/simulator.cpp
+)
+target_include_directories(${PROJECT_NAME}_sim PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_include_directories(${PROJECT_NAME}_sim SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_core
+  PRIVATE embree sdformat12::sdformat12 assimp ${BULLET_LIBRARIES} ${URDFDOM_MODEL_LIBRARY} ${TINYXML2_LIBRARY})
 
 add_library(${PROJECT_NAME}_nodelets
   src/nodelets/kinematic_base_nodelet.cpp
@@ -44,6 +73,18 @@ if(CATKIN_ENABLE_TESTING)
   )
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
+  catkin_add_gtest(${PROJECT_NAME}_sim_test
+    test/sim/world_loader_test.cpp
+    test/sim/sensors_test.cpp
+    test/sim/physics_test.cpp
+    test/sim/simulator_test.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test/sim)
+  target_compile_definitions(${PROJECT_NAME}_sim_test PRIVATE
+    RUGBOT_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds"
+    RUGBOT_URDF="${CMAKE_CURRENT_SOURCE_DIR}/../../urdf/rugbot.urdf"
+    SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/sim/data")
+  target_link_libraries(${PROJECT_NAME}_sim_test ${PROJECT_NAME}_sim gtest_main)
+
   add_rostest_gtest(${PROJECT_NAME}_kinematic_base_rostest test/kinematic_base.test
     test/kinematic_base_rostest.cpp)
   target_include_directories(${PROJECT_NAME}_kinematic_base_rostest PRIVATE ${catkin_INCLUDE_DIRS})
@@ -55,7 +96,7 @@ endif()
 ## Install ##
 #############
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${PROJECT_NAME}_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
