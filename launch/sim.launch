@@ -1,10 +1,17 @@
 <launch>
   <!-- The simulated Rugbot and its processing nodelets in one manager.
-       driver:=kinematic  a physics-free stand-in base that owns /clock (the Bullet simulator
-                          and the CubeSystem driver come in with their issues).
+       world:=FILE        the SDF world (default: the orange arena)
+       driver:=bullet     the Bullet simulator (default); driver:=kinematic is a physics-free
+                          stand-in base without sensors, for tests of the processing alone
+       real_time_factor:=1  sim speed (0: as fast as the machine allows)
+       cameras:=true      SwissRanger, stereo, webcam and thermal (false: lasers, gyro, CO2 only)
+       seed:=1            every noise source of the simulator derives from it
        rviz:=true         an rviz window (needs a display; use the screenshot tool off-screen). -->
-  <arg name="driver" default="kinematic"/>
+  <arg name="world" default="$(dirname)/../worlds/orange_arena.world"/>
+  <arg name="driver" default="bullet"/>
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="cameras" default="true"/>
+  <arg name="seed" default="1"/>
   <arg name="rviz" default="false"/>
   <arg name="manager" default="rugbot_manager"/>
 
@@ -19,6 +26,14 @@
         args="load rugbot_driver/kinematic_base base_manager" output="screen">
     <param name="publish_clock" value="true"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+  </node>
+  <node if="$(eval driver == 'bullet')" pkg="nodelet" type="nodelet" name="sim"
+        args="load rugbot_driver/simulator base_manager" output="screen">
+    <rosparam command="load" file="$(dirname)/../config/simulator.yaml"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="cameras" value="$(arg cameras)"/>
+    <param name="seed" value="$(arg seed)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>

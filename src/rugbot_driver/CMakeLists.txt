@@ -56,9 +56,10 @@ target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_core
 
 add_library(${PROJECT_NAME}_nodelets
   src/nodelets/kinematic_base_nodelet.cpp
+  src/nodelets/simulator_nodelet.cpp
 )
 target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
 #############
@@ -85,6 +86,7 @@ if(CATKIN_ENABLE_TESTING)
     SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/sim/data")
   target_link_libraries(${PROJECT_NAME}_sim_test ${PROJECT_NAME}_sim gtest_main)
 
+  add_rostest(test/simulator.test)
   add_rostest_gtest(${PROJECT_NAME}_kinematic_base_rostest test/kinematic_base.test
     test/kinematic_base_rostest.cpp)
   target_include_directories(${PROJECT_NAME}_kinematic_base_rostest PRIVATE ${catkin_INCLUDE_DIRS})

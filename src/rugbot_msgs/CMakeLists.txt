@@ -14,6 +14,9 @@ add_message_files(FILES
   VictimArray.msg
   OctomapBinary.msg
   AutonomyState.msg
+  SimEvent.msg
+  SimVictim.msg
+  SimVictimArray.msg
 )
 add_service_files(FILES
   ConfirmVictim.srv

@@ -1,0 +1,421 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The Bullet simulator as a nodelet: loads an SDF world, owns /clock, steps the simulator core
+// at a fixed rate (real time times real_time_factor, or as fast as possible) and publishes what
+// the robot's drivers publish, plus ground truth and events. Everything else is in the core.
+#include <atomic>
+#include <cstring>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/JointState.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "rugbot_driver/sim/simulator.h"
+#include "rugbot_driver/sim/world_loader.h"
+#include "rugbot_msgs/Co2.h"
+#include "rugbot_msgs/MotorStatus.h"
+#include "rugbot_msgs/SimEvent.h"
+#include "rugbot_msgs/SimVictimArray.h"
+#include "rugbot_msgs/TrackCommand.h"
+
+namespace rugbot_driver {
+
+namespace {
+
+geometry_msgs::Quaternion toMsg(const Eigen::Quaterniond& q) {
+  geometry_msgs::Quaternion m;
+  m.x = q.x();
+  m.y = q.y();
+  m.z = q.z();
+  m.w = q.w();
+  return m;
+}
+
+void readLaser(const ros::NodeHandle& nh, const std::string& ns, sim::LaserParams* p) {
+  nh.param(ns + "/beams", p->beams, p->beams);
+  nh.param(ns + "/angle_min", p->angle_min, p->angle_min);
+  nh.param(ns + "/angle_max", p->angle_max, p->angle_max);
+  nh.param(ns + "/range_min", p->range_min, p->range_min);
+  nh.param(ns + "/range_max", p->range_max, p->range_max);
+  nh.param(ns + "/rate", p->rate, p->rate);
+  nh.param(ns + "/noise_floor", p->noise_floor, p->noise_floor);
+  nh.param(ns + "/noise_fraction", p->noise_fraction, p->noise_fraction);
+}
+
+void readDepth(const ros::NodeHandle& nh, const std::string& ns, sim::DepthCameraParams* p) {
+  nh.param(ns + "/width", p->width, p->width);
+  nh.param(ns + "/height", p->height, p->height);
+  nh.param(ns + "/horizontal_fov", p->horizontal_fov, p->horizontal_fov);
+  nh.param(ns + "/vertical_fov", p->vertical_fov, p->vertical_fov);
+  nh.param(ns + "/range_max", p->range_max, p->range_max);
+  nh.param(ns + "/rate", p->rate, p->rate);
+}
+
+void readImage(const ros::NodeHandle& nh, const std::string& ns, sim::ImageCameraParams* p) {
+  nh.param(ns + "/width", p->width, p->width);
+  nh.param(ns + "/height", p->height, p->height);
+  nh.param(ns + "/horizontal_fov", p->horizontal_fov, p->horizontal_fov);
+  nh.param(ns + "/rate", p->rate, p->rate);
+  nh.param(ns + "/noise", p->noise, p->noise);
+}
+
+}  // namespace
+
+class SimulatorNodelet : public nodelet::Nodelet {
+ public:
+  ~SimulatorNodelet() override {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  void onInit() override;
+  void loop();
+  void publish(const sim::SimOutput& o);
+  void publishScan(ros::Publisher& pub, const std::string& frame, const sim::LaserParams& p,
+                   const std::vector<float>& ranges, const ros::Time& stamp);
+  void publishCloud(ros::Publisher& pub, const std::string& frame, const sim::DepthFrame& f, const ros::Time& stamp);
+  void setCommand(const TrackSpeeds& s);
+  ros::Time stamp(double sim_time) const { return ros::Time(1.0 + sim_time); }  // 0 means "no time" in ROS
+
+  std::unique_ptr<sim::Simulator> sim_;
+  double real_time_factor_ = 1.0;
+  std::string odom_frame_ = "odom", base_frame_ = "base_link", world_frame_ = "world";
+
+  std::mutex mutex_;  // guards the pending command
+  TrackSpeeds pending_;
+  bool have_pending_ = false;
+
+  ros::Subscriber track_cmd_sub_, cmd_vel_sub_;
+  ros::Publisher clock_pub_, scan_front_pub_, scan_down_pub_, imu_pub_, odom_pub_, joint_pub_, motor_pub_,
+      swissranger_pub_, stereo_pub_, camera_pub_, thermal_pub_, co2_pub_, truth_pub_, victims_pub_, events_pub_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_pub_;
+  std::thread thread_;
+  std::atomic<bool> running_{false};
+};
+
+void SimulatorNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  std::string world_file, urdf;
+  pnh.param<std::string>("world", world_file, "");
+  pnh.param("real_time_factor", real_time_factor_, real_time_factor_);
+  pnh.param("odom_frame", odom_frame_, odom_frame_);
+  pnh.param("base_frame", base_frame_, base_frame_);
+  pnh.param("world_frame", world_frame_, world_frame_);
+
+  sim::SimulatorParams p;
+  int seed = static_cast<int>(p.seed);
+  pnh.param("seed", seed, seed);
+  p.seed = static_cast<uint32_t>(seed);
+  pnh.param("physics_rate", p.physics_rate, p.physics_rate);
+  pnh.param("cameras", p.cameras, p.cameras);
+  pnh.param("cmd_timeout", p.cmd_timeout, p.cmd_timeout);
+  pnh.param("odom_rate", p.odom_rate, p.odom_rate);
+  pnh.param("motor_rate", p.motor_rate, p.motor_rate);
+  pnh.param("imu/rate", p.imu.rate, p.imu.rate);
+  pnh.param("co2/rate", p.co2.rate, p.co2.rate);
+  readLaser(pnh, "front_laser", &p.front_laser);
+  readLaser(pnh, "down_laser", &p.down_laser);
+  readDepth(pnh, "swissranger", &p.swissranger);
+  readDepth(pnh, "stereo", &p.stereo);
+  readImage(pnh, "webcam", &p.webcam);
+  readImage(pnh, "thermal", &p.thermal);
+  pnh.param("robot/mass", p.robot.mass, p.robot.mass);
+  pnh.param("robot/max_track_speed", p.robot.max_track_speed, p.robot.max_track_speed);
+  pnh.param("robot/track_friction", p.robot.track_friction, p.robot.track_friction);
+
+  try {
+    if (world_file.empty()) throw std::invalid_argument("parameter ~world (an SDF world file) is not set");
+    if (!(real_time_factor_ >= 0.0)) throw std::invalid_argument("real_time_factor must be >= 0 (0: as fast as possible)");
+    if (!nh.getParam("robot_description", urdf) && !ros::param::get("/robot_description", urdf))
+      throw std::invalid_argument("robot_description (the URDF, for the sensor mounts) is not set");
+    p.mounts = sim::mountsFromUrdf(urdf, base_frame_);
+    std::vector<std::string> warnings;
+    sim::World world = sim::loadWorld(world_file, &warnings);
+    for (const auto& w : warnings) NODELET_WARN("simulator: %s", w.c_str());
+    double x, y, yaw;
+    if (pnh.getParam("start_x", x) && pnh.getParam("start_y", y)) {
+      pnh.param("start_yaw", yaw, 0.0);
+      world.robot_start = Eigen::Translation3d(x, y, world.robot_start.translation().z()) *
+                          Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+    }
+    NODELET_INFO("simulator: world '%s' (%zu bodies, %zu victims) from %s, seed %u, real-time factor %g%s",
+                 world.name.c_str(), world.bodies.size(), world.victims.size(), world_file.c_str(), p.seed,
+                 real_time_factor_, p.cameras ? "" : ", cameras off");
+    sim_ = std::make_unique<sim::Simulator>(std::move(world), p);
+  } catch (const std::exception& e) {
+    NODELET_FATAL("simulator: %s; nothing is simulated", e.what());
+    return;
+  }
+
+  clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  scan_front_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan_front", 10);
+  scan_down_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan_down", 10);
+  imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu/data", 50);
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 20);
+  joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 20);
+  motor_pub_ = nh.advertise<rugbot_msgs::MotorStatus>("motor_status", 20);
+  swissranger_pub_ = nh.advertise<sensor_msgs::PointCloud2>("swissranger/points", 2);
+  stereo_pub_ = nh.advertise<sensor_msgs::PointCloud2>("stereo/points", 2);
+  camera_pub_ = nh.advertise<sensor_msgs::Image>("camera/image_raw", 2);
+  thermal_pub_ = nh.advertise<sensor_msgs::Image>("thermal/image_raw", 2);
+  co2_pub_ = nh.advertise<rugbot_msgs::Co2>("co2", 5);
+  truth_pub_ = nh.advertise<nav_msgs::Odometry>("sim/ground_truth", 20);
+  victims_pub_ = nh.advertise<rugbot_msgs::SimVictimArray>("sim/victims", 1, true);
+  events_pub_ = nh.advertise<rugbot_msgs::SimEvent>("sim/events", 50);
+  tf_pub_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  track_cmd_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>(
+      "track_cmd", 1, [this](const rugbot_msgs::TrackCommand::ConstPtr& m) {
+        setCommand(TrackSpeeds{m->left, m->right, m->flipper});
+      });
+  cmd_vel_sub_ = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [this](const geometry_msgs::Twist::ConstPtr& m) {
+    const double flipper = sim_->output().robot.flipper;
+    const double sep = sim_->params().robot.track_separation;
+    setCommand(TrackSpeeds{m->linear.x - 0.5 * sep * m->angular.z, m->linear.x + 0.5 * sep * m->angular.z, flipper});
+  });
+  running_ = true;
+  thread_ = std::thread(&SimulatorNodelet::loop, this);
+}
+
+void SimulatorNodelet::setCommand(const TrackSpeeds& s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  pending_ = s;
+  have_pending_ = true;
+}
+
+void SimulatorNodelet::loop() {
+  // Commands are applied between steps, so a run depends only on the command sequence.
+  const double dt = 1.0 / sim_->params().physics_rate;
+  auto next = std::chrono::steady_clock::now();
+  while (running_ && ros::ok()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (have_pending_) {
+        if (sim_->command(pending_))
+          NODELET_WARN_THROTTLE(5.0, "simulator: command (%g, %g, %g) clamped to the robot's limits",
+                                pending_.left, pending_.right, pending_.flipper);
+        have_pending_ = false;
+      }
+    }
+    try {
+      const sim::SimOutput& o = sim_->step();
+      rosgraph_msgs::Clock clock;
+      clock.clock = stamp(o.time);
+      clock_pub_.publish(clock);
+      publish(o);
+    } catch (const std::exception& e) {
+      NODELET_ERROR_THROTTLE(5.0, "simulator: step failed: %s", e.what());
+    }
+    if (real_time_factor_ > 0.0) {
+      next += std::chrono::nanoseconds(static_cast<int64_t>(1e9 * dt / real_time_factor_));
+      std::this_thread::sleep_until(next);
+    }
+  }
+}
+
+void SimulatorNodelet::publishScan(ros::Publisher& pub, const std::string& frame, const sim::LaserParams& p,
+                                   const std::vector<float>& ranges, const ros::Time& stamp) {
+  sensor_msgs::LaserScanPtr msg(new sensor_msgs::LaserScan);
+  msg->header.stamp = stamp;
+  msg->header.frame_id = frame;
+  msg->angle_min = static_cast<float>(p.angle_min);
+  msg->angle_max = static_cast<float>(p.angle_max);
+  msg->angle_increment = static_cast<float>(p.increment());
+  msg->scan_time = static_cast<float>(1.0 / sim_->effectiveRate(p.rate));
+  msg->time_increment = 0.0f;  // every beam is cast at the scan's instant
+  msg->range_min = static_cast<float>(p.range_min);
+  msg->range_max = static_cast<float>(p.range_max);
+  msg->ranges = ranges;
+  pub.publish(msg);
+}
+
+void SimulatorNodelet::publishCloud(ros::Publisher& pub, const std::string& frame, const sim::DepthFrame& f,
+                                    const ros::Time& stamp) {
+  sensor_msgs::PointCloud2Ptr msg(new sensor_msgs::PointCloud2);
+  msg->header.stamp = stamp;
+  msg->header.frame_id = frame;
+  sensor_msgs::PointCloud2Modifier mod(*msg);
+  mod.setPointCloud2FieldsByString(1, "xyz");
+  msg->height = static_cast<uint32_t>(f.height);
+  msg->width = static_cast<uint32_t>(f.width);
+  mod.resize(static_cast<size_t>(f.width) * f.height);
+  msg->height = static_cast<uint32_t>(f.height);  // resize() flattens; keep it organised
+  msg->width = static_cast<uint32_t>(f.width);
+  msg->row_step = msg->width * msg->point_step;
+  msg->is_dense = false;
+  sensor_msgs::PointCloud2Iterator<float> x(*msg, "x"), y(*msg, "y"), z(*msg, "z");
+  for (const auto& p : f.points) {
+    *x = p.x();
+    *y = p.y();
+    *z = p.z();
+    ++x;
+    ++y;
+    ++z;
+  }
+  pub.publish(msg);
+}
+
+void SimulatorNodelet::publish(const sim::SimOutput& o) {
+  const ros::Time now = stamp(o.time);
+  if (o.odom) {
+    geometry_msgs::TransformStamped tf;
+    tf.header.stamp = now;
+    tf.header.frame_id = odom_frame_;
+    tf.child_frame_id = base_frame_;
+    tf.transform.translation.x = o.odometry.x;
+    tf.transform.translation.y = o.odometry.y;
+    tf.transform.rotation = toMsg(Eigen::Quaterniond(Eigen::AngleAxisd(o.odometry.yaw, Eigen::Vector3d::UnitZ())));
+    tf_pub_->sendTransform(tf);
+    nav_msgs::Odometry odom;
+    odom.header = tf.header;
+    odom.child_frame_id = base_frame_;
+    odom.pose.pose.position.x = o.odometry.x;
+    odom.pose.pose.position.y = o.odometry.y;
+    odom.pose.pose.orientation = tf.transform.rotation;
+    odom.twist.twist.linear.x = o.odometry.linear;
+    odom.twist.twist.angular.z = o.odometry.angular;
+    odom_pub_.publish(odom);
+
+    nav_msgs::Odometry truth;
+    truth.header.stamp = now;
+    truth.header.frame_id = world_frame_;
+    truth.child_frame_id = base_frame_;
+    const Eigen::Vector3d t = o.robot.pose.translation();
+    truth.pose.pose.position.x = t.x();
+    truth.pose.pose.position.y = t.y();
+    truth.pose.pose.position.z = t.z();
+    truth.pose.pose.orientation = toMsg(Eigen::Quaterniond(o.robot.pose.rotation()));
+    const Eigen::Matrix3d r = o.robot.pose.rotation();
+    const Eigen::Vector3d v = r.transpose() * o.robot.linear_velocity, w = r.transpose() * o.robot.angular_velocity;
+    truth.twist.twist.linear.x = v.x();
+    truth.twist.twist.linear.y = v.y();
+    truth.twist.twist.linear.z = v.z();
+    truth.twist.twist.angular.x = w.x();
+    truth.twist.twist.angular.y = w.y();
+    truth.twist.twist.angular.z = w.z();
+    truth_pub_.publish(truth);
+
+    sensor_msgs::JointState js;
+    js.header.stamp = now;
+    js.name = {"flipper_left_joint", "flipper_right_joint"};
+    js.position = {o.robot.flipper, o.robot.flipper};
+    joint_pub_.publish(js);
+  }
+  if (o.imu) {
+    sensor_msgs::Imu imu;
+    imu.header.stamp = now;
+    imu.header.frame_id = "imu_link";
+    imu.orientation = toMsg(o.imu_sample.orientation);
+    imu.angular_velocity.x = o.imu_sample.angular_velocity.x();
+    imu.angular_velocity.y = o.imu_sample.angular_velocity.y();
+    imu.angular_velocity.z = o.imu_sample.angular_velocity.z();
+    imu.linear_acceleration.x = o.imu_sample.linear_acceleration.x();
+    imu.linear_acceleration.y = o.imu_sample.linear_acceleration.y();
+    imu.linear_acceleration.z = o.imu_sample.linear_acceleration.z();
+    const auto& ip = sim_->params().imu;
+    for (int i : {0, 4}) imu.orientation_covariance[i] = ip.orientation_noise * ip.orientation_noise;
+    imu.orientation_covariance[8] = 0.01;  // heading drifts
+    for (int i : {0, 4, 8}) {
+      imu.angular_velocity_covariance[i] = ip.gyro_noise * ip.gyro_noise;
+      imu.linear_acceleration_covariance[i] = ip.accel_noise * ip.accel_noise;
+    }
+    imu_pub_.publish(imu);
+  }
+  if (o.motor) {
+    rugbot_msgs::MotorStatus m;
+    m.header.stamp = now;
+    m.left_current = static_cast<float>(o.motors.left.current);
+    m.right_current = static_cast<float>(o.motors.right.current);
+    m.flipper_current = static_cast<float>(o.motors.flipper_current);
+    m.left_stalled = o.motors.left.stalled;
+    m.right_stalled = o.motors.right.stalled;
+    m.flipper_stalled = false;
+    m.battery_voltage = static_cast<float>(o.motors.battery_voltage);
+    motor_pub_.publish(m);
+  }
+  if (o.front_scan) publishScan(scan_front_pub_, "laser_front", sim_->params().front_laser, o.front_ranges, now);
+  if (o.down_scan) publishScan(scan_down_pub_, "laser_down", sim_->params().down_laser, o.down_ranges, now);
+  if (o.swissranger && swissranger_pub_.getNumSubscribers())
+    publishCloud(swissranger_pub_, "swissranger_link", o.swissranger_frame, now);
+  if (o.stereo && stereo_pub_.getNumSubscribers()) publishCloud(stereo_pub_, "stereo_link", o.stereo_frame, now);
+  if (o.webcam) {
+    sensor_msgs::ImagePtr img(new sensor_msgs::Image);
+    img->header.stamp = now;
+    img->header.frame_id = "camera_link";
+    img->width = o.webcam_frame.width;
+    img->height = o.webcam_frame.height;
+    img->encoding = "rgb8";
+    img->step = 3 * img->width;
+    img->data = o.webcam_frame.rgb;
+    camera_pub_.publish(img);
+  }
+  if (o.thermal) {
+    sensor_msgs::ImagePtr img(new sensor_msgs::Image);
+    img->header.stamp = now;
+    img->header.frame_id = "thermal_link";
+    img->width = o.thermal_frame.width;
+    img->height = o.thermal_frame.height;
+    img->encoding = "32FC1";
+    img->step = 4 * img->width;
+    img->data.resize(img->step * img->height);
+    std::memcpy(img->data.data(), o.thermal_frame.celsius.data(), img->data.size());
+    thermal_pub_.publish(img);
+  }
+  if (o.co2) {
+    rugbot_msgs::Co2 c;
+    c.header.stamp = now;
+    c.header.frame_id = "co2_link";
+    c.ppm = static_cast<float>(o.co2_ppm);
+    co2_pub_.publish(c);
+  }
+  for (const auto& e : o.events) {
+    rugbot_msgs::SimEvent m;
+    m.header.stamp = stamp(e.time);
+    m.header.frame_id = world_frame_;
+    m.type = static_cast<uint8_t>(e.type);
+    m.what = e.what;
+    m.height = static_cast<float>(e.height);
+    events_pub_.publish(m);
+    NODELET_INFO("simulator: %s %s at t = %.2f s%s", sim::eventName(e.type), e.what.c_str(), e.time,
+                 e.type == sim::SimEvent::Type::Fall ? (" of " + std::to_string(e.height) + " m").c_str() : "");
+  }
+  if (o.odom) {
+    // Victims move; the latched list is refreshed at the odometry rate.
+    rugbot_msgs::SimVictimArray va;
+    va.header.stamp = now;
+    va.header.frame_id = world_frame_;
+    for (size_t i = 0; i < sim_->world().victims.size(); ++i) {
+      const sim::Victim& v = sim_->world().victims[i];
+      rugbot_msgs::SimVictim m;
+      m.id = static_cast<uint32_t>(v.id);
+      m.name = v.name;
+      m.position.x = o.victims[i].x();
+      m.position.y = o.victims[i].y();
+      m.position.z = o.victims[i].z();
+      m.temperature = static_cast<float>(v.temperature);
+      m.motion = static_cast<float>(v.motion);
+      m.co2 = static_cast<float>(v.co2);
+      va.victims.push_back(m);
+    }
+    victims_pub_.publish(va);
+  }
+}
+
+}  // namespace rugbot_driver
+
+#include <pluginlib/class_list_macros.hpp>
+PLUGINLIB_EXPORT_CLASS(rugbot_driver::SimulatorNodelet, nodelet::Nodelet)
