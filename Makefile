@@ -1,7 +1,7 @@
 # The two commands of the README. Both install what is missing (Debian packages), then build.
 #   make run    a mission (today: robot model, nodelet manager and an off-screen rviz screenshot)
 #   make test   every gtest, package rostest and top-level test/*.test; ends `N passed, N failed`
-.PHONY: all deps build test run clean
+.PHONY: all deps build test run bench clean
 
 OUT ?= out/run
 
@@ -18,6 +18,10 @@ test: build
 
 run: build
 	@scripts/run-main "$(OUT)"
+
+# Benchmarks (not tests): each prints its ratio against a baseline measured in the same run.
+bench: build
+	@devel/lib/rugbot_bench/sim_bench
 
 clean:
 	rm -rf build devel

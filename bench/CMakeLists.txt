@@ -1,0 +1,17 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(rugbot_bench)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS rugbot_driver)
+find_package(Eigen3 REQUIRED)
+catkin_package()
+
+# Benchmarks link the ROS-free cores only.
+add_executable(sim_bench src/sim_bench.cpp)
+target_include_directories(sim_bench PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(sim_bench ${catkin_LIBRARIES})
+target_compile_definitions(sim_bench PRIVATE
+  RUGBOT_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../worlds"
+  RUGBOT_URDF="${CMAKE_CURRENT_SOURCE_DIR}/../urdf/rugbot.urdf")

@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>rugbot_bench</name>
+  <version>0.1.0</version>
+  <description>Benchmarks of the Rugbot stack: each runs a component and a baseline on the same input
+    in one run and prints the ratio. Not tests: `make bench` runs them.</description>
+  <maintainer email="maintainers@rugbot.example.org">Rugbot maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>rugbot_driver</depend>
+</package>
