@@ -6,7 +6,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib rugbot_msgs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros)
+  roscpp nodelet pluginlib rugbot_msgs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros
+  visualization_msgs)
 
 # Simulator libraries (Debian packages: libbullet-dev, libembree-dev, libsdformat-dev,
 # libassimp-dev, liburdfdom-dev).

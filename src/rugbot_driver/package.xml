@@ -3,7 +3,7 @@
   <name>rugbot_driver</name>
   <version>0.1.0</version>
   <description>Drivers of the Rugbot base: track kinematics and limits, a kinematic stand-in base, and
-    (in later work) the CubeSystem serial driver and the Bullet simulator.</description>
+    the Bullet simulator of the robot in SDF worlds (and, in later work, the CubeSystem serial driver).</description>
   <maintainer email="maintainers@rugbot.example.org">Rugbot maintainers</maintainer>
   <license>BSD-3-Clause</license>
   <url type="repository">https://example.org/rugbot</url>
@@ -18,6 +18,7 @@
   <depend>rosgraph_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <build_depend>pluginlib</build_depend>
   <exec_depend>pluginlib</exec_depend>
   <test_depend>rostest</test_depend>

@@ -22,6 +22,7 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "rugbot_driver/sim/simulator.h"
 #include "rugbot_driver/sim/world_loader.h"
@@ -89,6 +90,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
                    const std::vector<float>& ranges, const ros::Time& stamp);
   void publishCloud(ros::Publisher& pub, const std::string& frame, const sim::DepthFrame& f, const ros::Time& stamp);
   void setCommand(const TrackSpeeds& s);
+  void publishWorldMarkers();
   ros::Time stamp(double sim_time) const { return ros::Time(1.0 + sim_time); }  // 0 means "no time" in ROS
 
   std::unique_ptr<sim::Simulator> sim_;
@@ -101,7 +103,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
 
   ros::Subscriber track_cmd_sub_, cmd_vel_sub_;
   ros::Publisher clock_pub_, scan_front_pub_, scan_down_pub_, imu_pub_, odom_pub_, joint_pub_, motor_pub_,
-      swissranger_pub_, stereo_pub_, camera_pub_, thermal_pub_, co2_pub_, truth_pub_, victims_pub_, events_pub_;
+      swissranger_pub_, stereo_pub_, camera_pub_, thermal_pub_, co2_pub_, truth_pub_, victims_pub_, events_pub_, world_markers_pub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_pub_;
   std::thread thread_;
   std::atomic<bool> running_{false};
@@ -177,6 +179,8 @@ void SimulatorNodelet::onInit() {
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("sim/ground_truth", 20);
   victims_pub_ = nh.advertise<rugbot_msgs::SimVictimArray>("sim/victims", 1, true);
   events_pub_ = nh.advertise<rugbot_msgs::SimEvent>("sim/events", 50);
+  world_markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/world_markers", 1, true);
+  publishWorldMarkers();
   tf_pub_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   track_cmd_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>(
       "track_cmd", 1, [this](const rugbot_msgs::TrackCommand::ConstPtr& m) {
@@ -189,6 +193,63 @@ void SimulatorNodelet::onInit() {
   });
   running_ = true;
   thread_ = std::thread(&SimulatorNodelet::loop, this);
+}
+
+void SimulatorNodelet::publishWorldMarkers() {
+  // The arena for rviz, drawn in the odom frame as if odometry were perfect: odom starts at the
+  // robot's start pose, and odometry drift shows as the scans sliding off the walls.
+  visualization_msgs::MarkerArray array;
+  const Eigen::Isometry3d start_inv = sim_->world().robot_start.inverse();
+  int id = 0;
+  for (const sim::Body& b : sim_->world().bodies) {
+    visualization_msgs::Marker m;
+    m.header.frame_id = odom_frame_;
+    m.ns = "arena";
+    m.id = id++;
+    m.action = visualization_msgs::Marker::ADD;
+    const Eigen::Isometry3d pose = start_inv * b.pose;
+    m.pose.position.x = pose.translation().x();
+    m.pose.position.y = pose.translation().y();
+    m.pose.position.z = pose.translation().z();
+    m.pose.orientation = toMsg(Eigen::Quaterniond(pose.rotation()));
+    m.color.r = b.surface.color.x();
+    m.color.g = b.surface.color.y();
+    m.color.b = b.surface.color.z();
+    m.color.a = 1.0;
+    switch (b.shape.type) {
+      case sim::Shape::Type::Box:
+        m.type = visualization_msgs::Marker::CUBE;
+        m.scale.x = b.shape.size.x();
+        m.scale.y = b.shape.size.y();
+        m.scale.z = b.shape.size.z();
+        break;
+      case sim::Shape::Type::Cylinder:
+        m.type = visualization_msgs::Marker::CYLINDER;
+        m.scale.x = m.scale.y = 2 * b.shape.radius;
+        m.scale.z = b.shape.length;
+        break;
+      case sim::Shape::Type::Sphere:
+        m.type = visualization_msgs::Marker::SPHERE;
+        m.scale.x = m.scale.y = m.scale.z = 2 * b.shape.radius;
+        break;
+      case sim::Shape::Type::Plane:
+        continue;  // rviz's grid stands for the floor
+      case sim::Shape::Type::Mesh:
+        m.type = visualization_msgs::Marker::TRIANGLE_LIST;
+        m.scale.x = m.scale.y = m.scale.z = 1.0;
+        for (const auto& t : b.shape.triangles)
+          for (int k = 0; k < 3; ++k) {
+            geometry_msgs::Point p;
+            p.x = b.shape.vertices[t[k]].x();
+            p.y = b.shape.vertices[t[k]].y();
+            p.z = b.shape.vertices[t[k]].z();
+            m.points.push_back(p);
+          }
+        break;
+    }
+    array.markers.push_back(m);
+  }
+  world_markers_pub_.publish(array);
 }
 
 void SimulatorNodelet::setCommand(const TrackSpeeds& s) {
