@@ -97,8 +97,9 @@ class SimulatorNodelet : public nodelet::Nodelet {
   double real_time_factor_ = 1.0;
   std::string odom_frame_ = "odom", base_frame_ = "base_link", world_frame_ = "world";
 
-  std::mutex mutex_;  // guards the pending command
+  std::mutex mutex_;  // guards the pending command and flipper_
   TrackSpeeds pending_;
+  double flipper_ = 0.0;  // the flipper angle after the last step
   bool have_pending_ = false;
 
   ros::Subscriber track_cmd_sub_, cmd_vel_sub_;
@@ -187,9 +188,11 @@ void SimulatorNodelet::onInit() {
         setCommand(TrackSpeeds{m->left, m->right, m->flipper});
       });
   cmd_vel_sub_ = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [this](const geometry_msgs::Twist::ConstPtr& m) {
-    const double flipper = sim_->output().robot.flipper;
+    // A Twist says nothing of the flippers: they stay where they are.
     const double sep = sim_->params().robot.track_separation;
-    setCommand(TrackSpeeds{m->linear.x - 0.5 * sep * m->angular.z, m->linear.x + 0.5 * sep * m->angular.z, flipper});
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = TrackSpeeds{m->linear.x - 0.5 * sep * m->angular.z, m->linear.x + 0.5 * sep * m->angular.z, flipper_};
+    have_pending_ = true;
   });
   running_ = true;
   thread_ = std::thread(&SimulatorNodelet::loop, this);
@@ -274,6 +277,10 @@ void SimulatorNodelet::loop() {
     }
     try {
       const sim::SimOutput& o = sim_->step();
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        flipper_ = o.robot.flipper;
+      }
       rosgraph_msgs::Clock clock;
       clock.clock = stamp(o.time);
       clock_pub_.publish(clock);
