@@ -24,6 +24,7 @@ add_library(${PROJECT_NAME}_core
   src/situation_builder.cpp
   src/stuck_detector.cpp
   src/attitude_monitor.cpp
+  src/inclined_laser_hazards.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
@@ -45,7 +46,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_core_test test/front_laser_severity_test.cpp
     test/situation_builder_test.cpp
     test/stuck_attitude_test.cpp
-    test/rep117_safety_test.cpp)
+    test/rep117_safety_test.cpp
+    test/inclined_laser_hazards_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
   add_rostest_gtest(${PROJECT_NAME}_situation_rostest test/situation.test test/situation_rostest.cpp)

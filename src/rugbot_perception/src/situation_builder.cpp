@@ -33,6 +33,22 @@ void SituationBuilder::applyFrontLaser(const FrontSeverities& front, Situation* 
   f.severity = *std::max_element(f.directional.begin(), f.directional.end());
 }
 
+void SituationBuilder::applyInclinedLaser(const InclinedHazards& h, Situation* situation) {
+  FlagState& o = (*situation)[Flag::kObstacle];
+  o[Direction::kFront] = std::max(o[Direction::kFront], h.obstacle_front);
+  o[Direction::kLeft] = std::max(o[Direction::kLeft], h.obstacle_left);
+  o[Direction::kRight] = std::max(o[Direction::kRight], h.obstacle_right);
+  o.set = o.set || h.obstacle;
+  o.severity = *std::max_element(o.directional.begin(), o.directional.end());
+  FlagState& d = (*situation)[Flag::kDitch];
+  d[Direction::kFront] = h.fall_front;
+  d[Direction::kLeft] = h.fall_left;
+  d[Direction::kRight] = h.fall_right;
+  d[Direction::kBack] = 0.0;
+  d.set = h.ditch;
+  d.severity = *std::max_element(d.directional.begin(), d.directional.end());
+}
+
 void SituationBuilder::applyStuck(bool stuck, Situation* situation) {
   FlagState& f = (*situation)[Flag::kStuck];
   f.set = stuck;

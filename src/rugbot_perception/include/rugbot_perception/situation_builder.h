@@ -5,6 +5,7 @@
 
 #include "rugbot_perception/attitude_monitor.h"
 #include "rugbot_perception/front_laser_severity.h"
+#include "rugbot_perception/inclined_laser_hazards.h"
 #include "rugbot_perception/situation.h"
 
 namespace rugbot_perception {
@@ -34,6 +35,11 @@ class SituationBuilder {
   Situation empty() const;
   /** @brief Sets the Obstacle flag from the front laser's severities. */
   static void applyFrontLaser(const FrontSeverities& front, Situation* situation);
+  /**
+   * @brief Adds the inclined laser (Remark 3.2): its obstacle severities override the front
+   * laser's per direction only where more critical; a fall sets Ditch, not Obstacle.
+   */
+  static void applyInclinedLaser(const InclinedHazards& hazards, Situation* situation);
   /** @brief Sets Stuck (severity 1, no direction). */
   static void applyStuck(bool stuck, Situation* situation);
   /** @brief Sets RollPitch from the gyro's attitude. */

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rugbot_perception/inclined_laser_hazards.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+namespace rugbot_perception {
+
+void InclinedLaserParams::validate() const {
+  auto check = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(what);
+  };
+  check(max_beam_angle > 0.0 && max_beam_angle < M_PI / 2, "inclined laser: max_beam_angle must be in (0, 90) deg");
+  check(front_half_angle > 0.0 && front_half_angle < max_beam_angle,
+        "inclined laser: front_half_angle must be in (0, max_beam_angle)");
+  check(obstacle_min >= 0.0 && obstacle_min < obstacle_max, "inclined laser: need 0 <= obstacle_min < obstacle_max");
+  check(fall_min >= 0.0 && fall_min < fall_max, "inclined laser: need 0 <= fall_min < fall_max");
+}
+
+InclinedLaserHazards::InclinedLaserHazards(const InclinedLaserParams& params, const InclinedLaserMount& mount)
+    : params_(params), mount_(mount) {
+  params_.validate();
+}
+
+std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double pitch) const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> h(scan.ranges.size(), nan);
+  const bool calibrated = calibration_.size() == scan.ranges.size();
+  const double s = std::sin(mount_.tilt + pitch);
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double a = scan.angle_min + i * static_cast<double>(scan.angle_increment);
+    if (std::abs(a) > params_.max_beam_angle) continue;
+    const float r = scan.ranges[i];
+    if (r == INFINITY) {
+      h[i] = -std::numeric_limits<double>::infinity();  // no floor within range: a deep fall
+      continue;
+    }
+    const float d = scan.distance(i);  // -Inf becomes 0: an obstacle right at the sensor
+    if (std::isnan(d)) continue;
+    h[i] = mount_.height - d * std::cos(a) * s - (calibrated ? calibration_[i] : 0.0);
+  }
+  return h;
+}
+
+InclinedHazards InclinedLaserHazards::compute(const LaserScan& scan, double pitch) const {
+  InclinedHazards out;
+  const std::vector<double> h = heights(scan, pitch);
+  auto ramp = [](double v, double lo, double hi) { return std::clamp((v - lo) / (hi - lo), 0.0, 1.0); };
+  for (size_t i = 0; i < h.size(); ++i) {
+    if (std::isnan(h[i])) continue;
+    const double a = scan.angle_min + i * static_cast<double>(scan.angle_increment);
+    const double obstacle = h[i] > 0 ? ramp(h[i], params_.obstacle_min, params_.obstacle_max) : 0.0;
+    const double fall = h[i] < 0 ? ramp(-h[i], params_.fall_min, params_.fall_max) : 0.0;
+    out.obstacle |= h[i] >= params_.obstacle_min;
+    out.ditch |= -h[i] >= params_.fall_min;
+    double* o = std::abs(a) < params_.front_half_angle ? &out.obstacle_front : (a > 0 ? &out.obstacle_left : &out.obstacle_right);
+    double* f = std::abs(a) < params_.front_half_angle ? &out.fall_front : (a > 0 ? &out.fall_left : &out.fall_right);
+    *o = std::max(*o, obstacle);
+    *f = std::max(*f, fall);
+  }
+  return out;
+}
+
+std::vector<double> InclinedLaserHazards::calibrate(const InclinedLaserHazards& uncalibrated,
+                                                    const std::vector<LaserScan>& scans, double pitch) {
+  if (scans.empty()) return {};
+  const size_t n = scans.front().ranges.size();
+  std::vector<double> sum(n, 0.0);
+  std::vector<int> count(n, 0);
+  InclinedLaserHazards raw(uncalibrated.params_, uncalibrated.mount_);
+  for (const auto& scan : scans) {
+    if (scan.ranges.size() != n) continue;
+    const std::vector<double> h = raw.heights(scan, pitch);
+    for (size_t i = 0; i < n; ++i)
+      if (std::isfinite(h[i])) {
+        sum[i] += h[i];
+        ++count[i];
+      }
+  }
+  for (size_t i = 0; i < n; ++i) sum[i] = count[i] ? sum[i] / count[i] : 0.0;
+  return sum;
+}
+
+void InclinedLaserHazards::saveCalibration(const std::string& path) const {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write the inclined-laser calibration to " + path);
+  f.precision(9);
+  f << "# rugbot inclined-laser flat-ground calibration: one offset [m] a beam\n";
+  for (double c : calibration_) f << c << "\n";
+  if (!f) throw std::runtime_error("writing the inclined-laser calibration to " + path + " failed");
+}
+
+void InclinedLaserHazards::loadCalibration(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read the inclined-laser calibration " + path);
+  std::vector<double> values;
+  std::string line;
+  int number = 0;
+  while (std::getline(f, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(line, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || !std::isfinite(v) || std::abs(v) > 1.0)
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": not an offset in metres: '" + line + "'");
+    values.push_back(v);
+  }
+  calibration_ = std::move(values);
+}
+
+}  // namespace rugbot_perception
