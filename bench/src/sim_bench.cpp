@@ -4,9 +4,7 @@
 // btCollisionWorld::rayTest loop on the same rays (>= 5x faster), all in one run.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 
 #include "rugbot_driver/sim/bullet_ray_caster.h"
@@ -20,19 +18,12 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 /** Real-time factor of `sim_seconds` of a slow circling drive. */
 double realTimeFactor(const World& world, bool cameras, double sim_seconds) {
   SimulatorParams p;
-  p.mounts = mountsFromUrdf(readFile(RUGBOT_URDF));
+  p.mounts = mountsFromUrdfFile(RUGBOT_URDF);
   p.cameras = cameras;
   Simulator sim(world, p);
   const int steps = static_cast<int>(sim_seconds * p.physics_rate);
@@ -45,7 +36,7 @@ double realTimeFactor(const World& world, bool cameras, double sim_seconds) {
 }
 
 /** SwissRanger-like fans of rays from random free places, as the sensors cast them. */
-std::vector<Ray> sensorRays(const World& w, size_t count, uint32_t seed) {
+std::vector<Ray> sensorRays(size_t count, uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(-1.f, 1.f);
   std::vector<Ray> rays;
@@ -63,7 +54,6 @@ std::vector<Ray> sensorRays(const World& w, size_t count, uint32_t seed) {
         rays.push_back(ray);
       }
   }
-  (void)w;
   return rays;
 }
 
@@ -85,7 +75,7 @@ World boxWorld(int boxes) {
 }
 
 void rayBench(const std::string& name, const World& w) {
-  const std::vector<Ray> rays = sensorRays(w, 176 * 144 * 4, 3);
+  const std::vector<Ray> rays = sensorRays(176 * 144 * 4, 3);
   std::vector<RayHit> hits(rays.size());
   const RayCaster fast(w);
   const BulletRayCaster plain(w);

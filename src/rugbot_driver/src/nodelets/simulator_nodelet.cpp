@@ -189,9 +189,8 @@ void SimulatorNodelet::onInit() {
       });
   cmd_vel_sub_ = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [this](const geometry_msgs::Twist::ConstPtr& m) {
     // A Twist says nothing of the flippers: they stay where they are.
-    const double sep = sim_->params().robot.track_separation;
     std::lock_guard<std::mutex> lock(mutex_);
-    pending_ = TrackSpeeds{m->linear.x - 0.5 * sep * m->angular.z, m->linear.x + 0.5 * sep * m->angular.z, flipper_};
+    pending_ = sim_->drive().fromTwist(BodyTwist{m->linear.x, m->angular.z}, flipper_);
     have_pending_ = true;
   });
   running_ = true;

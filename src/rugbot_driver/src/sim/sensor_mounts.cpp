@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rugbot_driver/sim/sensor_mounts.h"
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <urdf_parser/urdf_parser.h>
@@ -47,6 +49,14 @@ SensorMounts mountsFromUrdf(const std::string& urdf_xml, const std::string& base
   m.stereo = chain(*model, base_frame, "stereo_link");
   m.co2 = chain(*model, base_frame, "co2_link");
   return m;
+}
+
+SensorMounts mountsFromUrdfFile(const std::string& path, const std::string& base_frame) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read the URDF " + path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return mountsFromUrdf(s.str(), base_frame);
 }
 
 }  // namespace sim

@@ -117,6 +117,8 @@ Simulator::Simulator(World world, const SimulatorParams& params) : world_(std::m
 
 Simulator::~Simulator() = default;
 
+const TrackDrive& Simulator::drive() const { return impl_->drive; }
+
 double Simulator::effectiveRate(double rate) const {
   return params_.physics_rate / static_cast<double>(periodTicks(params_.physics_rate, rate));
 }

@@ -21,7 +21,7 @@ World wallWorld() {
   return loadWorld(std::string(RUGBOT_WORLDS_DIR) + "/test/wall.world", &warnings);
 }
 
-SensorMounts mounts() { return mountsFromUrdf(testing::readFile(RUGBOT_URDF)); }
+SensorMounts mounts() { return mountsFromUrdfFile(RUGBOT_URDF); }
 
 TEST(RayCaster, BoxAtKnownDistanceWithinAMillimetre) {
   World w = testing::flatWorld();
@@ -317,6 +317,7 @@ TEST(SensorMounts, ComeFromTheUrdf) {
   EXPECT_NEAR(std::asin(-beam.z()), 77 * M_PI / 180, 1e-6);
   EXPECT_THROW(mountsFromUrdf("<robot name=\"r\"><link name=\"base_link\"/></robot>"), std::runtime_error);
   EXPECT_THROW(mountsFromUrdf("not xml"), std::runtime_error);
+  EXPECT_THROW(mountsFromUrdfFile("/nonexistent/robot.urdf"), std::runtime_error);
 }
 
 }  // namespace

@@ -2,8 +2,6 @@
 // Worlds built in code for the simulator's tests: each one feature at a known place.
 #pragma once
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "rugbot_driver/sim/sensor_mounts.h"
@@ -72,16 +70,9 @@ inline World sideSlopeWorld(double angle) {
   return w;
 }
 
-inline std::string readFile(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 inline SimulatorParams quietParams(bool cameras = false) {
   SimulatorParams p;
-  p.mounts = mountsFromUrdf(readFile(RUGBOT_URDF));
+  p.mounts = mountsFromUrdfFile(RUGBOT_URDF);
   p.cameras = cameras;
   return p;
 }

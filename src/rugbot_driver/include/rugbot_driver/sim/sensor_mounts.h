@@ -27,6 +27,8 @@ struct SensorMounts {
  * @throws std::runtime_error when the URDF does not parse or lacks a sensor frame.
  */
 SensorMounts mountsFromUrdf(const std::string& urdf_xml, const std::string& base_frame = "base_link");
+/** @brief The same, from a URDF file; throws std::runtime_error naming an unreadable file. */
+SensorMounts mountsFromUrdfFile(const std::string& path, const std::string& base_frame = "base_link");
 
 }  // namespace sim
 }  // namespace rugbot_driver

@@ -101,6 +101,8 @@ class Simulator {
   const SimOutput& output() const { return out_; }
   const World& world() const { return world_; }
   const SimulatorParams& params() const { return params_; }
+  /** @brief The robot's kinematics and limits (twist <-> track speeds). */
+  const TrackDrive& drive() const;
   /** @brief Effective rates (physics_rate over a whole number of steps) of each stream [Hz]. */
   double effectiveRate(double rate) const;
 
