@@ -15,6 +15,21 @@ situation:                  # rugbot_perception/situation
     d_sd: 0.31              # d^F_SD [m]
     d_shd: 0.60             # d^F_SHD [m]; gamma = 0.693 / (d_shd - d_sd)
     d_side_max: 0.70        # d^F_SideMax [m]
+    beams: 682              # what scan_front should carry; another count is warned about, and
+                            # the sectors follow the real count
+  inclined_laser:           # Eq. (1) and Remark 3.2; the mount comes from tf (urdf/rugbot.urdf)
+    max_beam_angle: 0.8727  # only beams within +-50 deg [rad]
+    front_half_angle: 0.2618  # |a| < 15 deg is the front, beyond left or right [rad]
+    obstacle_min: 0.03      # h_l^o [m]
+    obstacle_max: 0.13      # h_u^o [m]
+    fall_min: 0.04          # h_l^f [m]
+    fall_max: 0.18          # h_u^f [m]
+    median_beams: 5         # heights are the median of this many neighbouring beams (1: off)
+    beams: 682
+    max_age: 0.3            # [s] an inclined scan further from the front scan is not applied
+    calibration_scans: 20   # scans averaged by ~calibrate_inclined_laser
+    calibration_timeout: 10.0  # [s] wall time to wait for them
+    calibration_file: ""    # "" = $ROS_HOME/rugbot/inclined_laser_calibration.txt
   stuck:                    # Sec. III-D.1
     sample_period: 0.5      # Delta T_S [s], Table I
     window: 10              # N_w samples

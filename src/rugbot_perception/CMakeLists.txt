@@ -5,12 +5,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib rugbot_msgs sensor_msgs std_msgs nav_msgs tf2)
+find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib rugbot_msgs sensor_msgs std_msgs nav_msgs
+  std_srvs tf2 tf2_ros visualization_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
-  CATKIN_DEPENDS rugbot_msgs sensor_msgs
+  CATKIN_DEPENDS rugbot_msgs sensor_msgs visualization_msgs
 )
 
 ###########
@@ -20,6 +21,7 @@ catkin_package(
 # ROS-free core.
 add_library(${PROJECT_NAME}_core
   src/situation.cpp
+  src/laser_scan.cpp
   src/front_laser_severity.cpp
   src/situation_builder.cpp
   src/stuck_detector.cpp
@@ -28,8 +30,8 @@ add_library(${PROJECT_NAME}_core
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
-# Message <-> core conversions, shared with the autonomy.
-add_library(${PROJECT_NAME}_conversions src/conversions.cpp)
+# Message <-> core conversions and the Situation's markers, shared with the autonomy.
+add_library(${PROJECT_NAME}_conversions src/conversions.cpp src/situation_markers.cpp)
 target_include_directories(${PROJECT_NAME}_conversions PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_conversions ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
@@ -52,6 +54,10 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest_gtest(${PROJECT_NAME}_situation_rostest test/situation.test test/situation_rostest.cpp)
   target_link_libraries(${PROJECT_NAME}_situation_rostest ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
+  # The Situation in the Bullet simulator: facing a wall, at a ditch edge, on a ramp, in a corner.
+  foreach(scenario wall ditch ramp corner)
+    add_rostest(test/situation_sim_${scenario}.test)
+  endforeach()
 endif()
 
 #############

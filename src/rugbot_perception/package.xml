@@ -16,9 +16,14 @@
   <depend>std_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>std_srvs</depend>
+  <depend>visualization_msgs</depend>
   <build_depend>pluginlib</build_depend>
   <exec_depend>pluginlib</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rugbot_driver</test_depend>
+  <test_depend>robot_state_publisher</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

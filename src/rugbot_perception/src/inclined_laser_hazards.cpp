@@ -2,6 +2,7 @@
 #include "rugbot_perception/inclined_laser_hazards.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -18,6 +19,8 @@ void InclinedLaserParams::validate() const {
         "inclined laser: front_half_angle must be in (0, max_beam_angle)");
   check(obstacle_min >= 0.0 && obstacle_min < obstacle_max, "inclined laser: need 0 <= obstacle_min < obstacle_max");
   check(fall_min >= 0.0 && fall_min < fall_max, "inclined laser: need 0 <= fall_min < fall_max");
+  check(median_beams >= 1 && median_beams % 2 == 1 && median_beams <= 31,
+        "inclined laser: median_beams must be odd, 1..31");
 }
 
 InclinedLaserHazards::InclinedLaserHazards(const InclinedLaserParams& params, const InclinedLaserMount& mount)
@@ -48,19 +51,41 @@ std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double 
 InclinedHazards InclinedLaserHazards::compute(const LaserScan& scan, double pitch) const {
   InclinedHazards out;
   const std::vector<double> h = heights(scan, pitch);
+  std::array<double, 31> window;  // median_beams <= 31
+  const int n = static_cast<int>(h.size());
+  const int k = params_.median_beams / 2;
   auto ramp = [](double v, double lo, double hi) { return std::clamp((v - lo) / (hi - lo), 0.0, 1.0); };
-  for (size_t i = 0; i < h.size(); ++i) {
+  bool seen_front = false, seen_left = false, seen_right = false;
+  for (int i = 0; i < n; ++i) {
     if (std::isnan(h[i])) continue;
+    // Median of the beam's neighbourhood; a beam whose neighbours are mostly missing keeps its own.
+    double v = h[i];
+    if (k > 0) {
+      int m = 0;
+      for (int j = std::max(0, i - k); j <= std::min(n - 1, i + k); ++j)
+        if (!std::isnan(h[j])) window[m++] = h[j];
+      if (m > k) {
+        std::nth_element(window.begin(), window.begin() + m / 2, window.begin() + m);
+        v = window[m / 2];
+      }
+    }
     const double a = scan.angle_min + i * static_cast<double>(scan.angle_increment);
-    const double obstacle = h[i] > 0 ? ramp(h[i], params_.obstacle_min, params_.obstacle_max) : 0.0;
-    const double fall = h[i] < 0 ? ramp(-h[i], params_.fall_min, params_.fall_max) : 0.0;
-    out.obstacle |= h[i] >= params_.obstacle_min;
-    out.ditch |= -h[i] >= params_.fall_min;
-    double* o = std::abs(a) < params_.front_half_angle ? &out.obstacle_front : (a > 0 ? &out.obstacle_left : &out.obstacle_right);
-    double* f = std::abs(a) < params_.front_half_angle ? &out.fall_front : (a > 0 ? &out.fall_left : &out.fall_right);
+    const double obstacle = v > 0 ? ramp(v, params_.obstacle_min, params_.obstacle_max) : 0.0;
+    const double fall = v < 0 ? ramp(-v, params_.fall_min, params_.fall_max) : 0.0;
+    out.obstacle |= v >= params_.obstacle_min;
+    out.ditch |= -v >= params_.fall_min;
+    const bool front = std::abs(a) < params_.front_half_angle;
+    double* o = front ? &out.obstacle_front : (a > 0 ? &out.obstacle_left : &out.obstacle_right);
+    double* f = front ? &out.fall_front : (a > 0 ? &out.fall_left : &out.fall_right);
+    (front ? seen_front : (a > 0 ? seen_left : seen_right)) = true;
     *o = std::max(*o, obstacle);
     *f = std::max(*f, fall);
   }
+  if (!seen_front) out.obstacle_front = 1.0;
+  if (!seen_left) out.obstacle_left = 1.0;
+  if (!seen_right) out.obstacle_right = 1.0;
+  out.blind = !(seen_front && seen_left && seen_right);
+  out.obstacle |= out.blind;
   return out;
 }
 

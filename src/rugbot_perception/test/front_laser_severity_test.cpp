@@ -110,6 +110,18 @@ TEST(FrontLaserSeverity, BlindSectorIsBlockedNotFree) {
   EXPECT_TRUE(sev.compute(LaserScan{}).error);  // no beams at all
 }
 
+TEST(FrontLaserSeverity, NothingWithinRangeIsFreeNotBlind) {
+  // REP 117's +Inf: no return within range_max, as in an open hall. Algorithm III.2's far
+  // branch: front 0.1, sides damped from 0.
+  FrontLaserSeverity sev{FrontLaserParams{}};
+  const FrontSeverities s = sev.compute(openScan(std::numeric_limits<float>::infinity()));
+  EXPECT_FALSE(s.error);
+  EXPECT_FALSE(s.obstacle);
+  EXPECT_DOUBLE_EQ(s.front, 0.1);
+  EXPECT_DOUBLE_EQ(s.left, 0.0);
+  EXPECT_DOUBLE_EQ(s.right, 0.0);
+}
+
 TEST(FrontLaserSeverity, RejectsBadParameters) {
   FrontLaserParams p;
   p.d_min = 0.7;

@@ -38,6 +38,16 @@ float rangeFor(const LaserScan& s, int i, double h, double pitch = 0.0) {
   return static_cast<float>((kHeight - h) / (std::cos(a) * std::sin(kTilt + pitch)));
 }
 
+/** Beams centre-2..centre+2 (what the 5-beam median needs) see ground of height h. */
+void setPatch(LaserScan* s, int centre, double h, double pitch = 0.0) {
+  for (int i = centre - 2; i <= centre + 2; ++i) s->ranges[i] = rangeFor(*s, i, h, pitch);
+}
+
+/** Beams centre-2..centre+2 read r. */
+void setPatchRange(LaserScan* s, int centre, float r) {
+  for (int i = centre - 2; i <= centre + 2; ++i) s->ranges[i] = r;
+}
+
 InclinedLaserHazards hazards() { return InclinedLaserHazards(InclinedLaserParams(), InclinedLaserMount{kHeight, kTilt}); }
 
 TEST(InclinedLaser, FlatGroundIsHeightZeroAndNoHazard) {
@@ -61,9 +71,9 @@ TEST(InclinedLaser, FlatGroundIsHeightZeroAndNoHazard) {
 TEST(InclinedLaser, ObstacleAndFallSeveritiesByRemark32) {
   LaserScan s = flatScan();
   const int front = beam(s, 0.0), left = beam(s, 0.5), right = beam(s, -0.5);
-  s.ranges[front] = rangeFor(s, front, 0.08);   // 8 cm step up: (0.08 - 0.03) / 0.10 = 0.5
-  s.ranges[left] = rangeFor(s, left, -0.11);    // 11 cm drop: (0.11 - 0.04) / 0.14 = 0.5
-  s.ranges[right] = rangeFor(s, right, 0.02);   // 2 cm: below h_l^o, ignored
+  setPatch(&s, front, 0.08);   // 8 cm step up: (0.08 - 0.03) / 0.10 = 0.5
+  setPatch(&s, left, -0.11);   // 11 cm drop: (0.11 - 0.04) / 0.14 = 0.5
+  setPatch(&s, right, 0.02);   // 2 cm: below h_l^o, ignored
   const InclinedHazards z = hazards().compute(s, 0.0);
   EXPECT_NEAR(z.obstacle_front, 0.5, 1e-5);
   EXPECT_NEAR(z.fall_left, 0.5, 1e-5);
@@ -71,8 +81,8 @@ TEST(InclinedLaser, ObstacleAndFallSeveritiesByRemark32) {
   EXPECT_DOUBLE_EQ(z.fall_front, 0.0);
   EXPECT_TRUE(z.obstacle);
   EXPECT_TRUE(z.ditch);
-  s.ranges[front] = rangeFor(s, front, 0.20);  // beyond h_u^o
-  s.ranges[left] = rangeFor(s, left, -0.30);   // beyond h_u^f
+  setPatch(&s, front, 0.20);  // beyond h_u^o
+  setPatch(&s, left, -0.30);  // beyond h_u^f
   const InclinedHazards big = hazards().compute(s, 0.0);
   EXPECT_DOUBLE_EQ(big.obstacle_front, 1.0);
   EXPECT_DOUBLE_EQ(big.fall_left, 1.0);
@@ -80,19 +90,57 @@ TEST(InclinedLaser, ObstacleAndFallSeveritiesByRemark32) {
 
 TEST(InclinedLaser, NoFloorIsAFallTooCloseIsAnObstacleNaNIsIgnored) {
   LaserScan s = flatScan();
-  s.ranges[beam(s, 0.0)] = INFINITY;
-  s.ranges[beam(s, 0.4)] = -INFINITY;
-  s.ranges[beam(s, -0.4)] = NAN;
+  setPatchRange(&s, beam(s, 0.0), INFINITY);
+  setPatchRange(&s, beam(s, 0.4), -INFINITY);
+  setPatchRange(&s, beam(s, -0.4), NAN);
   const InclinedHazards z = hazards().compute(s, 0.0);
   EXPECT_DOUBLE_EQ(z.fall_front, 1.0);
   EXPECT_DOUBLE_EQ(z.obstacle_left, 1.0);
   EXPECT_DOUBLE_EQ(z.obstacle_right, 0.0);
   EXPECT_DOUBLE_EQ(z.fall_right, 0.0);
+  EXPECT_FALSE(z.blind);
 }
 
-TEST(InclinedLaser, PitchCompensationSeesARampAsFlat) {
-  // Nose up 15 deg on a ramp, the ground ahead continues the ramp: in the robot's frame it is
-  // flat ground, seen with the tilt reduced by 15 deg. Without compensation it reads as a drop.
+TEST(InclinedLaser, OneNoisyBeamIsNoHazardTwoAreFilteredThreeAreSeen) {
+  LaserScan s = flatScan();
+  const int front = beam(s, 0.0);
+  s.ranges[front] = rangeFor(s, front, 0.10);      // a lone 10 cm spike: noise
+  s.ranges[front + 40] = rangeFor(s, front + 40, -0.15);
+  InclinedHazards z = hazards().compute(s, 0.0);
+  EXPECT_FALSE(z.obstacle || z.ditch) << "single beams must not raise hazards";
+  s.ranges[front + 1] = rangeFor(s, front + 1, 0.10);
+  z = hazards().compute(s, 0.0);
+  EXPECT_FALSE(z.obstacle) << "two of five is not a majority";
+  s.ranges[front + 2] = rangeFor(s, front + 2, 0.10);  // three neighbours: the median sees it
+  z = hazards().compute(s, 0.0);
+  EXPECT_TRUE(z.obstacle);
+  EXPECT_NEAR(z.obstacle_front, 0.7, 1e-5);  // (0.10 - 0.03) / 0.10
+  InclinedLaserParams raw;
+  raw.median_beams = 1;  // the filter off: every beam counts
+  s = flatScan();
+  s.ranges[front] = rangeFor(s, front, 0.10);
+  EXPECT_NEAR(InclinedLaserHazards(raw, InclinedLaserMount{kHeight, kTilt}).compute(s, 0.0).obstacle_front, 0.7, 1e-5);
+}
+
+TEST(InclinedLaser, ADirectionWithoutUsableBeamsIsBlockedNotFree) {
+  LaserScan s = flatScan();
+  for (int i = 0; i < 682; ++i)
+    if (s.angle_min + i * s.angle_increment > 0.2) s.ranges[i] = NAN;  // the left is blind
+  const InclinedHazards z = hazards().compute(s, 0.0);
+  EXPECT_TRUE(z.blind);
+  EXPECT_TRUE(z.obstacle);
+  EXPECT_DOUBLE_EQ(z.obstacle_left, 1.0);
+  EXPECT_DOUBLE_EQ(z.obstacle_front, 0.0);
+  LaserScan empty = s;
+  empty.ranges.clear();
+  const InclinedHazards none = hazards().compute(empty, 0.0);
+  EXPECT_TRUE(none.blind);
+  EXPECT_DOUBLE_EQ(none.obstacle_front, 1.0);
+}
+
+TEST(InclinedLaser, PitchCompensationSeesLevelGroundAsFlat) {
+  // Nose up 15 deg over level ground ahead (the front on a step, say): the beams meet the floor
+  // with the tilt reduced by 15 deg. Without the gyro's pitch that reads as a drop.
   const double pitch = -15.0 * M_PI / 180.0;
   const LaserScan s = flatScan(pitch);
   const InclinedHazards compensated = hazards().compute(s, pitch);
@@ -157,6 +205,9 @@ TEST(InclinedLaser, RefusesBadParameters) {
   EXPECT_THROW(InclinedLaserHazards(p, InclinedLaserMount()), std::invalid_argument);
   p = InclinedLaserParams();
   p.max_beam_angle = 2.0;
+  EXPECT_THROW(InclinedLaserHazards(p, InclinedLaserMount()), std::invalid_argument);
+  p = InclinedLaserParams();
+  p.median_beams = 4;
   EXPECT_THROW(InclinedLaserHazards(p, InclinedLaserMount()), std::invalid_argument);
 }
 

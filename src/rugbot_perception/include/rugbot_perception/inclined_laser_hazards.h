@@ -17,6 +17,10 @@ struct InclinedLaserParams {
   double obstacle_max = 0.13;          ///< h_u^o [m]: severity 1 from here (the wheel radius)
   double fall_min = 0.04;              ///< h_l^f [m]
   double fall_max = 0.18;              ///< h_u^f [m]
+  /// Heights are the median of this many neighbouring beams (odd; 1 = none) before the bands:
+  /// a single beam's noise (1 cm on a URG-04LX, so 3 sigma on 284 beams happens every scan)
+  /// must not raise a 3 cm obstacle, while anything a few beams wide (1-2 cm) still counts.
+  int median_beams = 5;
   void validate() const;
 };
 
@@ -35,6 +39,7 @@ struct InclinedHazards {
   double fall_front = 0.0, fall_left = 0.0, fall_right = 0.0;
   bool obstacle = false;  ///< some beam saw a step up of at least obstacle_min
   bool ditch = false;     ///< some beam saw a drop of at least fall_min (or no floor at all)
+  bool blind = false;     ///< a direction had no usable beam: its obstacle severity is 1
 };
 
 /**
@@ -50,8 +55,12 @@ class InclinedLaserHazards {
  public:
   InclinedLaserHazards(const InclinedLaserParams& params, const InclinedLaserMount& mount);
 
-  /** @brief Per-beam heights [m]; NaN for beams not used or without a measurement. */
+  /** @brief Per-beam heights [m] by Eq. (1); NaN for beams not used or without a measurement. */
   std::vector<double> heights(const LaserScan& scan, double pitch) const;
+  /**
+   * @brief Severities per direction from the median-filtered heights. A direction without a
+   * single usable beam is blind: an obstacle of severity 1, never a free path.
+   */
   InclinedHazards compute(const LaserScan& scan, double pitch) const;
 
   /**

@@ -1,9 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Analyses the sensors into the Situation, published at the front laser's rate: front-laser
-// obstacles, Stuck from odometry, RollPitch from the gyro, MotorsStalling from motor_status.
+// obstacles, inclined-laser obstacles and ditches, Stuck from odometry, RollPitch from the gyro,
+// MotorsStalling from motor_status; and the markers that draw it.
 #include <cmath>
+#include <condition_variable>
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <mutex>
+#include <string>
+#include <vector>
 
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
@@ -13,12 +19,19 @@
 #include <rugbot_msgs/TrackCommand.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
+#include <std_srvs/Trigger.h>
 #include <tf2/LinearMath/Matrix3x3.h>
 #include <tf2/LinearMath/Quaternion.h>
+#include <tf2/LinearMath/Transform.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "rugbot_perception/conversions.h"
 #include "rugbot_perception/front_laser_severity.h"
+#include "rugbot_perception/inclined_laser_hazards.h"
 #include "rugbot_perception/situation_builder.h"
+#include "rugbot_perception/situation_markers.h"
 #include "rugbot_perception/stuck_detector.h"
 
 namespace rugbot_perception {
@@ -27,24 +40,57 @@ class SituationNodelet : public nodelet::Nodelet {
  private:
   void onInit() override;
   void frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void inclinedScanCb(const sensor_msgs::LaserScan::ConstPtr& msg);
   void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
   void imuCb(const sensor_msgs::Imu::ConstPtr& msg);
   void motorCb(const rugbot_msgs::MotorStatus::ConstPtr& msg);
   void trackCmdCb(const rugbot_msgs::TrackCommand::ConstPtr& msg);
+  bool calibrateCb(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
 
+  /** Looks up a sensor's pose in base_link once (the mounts are fixed joints of the URDF). */
+  bool lookupMount(const std::string& frame, tf2::Transform* mount);
+  /** Warns (throttled, once per topic and problem) about a scan that does not fit the config. */
+  void checkScan(const char* topic, const sensor_msgs::LaserScan& msg, int expected_beams, std::string* last);
+  void loadCalibration();
+  void updateLayout(const sensor_msgs::LaserScan& front);
+
+  // Configuration.
+  std::string base_frame_ = "base_link";
   double min_drive_speed_ = 0.05;  // [m/s] below this command the robot is not trying to move
+  double inclined_max_age_ = 0.3;  // [s] an older inclined scan is not applied
+  int front_beams_ = 682, inclined_beams_ = 682;  // what the config expects (warned, not refused)
+  int calibration_scans_ = 20;
+  double calibration_timeout_ = 10.0;  // [s] wall time for the calibration scans to arrive
+  std::string calibration_file_;
+  FrontLaserParams front_params_;
 
-  ros::Subscriber front_sub_, odom_sub_, imu_sub_, motor_sub_, cmd_sub_;
-  ros::Publisher situation_pub_;
+  ros::Subscriber front_sub_, inclined_sub_, odom_sub_, imu_sub_, motor_sub_, cmd_sub_;
+  ros::Publisher situation_pub_, markers_pub_;
+  ros::ServiceServer calibrate_srv_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<FrontLaserSeverity> front_;
   std::unique_ptr<SituationBuilder> builder_;
   std::unique_ptr<AttitudeMonitor> attitude_monitor_;
+  std::string front_problem_, inclined_problem_;  // the last warned, so each is said once
+  bool layout_ready_ = false;
+  SituationLayout layout_;
 
-  std::mutex mutex_;  // guards what the sensor callbacks leave for the scan callback
+  std::mutex mutex_;  // guards everything below: written by callbacks on several threads
   std::unique_ptr<StuckDetector> stuck_;
+  std::unique_ptr<InclinedLaserHazards> inclined_;  // null until the mount is known from tf
+  InclinedLaserParams inclined_params_;
+  std::vector<double> pending_calibration_;  // loaded from the file before the mount was known
   bool driving_ = false;
+  double pitch_ = 0.0;
   AttitudeSeverity attitude_;
   bool stall_left_ = false, stall_right_ = false, stall_flipper_ = false;
+  InclinedHazards inclined_hazards_;
+  ros::Time inclined_stamp_;
+  // Calibration in progress: the service waits for `calibration_wanted_` scans.
+  std::condition_variable calibration_cv_;
+  std::vector<LaserScan> calibration_scans_taken_;
+  std::size_t calibration_wanted_ = 0;
 };
 
 namespace {
@@ -62,6 +108,19 @@ FrontLaserParams loadFrontLaserParams(const ros::NodeHandle& nh) {
   nh.param("d_sd", p.d_sd, p.d_sd);
   nh.param("d_shd", p.d_shd, p.d_shd);
   nh.param("d_side_max", p.d_side_max, p.d_side_max);
+  return p;
+}
+
+InclinedLaserParams loadInclinedLaserParams(const ros::NodeHandle& nh) {
+  InclinedLaserParams p;
+  nh.param("max_beam_angle", p.max_beam_angle, p.max_beam_angle);
+  nh.param("front_half_angle", p.front_half_angle, p.front_half_angle);
+  nh.param("obstacle_min", p.obstacle_min, p.obstacle_min);
+  nh.param("obstacle_max", p.obstacle_max, p.obstacle_max);
+  nh.param("fall_min", p.fall_min, p.fall_min);
+  nh.param("fall_max", p.fall_max, p.fall_max);
+  nh.param("median_beams", p.median_beams, p.median_beams);
+  p.validate();
   return p;
 }
 
@@ -87,12 +146,16 @@ AttitudeParams loadAttitudeParams(const ros::NodeHandle& nh) {
 }
 
 /** Yaw of an orientation, and roll and pitch where wanted [rad]. */
-double rollPitchYaw(const geometry_msgs::Quaternion& q, double* roll = nullptr, double* pitch = nullptr) {
+double rollPitchYaw(const tf2::Quaternion& q, double* roll = nullptr, double* pitch = nullptr) {
   double r, p, y;
-  tf2::Matrix3x3(tf2::Quaternion(q.x, q.y, q.z, q.w)).getRPY(r, p, y);
+  tf2::Matrix3x3(q).getRPY(r, p, y);
   if (roll) *roll = r;
   if (pitch) *pitch = p;
   return y;
+}
+
+double rollPitchYaw(const geometry_msgs::Quaternion& q, double* roll = nullptr, double* pitch = nullptr) {
+  return rollPitchYaw(tf2::Quaternion(q.x, q.y, q.z, q.w), roll, pitch);
 }
 
 SituationParams loadSituationParams(const ros::NodeHandle& nh) {
@@ -101,31 +164,109 @@ SituationParams loadSituationParams(const ros::NodeHandle& nh) {
     nh.param(flagName(static_cast<Flag>(i)), p.priorities[i], p.priorities[i]);
   return p;
 }
+
+/** $ROS_HOME (else ~/.ros)/rugbot/inclined_laser_calibration.txt: where roslaunch keeps state. */
+std::string defaultCalibrationFile() {
+  const char* ros_home = std::getenv("ROS_HOME");
+  const char* home = std::getenv("HOME");
+  const std::string dir = ros_home ? ros_home : std::string(home ? home : ".") + "/.ros";
+  return dir + "/rugbot/inclined_laser_calibration.txt";
+}
+
+/** The angle [rad] at fraction f of a scan's field of view. */
+double angleAt(const sensor_msgs::LaserScan& s, double f) {
+  const double span = s.ranges.empty() ? 0.0 : s.angle_increment * static_cast<double>(s.ranges.size() - 1);
+  return s.angle_min + f * span;
+}
 }  // namespace
 
 void SituationNodelet::onInit() {
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
   try {
-    front_ = std::make_unique<FrontLaserSeverity>(
-        loadFrontLaserParams(ros::NodeHandle(pnh, "front_laser")));
+    front_params_ = loadFrontLaserParams(ros::NodeHandle(pnh, "front_laser"));
+    front_ = std::make_unique<FrontLaserSeverity>(front_params_);
+    inclined_params_ = loadInclinedLaserParams(ros::NodeHandle(pnh, "inclined_laser"));
     builder_ = std::make_unique<SituationBuilder>(
         loadSituationParams(ros::NodeHandle(pnh, "priorities")));
     stuck_ = std::make_unique<StuckDetector>(loadStuckParams(ros::NodeHandle(pnh, "stuck")));
     attitude_monitor_ =
         std::make_unique<AttitudeMonitor>(loadAttitudeParams(ros::NodeHandle(pnh, "attitude")));
     pnh.param("stuck/min_drive_speed", min_drive_speed_, min_drive_speed_);
+    pnh.param("base_frame", base_frame_, base_frame_);
+    pnh.param("front_laser/beams", front_beams_, front_beams_);
+    pnh.param("inclined_laser/beams", inclined_beams_, inclined_beams_);
+    pnh.param("inclined_laser/max_age", inclined_max_age_, inclined_max_age_);
+    pnh.param("inclined_laser/calibration_scans", calibration_scans_, calibration_scans_);
+    pnh.param("inclined_laser/calibration_timeout", calibration_timeout_, calibration_timeout_);
+    pnh.param("inclined_laser/calibration_file", calibration_file_, std::string());
+    if (calibration_scans_ < 1) throw std::invalid_argument("inclined_laser/calibration_scans must be >= 1");
+    if (!(inclined_max_age_ > 0.0)) throw std::invalid_argument("inclined_laser/max_age must be > 0");
   } catch (const std::exception& e) {
     NODELET_FATAL("situation: bad parameter in %s: %s; no situation will be published",
                   pnh.getNamespace().c_str(), e.what());
     return;
   }
+  if (calibration_file_.empty()) calibration_file_ = defaultCalibrationFile();
+  loadCalibration();
+
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
   situation_pub_ = nh.advertise<rugbot_msgs::Situation>("situation", 10);
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("situation/markers", 2);
   front_sub_ = nh.subscribe("scan_front", 5, &SituationNodelet::frontScanCb, this);
+  inclined_sub_ = nh.subscribe("scan_down", 5, &SituationNodelet::inclinedScanCb, this);
   odom_sub_ = nh.subscribe("odom", 10, &SituationNodelet::odomCb, this);
   imu_sub_ = nh.subscribe("imu/data", 10, &SituationNodelet::imuCb, this);
   motor_sub_ = nh.subscribe("motor_status", 10, &SituationNodelet::motorCb, this);
   cmd_sub_ = nh.subscribe("track_cmd", 10, &SituationNodelet::trackCmdCb, this);
+  // The service waits for scans that arrive on the nodelet's own queue: it must run on another.
+  calibrate_srv_ = getMTPrivateNodeHandle().advertiseService("calibrate_inclined_laser",
+                                                            &SituationNodelet::calibrateCb, this);
+}
+
+void SituationNodelet::loadCalibration() {
+  if (!std::filesystem::exists(calibration_file_)) {
+    NODELET_INFO("situation: no inclined-laser calibration in %s yet (call ~calibrate_inclined_laser "
+                 "standing on flat ground)", calibration_file_.c_str());
+    return;
+  }
+  InclinedLaserHazards loader(inclined_params_, InclinedLaserMount());
+  try {
+    loader.loadCalibration(calibration_file_);
+  } catch (const std::exception& e) {
+    NODELET_ERROR("situation: ignoring the inclined-laser calibration: %s", e.what());
+    return;
+  }
+  NODELET_INFO("situation: inclined-laser calibration of %zu beams from %s", loader.calibration().size(),
+               calibration_file_.c_str());
+  std::lock_guard<std::mutex> lock(mutex_);
+  pending_calibration_ = loader.calibration();
+}
+
+bool SituationNodelet::lookupMount(const std::string& frame, tf2::Transform* mount) {
+  std::string error;
+  if (!tf_buffer_->canTransform(base_frame_, frame, ros::Time(0), &error)) {
+    NODELET_WARN_THROTTLE(5.0, "situation: no transform %s -> %s yet (%s); waiting for the robot model",
+                          base_frame_.c_str(), frame.c_str(), error.c_str());
+    return false;
+  }
+  const geometry_msgs::TransformStamped t = tf_buffer_->lookupTransform(base_frame_, frame, ros::Time(0));
+  const auto& q = t.transform.rotation;
+  mount->setOrigin(tf2::Vector3(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z));
+  mount->setRotation(tf2::Quaternion(q.x, q.y, q.z, q.w));
+  return true;
+}
+
+void SituationNodelet::checkScan(const char* topic, const sensor_msgs::LaserScan& msg, int expected_beams,
+                                 std::string* last) {
+  std::string problem = scanProblem(fromMsg(msg));
+  if (problem.empty() && static_cast<int>(msg.ranges.size()) != expected_beams)
+    problem = std::to_string(msg.ranges.size()) + " beams where the config expects " +
+              std::to_string(expected_beams) + " (the sectors follow the real count)";
+  if (!problem.empty() && problem != *last)
+    NODELET_WARN_THROTTLE(10.0, "situation: %s: %s", topic, problem.c_str());
+  *last = problem;
 }
 
 void SituationNodelet::trackCmdCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
@@ -149,6 +290,7 @@ void SituationNodelet::imuCb(const sensor_msgs::Imu::ConstPtr& msg) {
   const AttitudeSeverity a = attitude_monitor_->evaluate(roll, pitch);
   std::lock_guard<std::mutex> lock(mutex_);
   attitude_ = a;
+  pitch_ = std::isfinite(pitch) ? pitch : 0.0;
 }
 
 void SituationNodelet::motorCb(const rugbot_msgs::MotorStatus::ConstPtr& msg) {
@@ -158,22 +300,130 @@ void SituationNodelet::motorCb(const rugbot_msgs::MotorStatus::ConstPtr& msg) {
   stall_flipper_ = msg->flipper_stalled;
 }
 
+void SituationNodelet::inclinedScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  checkScan("scan_down", *msg, inclined_beams_, &inclined_problem_);
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!inclined_) {
+    lock.unlock();
+    tf2::Transform mount;
+    if (!lookupMount(msg->header.frame_id, &mount)) return;
+    double roll, tilt;
+    const double yaw = rollPitchYaw(mount.getRotation(), &roll, &tilt);
+    if (std::abs(roll) > 0.02 || std::abs(yaw) > 0.02)
+      NODELET_WARN("situation: %s is rolled %.3f and yawed %.3f rad in %s; Eq. (1) uses its pitch only",
+                   msg->header.frame_id.c_str(), roll, yaw, base_frame_.c_str());
+    auto hazards = std::make_unique<InclinedLaserHazards>(
+        inclined_params_, InclinedLaserMount{mount.getOrigin().z(), tilt});
+    NODELET_INFO("situation: inclined laser %s at %.3f m, tilted %.1f deg down (from tf)",
+                 msg->header.frame_id.c_str(), mount.getOrigin().z(), tilt * 180.0 / M_PI);
+    // Where its beams meet flat ground, for the ditch markers: x = h / tan(tilt) ahead of it.
+    const double h = mount.getOrigin().z();
+    const double x = mount.getOrigin().x() + h / std::tan(tilt);
+    const double lateral = h / std::sin(tilt);  // y = lateral * tan(a)
+    const double a_front = inclined_params_.front_half_angle, a_max = inclined_params_.max_beam_angle;
+    lock.lock();
+    layout_.ditch_right = Strip{x, -lateral * std::tan(a_max), -lateral * std::tan(a_front)};
+    layout_.ditch_front = Strip{x, -lateral * std::tan(a_front), lateral * std::tan(a_front)};
+    layout_.ditch_left = Strip{x, lateral * std::tan(a_front), lateral * std::tan(a_max)};
+    hazards->setCalibration(std::move(pending_calibration_));
+    inclined_ = std::move(hazards);
+  }
+  const LaserScan scan = fromMsg(*msg);
+  const std::size_t calibrated = inclined_->calibration().size();
+  if (calibrated != 0 && calibrated != scan.ranges.size())
+    NODELET_WARN_THROTTLE(10.0, "situation: the inclined-laser calibration has %zu beams, scan_down %zu: "
+                          "not applied; calibrate again", calibrated, scan.ranges.size());
+  if (calibration_scans_taken_.size() < calibration_wanted_) calibration_scans_taken_.push_back(scan);
+  calibration_cv_.notify_all();  // a calibration waits for the mount or for its scans
+  inclined_hazards_ = scanProblem(scan).empty() ? inclined_->compute(scan, pitch_)
+                                                : inclined_->compute(LaserScan(), pitch_);  // blind
+  inclined_stamp_ = msg->header.stamp;
+}
+
+bool SituationNodelet::calibrateCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const auto timeout = std::chrono::duration<double>(calibration_timeout_);
+  if (!calibration_cv_.wait_for(lock, timeout, [this] { return inclined_ != nullptr; })) {
+    res.message = "no scan_down with its mount in tf within " + std::to_string(calibration_timeout_) + " s";
+    return true;
+  }
+  if (driving_) {
+    res.message = "the robot is driving: calibrate standing still on flat ground";
+    return true;
+  }
+  calibration_scans_taken_.clear();
+  calibration_wanted_ = static_cast<std::size_t>(calibration_scans_);
+  const bool got = calibration_cv_.wait_for(lock, timeout, [this] {
+    return calibration_scans_taken_.size() >= calibration_wanted_;
+  });
+  calibration_wanted_ = 0;
+  if (!got) {
+    res.message = "only " + std::to_string(calibration_scans_taken_.size()) + " of " +
+                  std::to_string(calibration_scans_) + " scans on scan_down within " +
+                  std::to_string(calibration_timeout_) + " s";
+    return true;
+  }
+  std::vector<double> offsets = InclinedLaserHazards::calibrate(*inclined_, calibration_scans_taken_, pitch_);
+  double worst = 0.0;
+  for (double c : offsets) worst = std::max(worst, std::abs(c));
+  inclined_->setCalibration(std::move(offsets));
+  try {
+    std::filesystem::create_directories(std::filesystem::path(calibration_file_).parent_path());
+    inclined_->saveCalibration(calibration_file_);
+  } catch (const std::exception& e) {
+    res.message = std::string("calibrated, but not kept: ") + e.what();
+    return true;
+  }
+  res.success = true;
+  char text[256];
+  std::snprintf(text, sizeof(text), "calibrated %zu beams from %d scans (largest offset %.3f m); saved to ",
+                inclined_->calibration().size(), calibration_scans_, worst);
+  res.message = text + calibration_file_;
+  NODELET_INFO("situation: %s", res.message.c_str());
+  return true;
+}
+
+void SituationNodelet::updateLayout(const sensor_msgs::LaserScan& front) {
+  tf2::Transform mount;
+  if (!lookupMount(front.header.frame_id, &mount)) return;
+  const double x = mount.getOrigin().x(), y = mount.getOrigin().y(), r = front_params_.d_side_max;
+  std::lock_guard<std::mutex> lock(mutex_);
+  layout_.obstacle_right = Fan{x, y, angleAt(front, front_params_.f_right_min), angleAt(front, front_params_.f_right_max), r};
+  layout_.obstacle_front = Fan{x, y, angleAt(front, front_params_.f_front_min), angleAt(front, front_params_.f_front_max), r};
+  layout_.obstacle_left = Fan{x, y, angleAt(front, front_params_.f_left_min), angleAt(front, front_params_.f_left_max), r};
+  layout_ready_ = true;
+}
+
 void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
-  const FrontSeverities front = front_->compute(fromMsg(*msg));
+  checkScan("scan_front", *msg, front_beams_, &front_problem_);
+  const LaserScan scan = fromMsg(*msg);
+  // A scan that cannot be read is one without valid beams: every sector blocked.
+  const FrontSeverities front = front_->compute(scanProblem(scan).empty() ? scan : LaserScan());
   if (front.error)
     NODELET_WARN_THROTTLE(10.0, "situation: scan_front has a sector without valid beams (%zu beams); "
                           "treating it as blocked", msg->ranges.size());
   Situation s = builder_->empty();
   SituationBuilder::applyFrontLaser(front, &s);
+  const bool want_markers = markers_pub_.getNumSubscribers() > 0;
+  if (want_markers && !layout_ready_) updateLayout(*msg);
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (inclined_ && std::abs((msg->header.stamp - inclined_stamp_).toSec()) <= inclined_max_age_)
+      SituationBuilder::applyInclinedLaser(inclined_hazards_, &s);
+    else if (inclined_)
+      NODELET_WARN_THROTTLE(10.0, "situation: scan_down is %.2f s away from scan_front: ditches are not seen",
+                            (msg->header.stamp - inclined_stamp_).toSec());
     SituationBuilder::applyStuck(stuck_->stuck(), &s);
     SituationBuilder::applyAttitude(attitude_, &s);
     SituationBuilder::applyStall(stall_left_, stall_right_, stall_flipper_, &s);
   }
   std_msgs::Header header = msg->header;
-  header.frame_id = "base_link";
+  header.frame_id = base_frame_;
   situation_pub_.publish(toMsg(s, header));
+  if (want_markers) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    markers_pub_.publish(situationMarkers(s, layout_, header));
+  }
 }
 
 }  // namespace rugbot_perception
