@@ -21,7 +21,7 @@ run: build
 
 # Benchmarks (not tests): each prints its ratio against a baseline measured in the same run.
 bench: build
-	@devel/lib/rugbot_bench/sim_bench
+	@scripts/bench
 
 clean:
 	rm -rf build devel

@@ -4,7 +4,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS rugbot_driver)
+find_package(catkin REQUIRED COMPONENTS rugbot_driver rugbot_perception roscpp nodelet sensor_msgs rugbot_msgs tf2_ros)
 find_package(Eigen3 REQUIRED)
 catkin_package()
 
@@ -15,3 +15,12 @@ target_link_libraries(sim_bench ${catkin_LIBRARIES})
 target_compile_definitions(sim_bench PRIVATE
   RUGBOT_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../worlds"
   RUGBOT_URDF="${CMAKE_CURRENT_SOURCE_DIR}/../urdf/rugbot.urdf")
+
+add_executable(situation_bench src/situation_bench.cpp)
+target_include_directories(situation_bench PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(situation_bench ${catkin_LIBRARIES})
+
+add_executable(situation_latency src/situation_latency.cpp)
+target_include_directories(situation_latency PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(situation_latency ${catkin_LIBRARIES})
+add_dependencies(situation_latency ${catkin_EXPORTED_TARGETS})

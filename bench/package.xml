@@ -8,4 +8,10 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rugbot_driver</depend>
+  <depend>rugbot_perception</depend>
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>sensor_msgs</depend>
+  <depend>rugbot_msgs</depend>
+  <depend>tf2_ros</depend>
 </package>

@@ -52,6 +52,9 @@ if(CATKIN_ENABLE_TESTING)
     test/inclined_laser_hazards_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
+  catkin_add_gtest(${PROJECT_NAME}_markers_test test/situation_markers_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_markers_test ${PROJECT_NAME}_conversions gtest_main)
+
   add_rostest_gtest(${PROJECT_NAME}_situation_rostest test/situation.test test/situation_rostest.cpp)
   target_link_libraries(${PROJECT_NAME}_situation_rostest ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
   # The Situation in the Bullet simulator: facing a wall, at a ditch edge, on a ramp, in a corner.

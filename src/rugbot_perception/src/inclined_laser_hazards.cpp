@@ -23,6 +23,23 @@ void InclinedLaserParams::validate() const {
         "inclined laser: median_beams must be odd, 1..31");
 }
 
+namespace {
+/** Median of five by a 7-exchange network (Devillard's opt_med5): a fraction of nth_element's cost. */
+double median5(double p0, double p1, double p2, double p3, double p4) {
+  auto sort2 = [](double& x, double& y) {
+    if (x > y) std::swap(x, y);
+  };
+  sort2(p0, p1);
+  sort2(p3, p4);
+  sort2(p0, p3);
+  sort2(p1, p4);
+  sort2(p1, p2);
+  sort2(p2, p3);
+  sort2(p1, p2);
+  return p2;
+}
+}  // namespace
+
 InclinedLaserHazards::InclinedLaserHazards(const InclinedLaserParams& params, const InclinedLaserMount& mount)
     : params_(params), mount_(mount) {
   params_.validate();
@@ -30,20 +47,32 @@ InclinedLaserHazards::InclinedLaserHazards(const InclinedLaserParams& params, co
 
 std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double pitch) const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> h(scan.ranges.size(), nan);
-  const bool calibrated = calibration_.size() == scan.ranges.size();
+  const size_t n = scan.ranges.size();
+  std::vector<double> h(n, nan);
+  if (n == 0 || !(scan.angle_increment > 0.0f)) return h;
+  const bool calibrated = calibration_.size() == n;
   const double s = std::sin(mount_.tilt + pitch);
-  for (size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double a = scan.angle_min + i * static_cast<double>(scan.angle_increment);
-    if (std::abs(a) > params_.max_beam_angle) continue;
-    const float r = scan.ranges[i];
-    if (r == INFINITY) {
-      h[i] = -std::numeric_limits<double>::infinity();  // no floor within range: a deep fall
-      continue;
+  const double inc = scan.angle_increment;
+  // Only the beams within +-max_beam_angle; cos(a) by rotating one step at a time, which
+  // stays within 1e-13 of std::cos over a scan and costs a fraction of it.
+  const double first = std::ceil((-params_.max_beam_angle - scan.angle_min) / inc);
+  size_t i = static_cast<size_t>(std::max(0.0, first));
+  double a = scan.angle_min + i * inc;
+  double cos_a = std::cos(a), sin_a = std::sin(a);
+  const double cos_inc = std::cos(inc), sin_inc = std::sin(inc);
+  for (; i < n; ++i, a = scan.angle_min + i * inc) {
+    if (a > params_.max_beam_angle) break;
+    if (a >= -params_.max_beam_angle) {
+      const float r = scan.ranges[i];
+      const float d = scan.distance(i);  // -Inf becomes 0: an obstacle right at the sensor
+      if (r == INFINITY)
+        h[i] = -std::numeric_limits<double>::infinity();  // no floor within range: a deep fall
+      else if (!std::isnan(d))
+        h[i] = mount_.height - d * cos_a * s - (calibrated ? calibration_[i] : 0.0);
     }
-    const float d = scan.distance(i);  // -Inf becomes 0: an obstacle right at the sensor
-    if (std::isnan(d)) continue;
-    h[i] = mount_.height - d * std::cos(a) * s - (calibrated ? calibration_[i] : 0.0);
+    const double c = cos_a * cos_inc - sin_a * sin_inc;
+    sin_a = sin_a * cos_inc + cos_a * sin_inc;
+    cos_a = c;
   }
   return h;
 }
@@ -64,7 +93,9 @@ InclinedHazards InclinedLaserHazards::compute(const LaserScan& scan, double pitc
       int m = 0;
       for (int j = std::max(0, i - k); j <= std::min(n - 1, i + k); ++j)
         if (!std::isnan(h[j])) window[m++] = h[j];
-      if (m > k) {
+      if (m == 5) {
+        v = median5(window[0], window[1], window[2], window[3], window[4]);  // the usual case
+      } else if (m > k) {
         std::nth_element(window.begin(), window.begin() + m / 2, window.begin() + m);
         v = window[m / 2];
       }

@@ -122,6 +122,24 @@ TEST(FrontLaserSeverity, NothingWithinRangeIsFreeNotBlind) {
   EXPECT_DOUBLE_EQ(s.right, 0.0);
 }
 
+TEST(LaserScan, ScanProblemNamesWhatCannotBeRead) {
+  LaserScan ok = openScan();
+  EXPECT_EQ(scanProblem(ok), "");
+  LaserScan s = ok;
+  s.ranges.clear();
+  EXPECT_EQ(scanProblem(s), "no beams");
+  s = ok;
+  s.angle_increment = -s.angle_increment;
+  EXPECT_NE(scanProblem(s).find("angle_increment"), std::string::npos);
+  s = ok;
+  s.range_max = s.range_min;
+  EXPECT_NE(scanProblem(s).find("not a range"), std::string::npos);
+  s = ok;
+  s.range_min = 20.0f;
+  s.range_max = 5600.0f;
+  EXPECT_NE(scanProblem(s).find("metres"), std::string::npos);
+}
+
 TEST(FrontLaserSeverity, RejectsBadParameters) {
   FrontLaserParams p;
   p.d_min = 0.7;

@@ -75,6 +75,63 @@ TEST(SituationNodelet, FrontObstacleGivesObstacleFlag) {
                       .directional[rugbot_msgs::SituationFlag::LEFT], 1.0f);
 }
 
+/** Publishes `scan` until a Situation stamped with its stamp comes back; returns it (null on timeout). */
+rugbot_msgs::Situation::ConstPtr answerTo(const sensor_msgs::LaserScan& scan) {
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  rugbot_msgs::Situation::ConstPtr answer;
+  ros::Subscriber sub = nh.subscribe<rugbot_msgs::Situation>("situation", 5, [&](const auto& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (m->header.stamp == scan.header.stamp) answer = m;
+  });
+  ros::Publisher pub = nh.advertise<sensor_msgs::LaserScan>("scan_front", 1);
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20.0);
+  while (ros::WallTime::now() < end) {
+    pub.publish(scan);
+    ros::WallDuration(0.05).sleep();
+    std::lock_guard<std::mutex> lock(mutex);
+    if (answer) break;
+  }
+  sub.shutdown();
+  return answer;
+}
+
+TEST(SituationNodelet, UnreadableAndMismatchedScansAreBlockedAndTheNodeletGoesOn) {
+  sensor_msgs::LaserScan scan;
+  scan.header.frame_id = "laser_front";
+  scan.angle_min = -2.0944f;
+  scan.angle_increment = 4.1888f / 681;
+  scan.range_min = 20.0f;  // a driver sending millimetres
+  scan.range_max = 5600.0f;
+  scan.ranges.assign(682, 4000.0f);
+  scan.header.stamp = ros::Time(100, 0);
+  auto answer = answerTo(scan);
+  ASSERT_TRUE(answer) << "the nodelet stopped answering after a scan in millimetres";
+  const auto& obstacle = answer->flags[rugbot_msgs::SituationFlag::OBSTACLE];
+  EXPECT_TRUE(obstacle.set);
+  for (int d : {rugbot_msgs::SituationFlag::FRONT, rugbot_msgs::SituationFlag::LEFT, rugbot_msgs::SituationFlag::RIGHT})
+    EXPECT_FLOAT_EQ(obstacle.directional[d], 1.0f) << "direction " << d << " read as free";
+
+  scan.header.stamp = ros::Time(101, 0);  // no beams at all
+  scan.ranges.clear();
+  answer = answerTo(scan);
+  ASSERT_TRUE(answer);
+  EXPECT_FLOAT_EQ(answer->flags[rugbot_msgs::SituationFlag::OBSTACLE].directional[rugbot_msgs::SituationFlag::FRONT], 1.0f);
+
+  // 360 beams where the config says 682: the sectors follow the real count. Beam 180 is the
+  // middle of the front sector (135..224) at 0.40 m: (0.60 - 0.40) / 0.32.
+  scan.header.stamp = ros::Time(102, 0);
+  scan.range_min = 0.02f;
+  scan.range_max = 5.6f;
+  scan.angle_increment = 4.1888f / 359;
+  scan.ranges.assign(360, 4.0f);
+  scan.ranges[180] = 0.40f;
+  answer = answerTo(scan);
+  ASSERT_TRUE(answer);
+  EXPECT_NEAR(answer->flags[rugbot_msgs::SituationFlag::OBSTACLE].directional[rugbot_msgs::SituationFlag::FRONT], 0.625, 1e-5);
+  EXPECT_FLOAT_EQ(answer->flags[rugbot_msgs::SituationFlag::OBSTACLE].directional[rugbot_msgs::SituationFlag::LEFT], 0.0f);
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "situation_rostest");
