@@ -23,7 +23,7 @@ find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_sim
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${PROJECT_NAME}_cube
   CATKIN_DEPENDS rugbot_msgs
 )
 
@@ -37,6 +37,17 @@ add_library(${PROJECT_NAME}_core
   src/kinematic_base.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+
+# ROS-free CubeSystem protocol (docs/cube_protocol.md): codec, serial port, pseudo-terminal.
+find_package(Boost REQUIRED)  # boost/crc.hpp, header-only
+add_library(${PROJECT_NAME}_cube
+  src/cube/protocol.cpp
+  src/cube/frame_decoder.cpp
+  src/cube/serial_port.cpp
+  src/cube/pseudo_terminal.cpp
+)
+target_include_directories(${PROJECT_NAME}_cube PUBLIC include)
+target_include_directories(${PROJECT_NAME}_cube SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 
 # ROS-free simulator core: world loading, physics, ray-cast sensors. Bullet, Embree, sdformat
 # and assimp stay behind pimpl in the .cpp files; the public headers need only Eigen.
@@ -75,6 +86,12 @@ if(CATKIN_ENABLE_TESTING)
   )
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
+  catkin_add_gtest(${PROJECT_NAME}_cube_test
+    test/cube/protocol_test.cpp
+    test/cube/serial_port_test.cpp
+  )
+  target_link_libraries(${PROJECT_NAME}_cube_test ${PROJECT_NAME}_cube gtest_main)
+
   catkin_add_gtest(${PROJECT_NAME}_sim_test
     test/sim/world_loader_test.cpp
     test/sim/sensors_test.cpp
@@ -99,7 +116,7 @@ endif()
 ## Install ##
 #############
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${PROJECT_NAME}_nodelets
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${PROJECT_NAME}_cube ${PROJECT_NAME}_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
