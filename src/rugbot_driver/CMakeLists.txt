@@ -7,7 +7,7 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib rugbot_msgs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros
-  visualization_msgs)
+  visualization_msgs diagnostic_msgs)
 
 # Simulator libraries (Debian packages: libbullet-dev, libembree-dev, libsdformat-dev,
 # libassimp-dev, liburdfdom-dev).
@@ -34,6 +34,7 @@ catkin_package(
 # ROS-free core: never sees the catkin include path, so a stray ROS include fails to compile.
 add_library(${PROJECT_NAME}_core
   src/track_drive.cpp
+  src/track_odometry.cpp
   src/kinematic_base.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
@@ -45,9 +46,14 @@ add_library(${PROJECT_NAME}_cube
   src/cube/frame_decoder.cpp
   src/cube/serial_port.cpp
   src/cube/pseudo_terminal.cpp
+  src/cube/tick_odometry.cpp
+  src/cube/cube_link.cpp
+  src/cube/firmware.cpp
 )
 target_include_directories(${PROJECT_NAME}_cube PUBLIC include)
 target_include_directories(${PROJECT_NAME}_cube SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
+find_package(Threads REQUIRED)
+target_link_libraries(${PROJECT_NAME}_cube PUBLIC ${PROJECT_NAME}_core Threads::Threads)
 
 # ROS-free simulator core: world loading, physics, ray-cast sensors. Bullet, Embree, sdformat
 # and assimp stay behind pimpl in the .cpp files; the public headers need only Eigen.
@@ -69,9 +75,14 @@ target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_core
 add_library(${PROJECT_NAME}_nodelets
   src/nodelets/kinematic_base_nodelet.cpp
   src/nodelets/simulator_nodelet.cpp
+  src/nodelets/cube_driver_nodelet.cpp
 )
 target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${PROJECT_NAME}_cube ${catkin_LIBRARIES})
+
+# The Cube's firmware on a pseudo-terminal (ROS-free).
+add_executable(cube_emulator src/cube/cube_emulator_main.cpp)
+target_link_libraries(cube_emulator ${PROJECT_NAME}_cube)
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
 #############
@@ -89,6 +100,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_cube_test
     test/cube/protocol_test.cpp
     test/cube/serial_port_test.cpp
+    test/cube/cube_link_test.cpp
   )
   target_link_libraries(${PROJECT_NAME}_cube_test ${PROJECT_NAME}_cube gtest_main)
 
@@ -116,7 +128,8 @@ endif()
 ## Install ##
 #############
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${PROJECT_NAME}_cube ${PROJECT_NAME}_nodelets
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${PROJECT_NAME}_cube ${PROJECT_NAME}_nodelets cube_emulator
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -12,7 +12,6 @@
 #include "rugbot_driver/sim/image_camera.h"
 #include "rugbot_driver/sim/imu_sensor.h"
 #include "rugbot_driver/sim/laser_sensor.h"
-#include "rugbot_driver/sim/track_odometry.h"
 
 namespace rugbot_driver {
 namespace sim {
@@ -249,22 +248,6 @@ ImuSample ImuSensor::sample(const Eigen::Quaterniond& orientation, const Eigen::
 }
 
 // ---------------------------------------------------------------------------------------------
-void TrackOdometry::update(double left, double right, double yaw, double pitch, double dt) {
-  if (!started_) {
-    started_ = true;
-    yaw0_ = yaw;
-  }
-  const double heading = std::remainder(yaw - yaw0_, 2.0 * M_PI);
-  linear_ = 0.5 * (left + right);
-  angular_ = dt > 0.0 ? std::remainder(heading - yaw_, 2.0 * M_PI) / dt : 0.0;
-  // Midpoint heading: the track moved while the heading changed from yaw_ to heading.
-  const double mid = yaw_ + 0.5 * std::remainder(heading - yaw_, 2.0 * M_PI);
-  const double planar = linear_ * std::cos(pitch) * dt;
-  x_ += planar * std::cos(mid);
-  y_ += planar * std::sin(mid);
-  yaw_ = heading;
-}
-
 // ---------------------------------------------------------------------------------------------
 void Co2Params::validate() const {
   requireRate(rate, "co2");

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "rugbot_driver/sim/ray_caster.h"
-#include "rugbot_driver/sim/track_odometry.h"
+#include "rugbot_driver/track_odometry.h"
 
 namespace rugbot_driver {
 namespace sim {

@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include <Eigen/Geometry>
-
 namespace rugbot_driver {
-namespace sim {
 
 /**
  * Dead reckoning as the paper's Rugbot does it: distance from the track encoders, heading from
  * the gyro (the tracks' own yaw estimate slips badly when skid-steering). The pose is planar in
  * the odom frame, which starts at the robot's start pose; travel on a slope is projected with the
- * gyro's pitch.
+ * gyro's pitch. Shared by the simulator and the CubeSystem driver.
  */
 class TrackOdometry {
  public:
@@ -29,5 +26,4 @@ class TrackOdometry {
   double x_ = 0.0, y_ = 0.0, yaw_ = 0.0, linear_ = 0.0, angular_ = 0.0;
 };
 
-}  // namespace sim
 }  // namespace rugbot_driver
