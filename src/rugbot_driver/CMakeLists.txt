@@ -117,6 +117,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_sim_test ${PROJECT_NAME}_sim gtest_main)
 
   add_rostest(test/simulator.test)
+  add_rostest(test/cube_driver.test)
+  add_rostest(test/cube_driver_frozen_clock.test)
   add_rostest_gtest(${PROJECT_NAME}_kinematic_base_rostest test/kinematic_base.test
     test/kinematic_base_rostest.cpp)
   target_include_directories(${PROJECT_NAME}_kinematic_base_rostest PRIVATE ${catkin_INCLUDE_DIRS})
