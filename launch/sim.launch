@@ -2,7 +2,10 @@
   <!-- The simulated Rugbot and its processing nodelets in one manager.
        world:=FILE        the SDF world (default: the orange arena)
        driver:=bullet     the Bullet simulator (default); driver:=kinematic is a physics-free
-                          stand-in base without sensors, for tests of the processing alone
+                          stand-in base without sensors, for tests of the processing alone;
+                          driver:=cube is hardware in the loop: the simulator runs the Cube's
+                          firmware on a pseudo-terminal (cube_port) and the real CubeSystem driver
+                          drives it over that serial line
        real_time_factor:=1  sim speed (0: as fast as the machine allows)
        cameras:=true      SwissRanger, stereo, webcam and thermal (false: lasers, gyro, CO2 only)
        seed:=1            every noise source of the simulator derives from it
@@ -14,6 +17,7 @@
   <arg name="seed" default="1"/>
   <arg name="rviz" default="false"/>
   <arg name="manager" default="rugbot_manager"/>
+  <arg name="cube_port" default="/tmp/rugbot_$(anon cube_pty)"/>
 
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
@@ -27,13 +31,18 @@
     <param name="publish_clock" value="true"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
   </node>
-  <node if="$(eval driver == 'bullet')" pkg="nodelet" type="nodelet" name="sim"
+  <node if="$(eval driver in ('bullet', 'cube'))" pkg="nodelet" type="nodelet" name="sim"
         args="load rugbot_driver/simulator base_manager" output="screen">
     <rosparam command="load" file="$(dirname)/../config/simulator.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="cameras" value="$(arg cameras)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param if="$(eval driver == 'cube')" name="cube_link" value="$(arg cube_port)"/>
+  </node>
+  <node if="$(eval driver == 'cube')" pkg="nodelet" type="nodelet" name="cube"
+        args="load rugbot_driver/cube base_manager" output="screen">
+    <param name="port" value="$(arg cube_port)"/>
   </node>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>

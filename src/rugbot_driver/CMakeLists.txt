@@ -66,10 +66,11 @@ add_library(${PROJECT_NAME}_sim
   src/sim/sensors.cpp
   src/sim/sensor_mounts.cpp
   src/sim/simulator.cpp
+  src/sim/cube_bridge.cpp
 )
 target_include_directories(${PROJECT_NAME}_sim PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_include_directories(${PROJECT_NAME}_sim SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_core
+target_link_libraries(${PROJECT_NAME}_sim PUBLIC ${PROJECT_NAME}_core ${PROJECT_NAME}_cube
   PRIVATE embree sdformat12::sdformat12 assimp ${BULLET_LIBRARIES} ${URDFDOM_MODEL_LIBRARY} ${TINYXML2_LIBRARY})
 
 add_library(${PROJECT_NAME}_nodelets
@@ -119,6 +120,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/simulator.test)
   add_rostest(test/cube_driver.test)
   add_rostest(test/cube_driver_frozen_clock.test)
+  add_rostest(test/cube_hil.test)
   add_rostest_gtest(${PROJECT_NAME}_kinematic_base_rostest test/kinematic_base.test
     test/kinematic_base_rostest.cpp)
   target_include_directories(${PROJECT_NAME}_kinematic_base_rostest PRIVATE ${catkin_INCLUDE_DIRS})

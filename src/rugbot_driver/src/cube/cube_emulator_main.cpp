@@ -7,13 +7,9 @@
 //
 // --events prints "stopped T" (T: CLOCK_MONOTONIC seconds) each time the belts come to rest
 // after moving, and "moving T" when they start, for tests that time the deadman end to end.
-#include <unistd.h>
-
-#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "rugbot_driver/cube/firmware.h"
@@ -48,14 +44,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   try {
     PseudoTerminal pty;
-    if (!link.empty()) {
-      ::unlink(link.c_str());  // a link left by an emulator that was killed
-      if (::symlink(pty.slavePath().c_str(), link.c_str()) != 0) {
-        std::fprintf(stderr, "cube_emulator: cannot link %s -> %s: %s\n", link.c_str(), pty.slavePath().c_str(),
-                     std::strerror(errno));
-        return 1;
-      }
-    }
+    if (!link.empty()) pty.link(link);
     IdealMotors motors;
     CubeFirmware firmware(motors, FirmwareParams());
     std::printf("cube_emulator: firmware on %s%s%s\n", pty.slavePath().c_str(), link.empty() ? "" : ", linked from ",
@@ -81,7 +70,6 @@ int main(int argc, char** argv) {
       }
       moving = moving_now;
     }
-    if (!link.empty()) ::unlink(link.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cube_emulator: %s\n", e.what());
     return 1;

@@ -35,7 +35,15 @@ PseudoTerminal::PseudoTerminal() {
 }
 
 PseudoTerminal::~PseudoTerminal() {
+  if (!link_.empty()) ::unlink(link_.c_str());
   if (fd_ >= 0) ::close(fd_);
+}
+
+void PseudoTerminal::link(const std::string& path) {
+  ::unlink(path.c_str());  // a link left by an emulator that was killed
+  if (::symlink(slave_path_.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot link " + path + " -> " + slave_path_ + ": " + std::strerror(errno));
+  link_ = path;
 }
 
 std::size_t PseudoTerminal::read(uint8_t* data, std::size_t size, int timeout_ms) {

@@ -24,6 +24,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "rugbot_driver/sim/cube_bridge.h"
 #include "rugbot_driver/sim/simulator.h"
 #include "rugbot_driver/sim/world_loader.h"
 #include "rugbot_msgs/Co2.h"
@@ -106,6 +107,7 @@ class SimulatorNodelet : public nodelet::Nodelet {
   ros::Publisher clock_pub_, scan_front_pub_, scan_down_pub_, imu_pub_, odom_pub_, joint_pub_, motor_pub_,
       swissranger_pub_, stereo_pub_, camera_pub_, thermal_pub_, co2_pub_, truth_pub_, victims_pub_, events_pub_, world_markers_pub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_pub_;
+  std::unique_ptr<sim::CubeBridge> bridge_;  // hardware in the loop: commands come through the Cube
   std::thread thread_;
   std::atomic<bool> running_{false};
 };
@@ -183,6 +185,21 @@ void SimulatorNodelet::onInit() {
   world_markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/world_markers", 1, true);
   publishWorldMarkers();
   tf_pub_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  std::string cube_link;
+  pnh.param<std::string>("cube_link", cube_link, "");
+  if (!cube_link.empty()) {
+    try {
+      bridge_ = std::make_unique<sim::CubeBridge>(cube_link);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("simulator: no Cube firmware: %s; nothing is simulated", e.what());
+      return;
+    }
+    NODELET_INFO("simulator: hardware in the loop, the Cube's firmware on %s (linked from %s); track_cmd "
+                 "goes through the Cube driver", bridge_->slavePath().c_str(), cube_link.c_str());
+    running_ = true;
+    thread_ = std::thread(&SimulatorNodelet::loop, this);
+    return;
+  }
   track_cmd_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>(
       "track_cmd", 1, [this](const rugbot_msgs::TrackCommand::ConstPtr& m) {
         setCommand(TrackSpeeds{m->left, m->right, m->flipper});
@@ -265,6 +282,7 @@ void SimulatorNodelet::loop() {
   const double dt = 1.0 / sim_->params().physics_rate;
   auto next = std::chrono::steady_clock::now();
   while (running_ && ros::ok()) {
+    if (bridge_) sim_->command(bridge_->beforeStep());  // the firmware drives the motors
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (have_pending_) {
@@ -276,6 +294,7 @@ void SimulatorNodelet::loop() {
     }
     try {
       const sim::SimOutput& o = sim_->step();
+      if (bridge_) bridge_->afterStep(o.robot, dt, o.time);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         flipper_ = o.robot.flipper;
@@ -338,7 +357,9 @@ void SimulatorNodelet::publishCloud(ros::Publisher& pub, const std::string& fram
 
 void SimulatorNodelet::publish(const sim::SimOutput& o) {
   const ros::Time now = stamp(o.time);
-  if (o.odom) {
+  // In hardware-in-the-loop mode the Cube driver publishes odometry, tf, joints and motors.
+  const bool base_topics = !bridge_;
+  if (o.odom && base_topics) {
     geometry_msgs::TransformStamped tf;
     tf.header.stamp = now;
     tf.header.frame_id = odom_frame_;
@@ -357,6 +378,13 @@ void SimulatorNodelet::publish(const sim::SimOutput& o) {
     odom.twist.twist.angular.z = o.odometry.angular;
     odom_pub_.publish(odom);
 
+    sensor_msgs::JointState js;
+    js.header.stamp = now;
+    js.name = {"flipper_left_joint", "flipper_right_joint"};
+    js.position = {o.robot.flipper, o.robot.flipper};
+    joint_pub_.publish(js);
+  }
+  if (o.odom) {
     nav_msgs::Odometry truth;
     truth.header.stamp = now;
     truth.header.frame_id = world_frame_;
@@ -375,12 +403,6 @@ void SimulatorNodelet::publish(const sim::SimOutput& o) {
     truth.twist.twist.angular.y = w.y();
     truth.twist.twist.angular.z = w.z();
     truth_pub_.publish(truth);
-
-    sensor_msgs::JointState js;
-    js.header.stamp = now;
-    js.name = {"flipper_left_joint", "flipper_right_joint"};
-    js.position = {o.robot.flipper, o.robot.flipper};
-    joint_pub_.publish(js);
   }
   if (o.imu) {
     sensor_msgs::Imu imu;
@@ -402,7 +424,7 @@ void SimulatorNodelet::publish(const sim::SimOutput& o) {
     }
     imu_pub_.publish(imu);
   }
-  if (o.motor) {
+  if (o.motor && base_topics) {
     rugbot_msgs::MotorStatus m;
     m.header.stamp = now;
     m.left_current = static_cast<float>(o.motors.left.current);

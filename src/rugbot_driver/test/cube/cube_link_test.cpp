@@ -28,15 +28,13 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 /** cube_emulator's loop on a thread, with the pty reachable through a symbolic link. */
 class Emulator {
  public:
-  explicit Emulator(const std::string& link) : link_(link), firmware_(motors_, FirmwareParams()) {
-    ::unlink(link.c_str());
-    EXPECT_EQ(::symlink(pty_.slavePath().c_str(), link.c_str()), 0);
+  explicit Emulator(const std::string& link) : firmware_(motors_, FirmwareParams()) {
+    pty_.link(link);
     thread_ = std::thread([this] { loop(); });
   }
   ~Emulator() {
     running_ = false;
     thread_.join();
-    ::unlink(link_.c_str());
   }
   /** When the belts last came to rest after moving (steady clock), and whether they ever moved. */
   bool stoppedAt(Clock::time_point* t) {
@@ -71,7 +69,6 @@ class Emulator {
     }
   }
 
-  std::string link_;
   PseudoTerminal pty_;
   IdealMotors motors_;
   CubeFirmware firmware_;

@@ -34,7 +34,7 @@ class IdealMotors : public Motors {
  public:
   struct Params {
     double acceleration = 2.0;   ///< [m/s^2] belt acceleration limit
-    double braking = 50.0;       ///< [m/s^2] when slowing down (the controller shorts the motor)
+    double braking = 100.0;      ///< [m/s^2] when slowing down (the controller shorts the motor)
     double flipper_speed = 1.0;  ///< [rad/s]
     double idle_current = 0.4;   ///< [A]
     double amps_per_newton = 0.04;

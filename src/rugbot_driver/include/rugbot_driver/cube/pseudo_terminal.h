@@ -21,12 +21,15 @@ class PseudoTerminal : public Transport {
   PseudoTerminal& operator=(const PseudoTerminal&) = delete;
 
   const std::string& slavePath() const { return slave_path_; }
+  /** @brief Makes `path` a symbolic link to the slave (replacing an old one), removed with this
+   *  object, so the driver's `port` can stay the same across restarts. Throws with the reason. */
+  void link(const std::string& path);
   std::size_t read(uint8_t* data, std::size_t size, int timeout_ms) override;
   void write(const uint8_t* data, std::size_t size) override;
 
  private:
   int fd_ = -1;
-  std::string slave_path_;
+  std::string slave_path_, link_;
 };
 
 }  // namespace cube
