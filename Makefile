@@ -1,7 +1,7 @@
 # The two commands of the README. Both install what is missing (Debian packages), then build.
 #   make run    a mission (today: robot model, nodelet manager and an off-screen rviz screenshot)
 #   make test   every gtest, package rostest and top-level test/*.test; ends `N passed, N failed`
-.PHONY: all deps build test run bench clean
+.PHONY: all deps build test run bench fuzz clean
 
 OUT ?= out/run
 
@@ -22,6 +22,9 @@ run: build
 # Benchmarks (not tests): each prints its ratio against a baseline measured in the same run.
 bench: build
 	@scripts/bench
+
+fuzz: deps
+	@bench/fuzz_cube_decoder.sh
 
 clean:
 	rm -rf build devel
