@@ -102,6 +102,7 @@ if(CATKIN_ENABLE_TESTING)
     test/cube/protocol_test.cpp
     test/cube/serial_port_test.cpp
     test/cube/cube_link_test.cpp
+    test/cube/firmware_test.cpp
   )
   target_link_libraries(${PROJECT_NAME}_cube_test ${PROJECT_NAME}_cube gtest_main)
 

@@ -14,6 +14,7 @@ import time
 import unittest
 
 import rosgraph_msgs.msg
+import roslib.packages
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
@@ -60,6 +61,7 @@ class CubeDriver(unittest.TestCase):
         self.losses = []     # monotonic times of "no Cube" errors
         self.connects = []   # monotonic times of "connected" infos
         self.diagnostics = None
+        self.fatals = []
         self.subs = [
             rospy.Subscriber("odom", Odometry, self._keep_odom),
             rospy.Subscriber("/rosout", Log, self._log),
@@ -87,6 +89,8 @@ class CubeDriver(unittest.TestCase):
                 self.losses.append(now)
             elif "cube: connected to" in m.msg:
                 self.connects.append(now)
+            if m.level == Log.FATAL:
+                self.fatals.append(m.msg)
 
     def _diag(self, m):
         with self.lock:
@@ -111,6 +115,17 @@ class CubeDriver(unittest.TestCase):
         return last
 
     def test_driver(self):
+        # A second driver with a baud that is no serial speed is refused with a clear message,
+        # and the manager (with the good driver in it) lives on.
+        loader = subprocess.Popen([roslib.packages.find_node("nodelet", "nodelet")[0], "load", "rugbot_driver/cube",
+                                   "manager", "__name:=cube_bad", "_port:=" + self.link, "_baud:=12345"],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            self.wait_for(lambda: any("~baud 12345 is not a serial speed" in f for f in self.fatals),
+                          "the bad baud refused")
+        finally:
+            loader.terminate()
+            loader.wait()
         self.wait_for(lambda: self.odom is not None, "odometry from the driver")
         # Commanded speeds come back as odometry.
         self.drive(0.3, 1.0)
