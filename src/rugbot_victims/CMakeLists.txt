@@ -17,8 +17,19 @@ catkin_package(
 ## Build ##
 ###########
 
-add_library(${PROJECT_NAME}_core src/victim_tracker.cpp)
-target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc video imgcodecs)
+find_package(Eigen3 REQUIRED)
+
+# ROS-free core: detectors (OpenCV), locating blobs, CO2 evidence, the tracker.
+add_library(${PROJECT_NAME}_core
+  src/victim_tracker.cpp
+  src/motion_detector.cpp
+  src/thermal_detector.cpp
+  src/blob_locator.cpp
+  src/co2_monitor.cpp
+)
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(${PROJECT_NAME}_core PUBLIC ${OpenCV_LIBS})
 
 add_library(${PROJECT_NAME}_nodelets src/nodelets/victim_tracker_nodelet.cpp)
 target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
@@ -31,7 +42,7 @@ add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  catkin_add_gtest(${PROJECT_NAME}_core_test test/victim_tracker_test.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_core_test test/victim_tracker_test.cpp test/detectors_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
   add_rostest_gtest(${PROJECT_NAME}_tracker_rostest test/victim_tracker.test test/victim_tracker_rostest.cpp)

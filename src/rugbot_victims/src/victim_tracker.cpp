@@ -46,6 +46,19 @@ std::uint32_t VictimTracker::add(const Detection& d) {
   return v.id;
 }
 
+std::size_t VictimTracker::support(Source source, double x, double y, double radius, double confidence, double time) {
+  const double c = std::min(std::max(confidence, 0.0), 1.0);
+  std::size_t n = 0;
+  for (Victim& v : victims_) {
+    if (std::hypot(v.x - x, v.y - y) > radius) continue;
+    double& e = v.evidence[static_cast<std::size_t>(source)];
+    e = 1.0 - (1.0 - e) * (1.0 - c);
+    v.last_seen = std::max(v.last_seen, time);
+    ++n;
+  }
+  return n;
+}
+
 bool VictimTracker::confirm(std::uint32_t id, bool accept) {
   if (id == 0 || id > victims_.size()) return false;
   victims_[id - 1].state = accept ? VictimState::kConfirmed : VictimState::kDiscarded;

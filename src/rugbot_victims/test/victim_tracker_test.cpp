@@ -77,3 +77,22 @@ TEST(VictimTracker, RejectsBadMergeDistance) {
   p.merge_distance = -1.0;
   EXPECT_THROW(VictimTracker{p}, std::invalid_argument);
 }
+
+namespace rugbot_victims {
+TEST(VictimTracker, Co2SupportsNearbyVictimsButCreatesNone) {
+  VictimTracker t{TrackerParams()};
+  EXPECT_EQ(t.support(Source::kCo2, 0.0, 0.0, 1.5, 0.5, 1.0), 0u);
+  EXPECT_TRUE(t.victims().empty()) << "CO2 alone is no victim";
+  Detection d;
+  d.x = 1.0;
+  t.add(d);
+  d.x = 4.0;
+  t.add(d);
+  EXPECT_EQ(t.support(Source::kCo2, 0.0, 0.0, 1.5, 0.5, 2.0), 1u);
+  EXPECT_DOUBLE_EQ(t.victims()[0].evidence[2], 0.5);
+  EXPECT_DOUBLE_EQ(t.victims()[1].evidence[2], 0.0);
+  t.support(Source::kCo2, 0.0, 0.0, 1.5, 0.5, 3.0);
+  EXPECT_DOUBLE_EQ(t.victims()[0].evidence[2], 0.75);  // 1 - (1 - 0.5)^2
+  EXPECT_DOUBLE_EQ(t.victims()[0].last_seen, 3.0);
+}
+}  // namespace rugbot_victims

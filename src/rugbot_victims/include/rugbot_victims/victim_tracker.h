@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -48,6 +49,11 @@ class VictimTracker {
 
   /** @brief Adds a detection; returns the id of the victim it joined or created. */
   std::uint32_t add(const Detection& d);
+  /**
+   * @brief Evidence without a place of its own (CO2 at the robot): strengthens every victim
+   * within `radius` of (x, y); never creates one. Returns how many it strengthened.
+   */
+  std::size_t support(Source source, double x, double y, double radius, double confidence, double time);
   /** @brief The operator's answer. Returns false for an unknown id. */
   bool confirm(std::uint32_t id, bool accept);
 
