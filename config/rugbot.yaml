@@ -68,3 +68,33 @@ autonomy:                   # rugbot_autonomy/autonomy
 victim_tracker:             # rugbot_victims/victim_tracker
   map_frame: odom           # 'map' once SLAM publishes map -> odom
   merge_distance: 0.5       # [m]
+  co2_radius: 1.5           # [m] CO2 at the robot supports victims this close to it
+  report_directory: ""      # "" = $ROS_HOME/rugbot/victims/<start time>/ (victims.md and images)
+
+motion_detector:            # rugbot_victims/motion_detector (webcam, Sec. III-B)
+  work_width: 160           # [px] frames are reduced to this width first
+  calibration_frames: 4     # frame differences that measure the noise (0.8 s at 5 Hz)
+  k_sigma: 5.0              # change beyond k_sigma noise sigmas is motion
+  min_threshold: 6.0        # [grey levels]
+  min_area: 0.002           # fraction of the image
+  confirm_frames: 3         # frames in a row with motion at the same place
+  max_jump: 0.15            # [fraction of the width] between them
+  max_gap: 1                # frames without motion a streak survives (turning points)
+  horizontal_fov: 1.047     # [rad] of the webcam
+  frame_rate: 5.0           # [Hz] for victims/motion_still_time
+  still_speed: 0.02         # [m/s] below this (and still_turn) the robot stands still
+  still_turn: 0.03          # [rad/s]
+
+thermal_detector:           # rugbot_victims/thermal_detector (Sec. III-D.4)
+  min_temperature: 30.0     # [deg C] the human band
+  max_temperature: 40.0
+  decoy_temperature: 45.0   # a warm region touching anything hotter is a heater
+  min_area: 0.003           # fraction of the image
+  decoy_margin: 2           # [px]
+  horizontal_fov: 0.785     # [rad] of the thermal camera
+
+co2_monitor:                # rugbot_victims/co2_monitor
+  rise: 300.0               # [ppm] above the background that counts as evidence
+  full_evidence: 1500.0     # [ppm] above the background for confidence 1
+  background_rate: 5.0      # [ppm/s] the background climbs at most this fast
+  fresh_air: 420.0          # [ppm] starting background, unless the first reading is lower

@@ -6,6 +6,12 @@
         args="load rugbot_perception/situation $(arg manager) $(arg bond)"/>
   <node pkg="nodelet" type="nodelet" name="autonomy"
         args="load rugbot_autonomy/autonomy $(arg manager) $(arg bond)"/>
+  <node pkg="nodelet" type="nodelet" name="motion_detector"
+        args="load rugbot_victims/motion_detector $(arg manager) $(arg bond)"/>
+  <node pkg="nodelet" type="nodelet" name="thermal_detector"
+        args="load rugbot_victims/thermal_detector $(arg manager) $(arg bond)"/>
+  <node pkg="nodelet" type="nodelet" name="co2_monitor"
+        args="load rugbot_victims/co2_monitor $(arg manager) $(arg bond)"/>
   <node pkg="nodelet" type="nodelet" name="victim_tracker"
         args="load rugbot_victims/victim_tracker $(arg manager) $(arg bond)"/>
 </launch>

@@ -6,7 +6,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib rugbot_msgs geometry_msgs visualization_msgs tf2_ros tf2_geometry_msgs)
+  roscpp nodelet pluginlib rugbot_msgs geometry_msgs visualization_msgs tf2_ros tf2_geometry_msgs tf2_eigen
+  sensor_msgs nav_msgs std_msgs cv_bridge)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -27,11 +28,18 @@ add_library(${PROJECT_NAME}_core
   src/thermal_detector.cpp
   src/blob_locator.cpp
   src/co2_monitor.cpp
+  src/victims_report.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_core PUBLIC ${OpenCV_LIBS})
 
-add_library(${PROJECT_NAME}_nodelets src/nodelets/victim_tracker_nodelet.cpp)
+add_library(${PROJECT_NAME}_nodelets
+  src/ros_conversions.cpp
+  src/nodelets/victim_tracker_nodelet.cpp
+  src/nodelets/motion_detector_nodelet.cpp
+  src/nodelets/thermal_detector_nodelet.cpp
+  src/nodelets/co2_monitor_nodelet.cpp
+)
 target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
@@ -49,6 +57,10 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(${PROJECT_NAME}_tracker_rostest PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_tracker_rostest ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_tracker_rostest ${catkin_EXPORTED_TARGETS})
+  # In the simulator's yellow arena: each victim in view is reported where it is; the decoy is not.
+  foreach(scenario victim1 victim2 victim3 decoy)
+    add_rostest(test/victims_sim_${scenario}.test)
+  endforeach()
 endif()
 
 #############

@@ -16,6 +16,7 @@ void MotionParams::validate() const {
   if (!(min_area > 0.0 && min_area < 1.0)) throw std::invalid_argument("motion: min_area must be in (0, 1)");
   if (confirm_frames < 1) throw std::invalid_argument("motion: confirm_frames must be >= 1");
   if (!(max_jump > 0.0)) throw std::invalid_argument("motion: max_jump must be > 0");
+  if (max_gap < 0) throw std::invalid_argument("motion: max_gap must be >= 0");
 }
 
 MotionDetector::MotionDetector(const MotionParams& params) : params_(params) { params_.validate(); }
@@ -24,7 +25,7 @@ void MotionDetector::reset() {
   previous_.release();
   noise_samples_.clear();
   threshold_ = 0.0;
-  streak_ = 0;
+  streak_ = gap_ = 0;
 }
 
 double MotionDetector::stillTimeNeeded(double frame_rate) const {
@@ -102,9 +103,12 @@ MotionResult MotionDetector::process(const cv::Mat& frame) {
     out.blobs.push_back(std::move(b));
   }
   if (out.blobs.empty()) {
-    streak_ = 0;
+    // A waving or breathing victim stands still at each turn of its movement: a short pause
+    // keeps the streak, a longer one ends it.
+    if (++gap_ > params_.max_gap) streak_ = 0;
     return out;
   }
+  gap_ = 0;
   // The moving region is all of this frame's blobs together: a body moving sideways shows as
   // two crescents, one at each edge, which must count as one victim.
   Blob all;

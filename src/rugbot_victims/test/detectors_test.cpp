@@ -150,6 +150,8 @@ TEST(Co2Monitor, ARiseAboveTheBackgroundIsEvidenceAndTheBackgroundClimbsSlowly) 
   EXPECT_GT(m.update(1170, 30.0), 0.3) << "standing at the victim must not make its plume the background";
   EXPECT_DOUBLE_EQ(m.update(410, 30.5), 0.0);
   EXPECT_DOUBLE_EQ(m.background(), 410);
+  Co2Monitor beside{Co2Params()};  // started next to a victim: its plume is not the background
+  EXPECT_NEAR(beside.update(1000, 0.0), (1000 - 420.0) / 1500.0, 1e-9);
 }
 
 }  // namespace

@@ -7,6 +7,8 @@ struct Co2Params {
   double rise = 300.0;          ///< [ppm] above the background that counts as evidence
   double full_evidence = 1500.0;  ///< [ppm] above the background for confidence 1
   double background_rate = 5.0;   ///< [ppm/s] how fast the background may climb
+  double fresh_air = 420.0;       ///< [ppm] the background to start from, unless the first reading is lower:
+                                  ///< a robot that starts beside a victim must still see its plume
   void validate() const;
 };
 

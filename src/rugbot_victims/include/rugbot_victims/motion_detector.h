@@ -5,16 +5,9 @@
 
 #include <opencv2/core.hpp>
 
-namespace rugbot_victims {
+#include "rugbot_victims/blob.h"
 
-/** @brief A region of the image [pixels of the input frame] and its size. */
-struct Blob {
-  cv::Rect box;
-  cv::Point2d centroid;
-  double area = 0.0;         ///< [pixels of the input frame]
-  double temperature = 0.0;  ///< mean [deg C] (thermal blobs)
-  cv::Mat mask;              ///< CV_8U of the input's size: the blob's pixels (255)
-};
+namespace rugbot_victims {
 
 struct MotionParams {
   int work_width = 160;           ///< frames are reduced to this width first [pixels]
@@ -24,6 +17,7 @@ struct MotionParams {
   double min_area = 0.002;        ///< a blob covers at least this fraction of the image
   int confirm_frames = 3;         ///< consecutive frames with motion at the same place
   double max_jump = 0.15;         ///< [fraction of the width] the blob may move between them
+  int max_gap = 1;                ///< frames without motion a streak survives (a turn of the movement)
   void validate() const;
 };
 
@@ -63,7 +57,7 @@ class MotionDetector {
   double previous_mean_ = 0.0;
   std::vector<double> noise_samples_;
   double threshold_ = 0.0;
-  int streak_ = 0;
+  int streak_ = 0, gap_ = 0;
   cv::Point2d last_centroid_;
 };
 

@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "rugbot_victims/motion_detector.h"
+#include "rugbot_victims/blob.h"
 
 namespace rugbot_victims {
 

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Fuses victim detections into numbered victims on the map, for the operator and rviz.
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <ctime>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -16,7 +19,9 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "rugbot_victims/ros_conversions.h"
 #include "rugbot_victims/victim_tracker.h"
+#include "rugbot_victims/victims_report.h"
 
 namespace rugbot_victims {
 
@@ -26,8 +31,11 @@ class VictimTrackerNodelet : public nodelet::Nodelet {
   void detectionCb(const rugbot_msgs::VictimDetection::ConstPtr& msg);
   bool confirmCb(rugbot_msgs::ConfirmVictim::Request& req, rugbot_msgs::ConfirmVictim::Response& res);
   void publish(const ros::Time& stamp);  // caller holds mutex_
+  /** The detection's image beside the report, the first time a victim is seen by that sensor. */
+  void saveImage(std::uint32_t id, const rugbot_msgs::VictimDetection& msg);  // caller holds mutex_
 
   std::string map_frame_ = "map";
+  double co2_radius_ = 1.5;  // [m] CO2 at the robot supports the victims this close to it
   ros::Subscriber detection_sub_;
   ros::Publisher victims_pub_, markers_pub_;
   ros::ServiceServer confirm_srv_;
@@ -36,7 +44,22 @@ class VictimTrackerNodelet : public nodelet::Nodelet {
 
   std::mutex mutex_;
   std::unique_ptr<VictimTracker> tracker_;
+  std::unique_ptr<VictimsReport> report_;
+  std::vector<std::pair<std::uint32_t, uint8_t>> imaged_;  // (victim, source) with an image saved
 };
+
+namespace {
+/** $ROS_HOME (else ~/.ros)/rugbot/victims/<wall time of the start>: one folder a run. */
+std::string defaultReportDirectory() {
+  const char* ros_home = std::getenv("ROS_HOME");
+  const char* home = std::getenv("HOME");
+  const std::string dir = ros_home ? ros_home : std::string(home ? home : ".") + "/.ros";
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "%Y-%m-%d_%H-%M-%S", std::localtime(&now));
+  return dir + "/rugbot/victims/" + stamp;
+}
+}  // namespace
 
 void VictimTrackerNodelet::onInit() {
   ros::NodeHandle& nh = getNodeHandle();
@@ -44,11 +67,22 @@ void VictimTrackerNodelet::onInit() {
   TrackerParams p;
   pnh.param("map_frame", map_frame_, map_frame_);
   pnh.param("merge_distance", p.merge_distance, p.merge_distance);
+  pnh.param("co2_radius", co2_radius_, co2_radius_);
+  std::string report_dir;
+  pnh.param<std::string>("report_directory", report_dir, "");
   try {
     tracker_ = std::make_unique<VictimTracker>(p);
+    if (!(co2_radius_ > 0.0)) throw std::invalid_argument("co2_radius must be > 0");
   } catch (const std::exception& e) {
     NODELET_FATAL("victim_tracker: bad parameter in %s: %s", pnh.getNamespace().c_str(), e.what());
     return;
+  }
+  try {
+    report_ = std::make_unique<VictimsReport>(report_dir.empty() ? defaultReportDirectory() : report_dir, map_frame_);
+    report_->write({});
+    NODELET_INFO("victim_tracker: the victims report is %s/victims.md", report_->directory().c_str());
+  } catch (const std::exception& e) {
+    NODELET_ERROR("victim_tracker: no victims report: %s", e.what());
   }
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
@@ -59,21 +93,27 @@ void VictimTrackerNodelet::onInit() {
 }
 
 void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::ConstPtr& msg) {
-  if (!msg->has_position) return;  // unlocated evidence (CO2) is not a victim by itself
   if (msg->source > rugbot_msgs::VictimDetection::CO2) {
     NODELET_WARN_THROTTLE(10.0, "victim_tracker: unknown detection source %d", msg->source);
     return;
   }
+  // A located detection is where its position says; unlocated evidence (CO2) is where its
+  // frame's origin is (the robot), and only strengthens victims near it.
   geometry_msgs::PointStamped in, out;
   in.header = msg->header;
-  in.point = msg->position;
+  if (msg->has_position) in.point = msg->position;
   try {
-    out = in.header.frame_id == map_frame_
-              ? in
-              : tf_buffer_->transform(in, map_frame_, ros::Duration(0.2));
+    out = in.header.frame_id == map_frame_ ? in : tf_buffer_->transform(in, map_frame_, ros::Duration(0.2));
   } catch (const tf2::TransformException& e) {
     NODELET_WARN_THROTTLE(10.0, "victim_tracker: cannot place a detection from %s in %s: %s",
                           in.header.frame_id.c_str(), map_frame_.c_str(), e.what());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!msg->has_position) {
+    if (tracker_->support(static_cast<Source>(msg->source), out.point.x, out.point.y, co2_radius_, msg->confidence,
+                          msg->header.stamp.toSec()) > 0)
+      publish(msg->header.stamp);
     return;
   }
   Detection d;
@@ -84,9 +124,32 @@ void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::Const
   d.confidence = msg->confidence;
   d.temperature = msg->temperature;
   d.time = msg->header.stamp.toSec();
-  std::lock_guard<std::mutex> lock(mutex_);
-  tracker_->add(d);
+  const std::uint32_t id = tracker_->add(d);
+  saveImage(id, *msg);
   publish(msg->header.stamp);
+}
+
+void VictimTrackerNodelet::saveImage(std::uint32_t id, const rugbot_msgs::VictimDetection& msg) {
+  if (!report_ || msg.image.data.empty()) return;
+  const std::pair<std::uint32_t, uint8_t> key{id, msg.source};
+  if (std::find(imaged_.begin(), imaged_.end(), key) != imaged_.end()) return;
+  imaged_.push_back(key);
+  const std::string problem = imageProblem(msg.image);
+  if (!problem.empty()) {
+    NODELET_WARN_THROTTLE(10.0, "victim_tracker: the detection's image is unreadable: %s", problem.c_str());
+    return;
+  }
+  try {
+    const sensor_msgs::ImageConstPtr image(new sensor_msgs::Image(msg.image));
+    const bool thermal = msg.source == rugbot_msgs::VictimDetection::THERMAL;
+    const cv::Mat mat = toMat(image, thermal);
+    if (thermal)
+      report_->saveThermal(id, mat);
+    else
+      report_->saveCamera(id, mat);
+  } catch (const std::exception& e) {
+    NODELET_WARN_THROTTLE(10.0, "victim_tracker: the detection's image is unreadable: %s", e.what());
+  }
 }
 
 bool VictimTrackerNodelet::confirmCb(rugbot_msgs::ConfirmVictim::Request& req,
@@ -146,6 +209,13 @@ void VictimTrackerNodelet::publish(const ros::Time& stamp) {
   }
   victims_pub_.publish(array);
   markers_pub_.publish(markers);
+  if (report_) {
+    try {
+      report_->write(tracker_->victims());
+    } catch (const std::exception& e) {
+      NODELET_ERROR_THROTTLE(10.0, "victim_tracker: %s", e.what());
+    }
+  }
 }
 
 }  // namespace rugbot_victims

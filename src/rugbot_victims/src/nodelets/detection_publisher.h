@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What the image detectors share: publishing a located detection with the image it came from.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include <ros/ros.h>
+#include <rugbot_msgs/VictimDetection.h>
+#include <sensor_msgs/Image.h>
+
+#include "rugbot_victims/blob.h"
+#include "rugbot_victims/blob_locator.h"
+#include "rugbot_victims/ros_conversions.h"
+
+namespace rugbot_victims {
+
+/**
+ * @brief Locates `blob` from the depth cloud in the image's frame and publishes the detection;
+ * false with `why` when it has no place (no cloud, nothing measured behind it).
+ */
+inline bool publishLocated(const ros::Publisher& pub, const DepthCloud& depth, double max_cloud_age,
+                           const sensor_msgs::ImageConstPtr& image, const Pinhole& camera, const Blob& blob,
+                           uint8_t source, float confidence, float temperature, std::string* why) {
+  std::vector<Eigen::Vector3f> points;
+  if (!depth.pointsIn(image->header.frame_id, image->header.stamp, max_cloud_age, &points, why)) return false;
+  const auto where = locateBlob(blob.mask, camera, points);
+  if (!where) {
+    *why = "no depth behind the blob";
+    return false;
+  }
+  rugbot_msgs::VictimDetection d;
+  d.header = image->header;
+  d.source = source;
+  d.has_position = true;
+  d.position.x = where->position.x();
+  d.position.y = where->position.y();
+  d.position.z = where->position.z();
+  d.confidence = confidence;
+  d.temperature = temperature;
+  d.image = *image;
+  pub.publish(d);
+  return true;
+}
+
+}  // namespace rugbot_victims
