@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rugbot_driver</depend>
   <depend>rugbot_perception</depend>
+  <depend>rugbot_victims</depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>
   <depend>sensor_msgs</depend>

@@ -26,11 +26,15 @@ bool Pinhole::project(const Eigen::Vector3f& p, cv::Point* pixel) const {
 
 std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,
                                    int min_support) {
-  if (mask.empty() || mask.type() != CV_8UC1 || mask.cols != camera.width || mask.rows != camera.height) return {};
+  if (mask.empty() || mask.type() != CV_8UC1 || camera.width <= 0 || camera.height <= 0) return {};
+  // The mask may be a reduction of the image (the motion detector works on a smaller one).
+  const double sx = static_cast<double>(mask.cols) / camera.width, sy = static_cast<double>(mask.rows) / camera.height;
   std::vector<float> xs, ys, zs;
   cv::Point px;
   for (const Eigen::Vector3f& p : points) {
-    if (!p.allFinite() || !camera.project(p, &px) || !mask.at<uint8_t>(px)) continue;
+    if (!p.allFinite() || !camera.project(p, &px)) continue;
+    const int mx = std::min(mask.cols - 1, static_cast<int>(px.x * sx)), my = std::min(mask.rows - 1, static_cast<int>(px.y * sy));
+    if (!mask.at<uint8_t>(my, mx)) continue;
     xs.push_back(p.x());
     ys.push_back(p.y());
     zs.push_back(p.z());

@@ -43,12 +43,14 @@ MotionResult MotionDetector::process(const cv::Mat& frame) {
   // Reduce first: every later step then costs a sixteenth of the full frame's.
   const int w = std::min(params_.work_width, frame.cols);
   const int h = std::max(1, frame.rows * w / frame.cols);
+  // Grey first: OpenCV's area reduction of one channel costs a third of three (0.1 against 0.29 ms
+  // at 640 x 480), more than the conversion at full size adds.
+  const cv::Mat* grey_full = &frame;
   if (frame.channels() == 3) {
-    cv::resize(frame, scaled_, cv::Size(w, h), 0, 0, cv::INTER_AREA);
-    cv::cvtColor(scaled_, grey_, cv::COLOR_BGR2GRAY);
-  } else {
-    cv::resize(frame, grey_, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+    cv::cvtColor(frame, scaled_, cv::COLOR_BGR2GRAY);
+    grey_full = &scaled_;
   }
+  cv::resize(*grey_full, grey_, cv::Size(w, h), 0, 0, cv::INTER_AREA);
   MotionResult out;
   const double mean = std::max(1.0, cv::mean(grey_)[0]);
   if (previous_.empty()) {
@@ -98,8 +100,7 @@ MotionResult MotionDetector::process(const cv::Mat& frame) {
             cv::Rect(0, 0, frame.cols, frame.rows);
     b.centroid = cv::Point2d(centroids.at<double>(i, 0) * scale, centroids.at<double>(i, 1) * scale);
     b.area = stats.at<int>(i, cv::CC_STAT_AREA) * scale * scale;
-    cv::Mat small = labels == i;
-    cv::resize(small, b.mask, frame.size(), 0, 0, cv::INTER_NEAREST);
+    b.mask = labels == i;  // at the reduced size: locateBlob scales it
     out.blobs.push_back(std::move(b));
   }
   if (out.blobs.empty()) {
@@ -112,7 +113,7 @@ MotionResult MotionDetector::process(const cv::Mat& frame) {
   // The moving region is all of this frame's blobs together: a body moving sideways shows as
   // two crescents, one at each edge, which must count as one victim.
   Blob all;
-  all.mask = cv::Mat::zeros(frame.size(), CV_8U);
+  all.mask = cv::Mat::zeros(mask_.size(), CV_8U);
   all.box = out.blobs.front().box;
   for (const Blob& b : out.blobs) {
     all.mask |= b.mask;

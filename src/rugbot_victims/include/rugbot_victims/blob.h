@@ -11,7 +11,7 @@ struct Blob {
   cv::Point2d centroid;
   double area = 0.0;         ///< [pixels of the input frame]
   double temperature = 0.0;  ///< mean [deg C] (thermal blobs)
-  cv::Mat mask;              ///< CV_8U of the input's size: the blob's pixels (255)
+  cv::Mat mask;              ///< CV_8U, the blob's pixels (255); the image's size or a reduction of it
 };
 
 }  // namespace rugbot_victims

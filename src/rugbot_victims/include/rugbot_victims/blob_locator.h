@@ -30,7 +30,7 @@ struct Location {
 /**
  * Locates an image blob in 3D from a depth cloud already in the camera's frame (the SwissRanger
  * cloud moved there with tf): the per-axis median of the points that project into the blob's
- * mask. Needs at least `min_support` of them; a blob nothing was measured behind has no place.
+ * mask (which may be a reduction of the camera's image). Needs at least `min_support` of them; a blob nothing was measured behind has no place.
  */
 std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,
                                    int min_support = 5);
