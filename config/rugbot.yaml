@@ -41,6 +41,9 @@ situation:                  # rugbot_perception/situation
     roll_max: 0.61
     pitch_warn: 0.44
     pitch_max: 0.70
+  victims:                  # the victim flags, from rugbot_victims/victim_tracker's `victims`
+    recent: 2.0             # [s] IrDetectedVictim / MotionDetectorDetectedVictim last this long
+    wait_timeout: 60.0      # [s] DetectedVictimWaitingForUser: how long a pending victim waits
   priorities:               # static flag priorities S.f_i.p
     obstacle: 0.5
     ditch: 0.9

@@ -27,6 +27,7 @@ add_library(${PROJECT_NAME}_core
   src/stuck_detector.cpp
   src/attitude_monitor.cpp
   src/inclined_laser_hazards.cpp
+  src/victim_flags.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 

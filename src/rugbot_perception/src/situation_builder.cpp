@@ -74,4 +74,15 @@ void SituationBuilder::applyStall(bool left, bool right, bool flipper, Situation
   f[Direction::kFront] = flipper ? 1.0 : 0.0;
 }
 
+void SituationBuilder::applyVictims(const VictimFlags& v, Situation* situation) {
+  auto set = [situation](Flag flag, bool on) {
+    FlagState& f = (*situation)[flag];
+    f.set = on;
+    f.severity = on ? 1.0 : 0.0;
+  };
+  set(Flag::kIrDetectedVictim, v.ir);
+  set(Flag::kMotionDetectorDetectedVictim, v.motion);
+  set(Flag::kDetectedVictimWaitingForUser, v.waiting);
+}
+
 }  // namespace rugbot_perception

@@ -60,3 +60,36 @@ TEST(SituationBuilder, StuckAttitudeAndStallFlags) {
   SituationBuilder::applyStall(false, false, false, &s);
   EXPECT_FALSE(s[Flag::kMotorsStalling].set);
 }
+
+namespace rugbot_perception {
+TEST(VictimFlags, PendingVictimsRaiseTheirDetectorsFlagsAndWaitForTheOperator) {
+  VictimFlagParams p;
+  VictimSummary warm;
+  warm.thermal_evidence = 0.8;
+  warm.first_seen = 10.0;
+  warm.last_seen = 12.0;
+  VictimSummary moving = warm;
+  moving.thermal_evidence = 0.0;
+  moving.motion_evidence = 0.7;
+  VictimFlags f = victimFlags({warm}, 13.0, p);
+  EXPECT_TRUE(f.ir);
+  EXPECT_FALSE(f.motion);
+  EXPECT_TRUE(f.waiting);
+  f = victimFlags({warm, moving}, 14.5, p);  // 2.5 s after the last sighting: no longer "just now"
+  EXPECT_FALSE(f.ir || f.motion);
+  EXPECT_TRUE(f.waiting);
+  EXPECT_FALSE(victimFlags({warm}, 70.1, p).waiting) << "the wait for the operator times out";
+  warm.pending = false;  // confirmed or discarded
+  f = victimFlags({warm}, 12.5, p);
+  EXPECT_FALSE(f.ir || f.motion || f.waiting);
+
+  SituationBuilder b{SituationParams()};
+  Situation s = b.empty();
+  SituationBuilder::applyVictims(VictimFlags{true, false, true}, &s);
+  EXPECT_TRUE(s[Flag::kIrDetectedVictim].set);
+  EXPECT_DOUBLE_EQ(s[Flag::kIrDetectedVictim].severity, 1.0);
+  EXPECT_FALSE(s[Flag::kMotionDetectorDetectedVictim].set);
+  EXPECT_TRUE(s[Flag::kDetectedVictimWaitingForUser].set);
+  EXPECT_DOUBLE_EQ(s[Flag::kDetectedVictimWaitingForUser].priority, 1.0);
+}
+}  // namespace rugbot_perception

@@ -7,6 +7,7 @@
 #include <ros/ros.h>
 #include <rugbot_msgs/MotorStatus.h>
 #include <rugbot_msgs/Situation.h>
+#include <rugbot_msgs/VictimArray.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
 
@@ -130,6 +131,37 @@ TEST(SituationNodelet, UnreadableAndMismatchedScansAreBlockedAndTheNodeletGoesOn
   ASSERT_TRUE(answer);
   EXPECT_NEAR(answer->flags[rugbot_msgs::SituationFlag::OBSTACLE].directional[rugbot_msgs::SituationFlag::FRONT], 0.625, 1e-5);
   EXPECT_FLOAT_EQ(answer->flags[rugbot_msgs::SituationFlag::OBSTACLE].directional[rugbot_msgs::SituationFlag::LEFT], 0.0f);
+}
+
+TEST(SituationNodelet, APendingWarmVictimRaisesTheVictimFlags) {
+  ros::NodeHandle nh;
+  ros::Publisher victims = nh.advertise<rugbot_msgs::VictimArray>("victims", 1, /*latch=*/true);
+  rugbot_msgs::VictimArray a;
+  rugbot_msgs::Victim v;
+  v.id = 1;
+  v.state = rugbot_msgs::Victim::PENDING;
+  v.thermal_evidence = 0.9f;
+  v.first_seen = ros::Time(199, 0);
+  v.last_seen = ros::Time(200, 0);
+  a.victims.push_back(v);
+  victims.publish(a);
+  sensor_msgs::LaserScan scan;
+  scan.header.frame_id = "laser_front";
+  scan.header.stamp = ros::Time(200, 500000000);
+  scan.angle_min = -2.0944f;
+  scan.angle_increment = 4.1888f / 681;
+  scan.range_min = 0.02f;
+  scan.range_max = 5.6f;
+  scan.ranges.assign(682, 4.0f);
+  rugbot_msgs::Situation::ConstPtr answer;
+  for (int i = 0; i < 40 && !(answer && answer->flags[rugbot_msgs::SituationFlag::IR_DETECTED_VICTIM].set); ++i) {
+    scan.header.stamp += ros::Duration(0.001);
+    answer = answerTo(scan);
+  }
+  ASSERT_TRUE(answer);
+  EXPECT_TRUE(answer->flags[rugbot_msgs::SituationFlag::IR_DETECTED_VICTIM].set);
+  EXPECT_FALSE(answer->flags[rugbot_msgs::SituationFlag::MOTION_DETECTOR_DETECTED_VICTIM].set);
+  EXPECT_TRUE(answer->flags[rugbot_msgs::SituationFlag::DETECTED_VICTIM_WAITING_FOR_USER].set);
 }
 
 int main(int argc, char** argv) {

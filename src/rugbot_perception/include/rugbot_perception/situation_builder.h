@@ -7,6 +7,7 @@
 #include "rugbot_perception/front_laser_severity.h"
 #include "rugbot_perception/inclined_laser_hazards.h"
 #include "rugbot_perception/situation.h"
+#include "rugbot_perception/victim_flags.h"
 
 namespace rugbot_perception {
 
@@ -46,6 +47,8 @@ class SituationBuilder {
   static void applyAttitude(const AttitudeSeverity& attitude, Situation* situation);
   /** @brief Sets MotorsStalling: a stalled track blocks its side, the flipper the front. */
   static void applyStall(bool left, bool right, bool flipper, Situation* situation);
+  /** @brief Sets the three victim flags (severity 1, no direction). */
+  static void applyVictims(const VictimFlags& victims, Situation* situation);
 
  private:
   SituationParams params_;

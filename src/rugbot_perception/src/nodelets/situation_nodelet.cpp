@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Analyses the sensors into the Situation, published at the front laser's rate: front-laser
 // obstacles, inclined-laser obstacles and ditches, Stuck from odometry, RollPitch from the gyro,
-// MotorsStalling from motor_status; and the markers that draw it.
+// MotorsStalling from motor_status, the victim flags from the tracker's `victims`; and the
+// markers that draw it.
 #include <cmath>
 #include <condition_variable>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include <rugbot_msgs/MotorStatus.h>
 #include <rugbot_msgs/Situation.h>
 #include <rugbot_msgs/TrackCommand.h>
+#include <rugbot_msgs/VictimArray.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_srvs/Trigger.h>
@@ -45,6 +47,7 @@ class SituationNodelet : public nodelet::Nodelet {
   void imuCb(const sensor_msgs::Imu::ConstPtr& msg);
   void motorCb(const rugbot_msgs::MotorStatus::ConstPtr& msg);
   void trackCmdCb(const rugbot_msgs::TrackCommand::ConstPtr& msg);
+  void victimsCb(const rugbot_msgs::VictimArray::ConstPtr& msg);
   bool calibrateCb(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
 
   /** Looks up a sensor's pose in base_link once (the mounts are fixed joints of the URDF). */
@@ -64,7 +67,8 @@ class SituationNodelet : public nodelet::Nodelet {
   std::string calibration_file_;
   FrontLaserParams front_params_;
 
-  ros::Subscriber front_sub_, inclined_sub_, odom_sub_, imu_sub_, motor_sub_, cmd_sub_;
+  ros::Subscriber front_sub_, inclined_sub_, odom_sub_, imu_sub_, motor_sub_, cmd_sub_, victims_sub_;
+  VictimFlagParams victim_params_;
   ros::Publisher situation_pub_, markers_pub_;
   ros::ServiceServer calibrate_srv_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
@@ -86,6 +90,7 @@ class SituationNodelet : public nodelet::Nodelet {
   AttitudeSeverity attitude_;
   bool stall_left_ = false, stall_right_ = false, stall_flipper_ = false;
   InclinedHazards inclined_hazards_;
+  std::vector<VictimSummary> victims_;  // from the tracker's latest `victims`
   ros::Time inclined_stamp_;
   // Calibration in progress: the service waits for `calibration_wanted_` scans.
   std::condition_variable calibration_cv_;
@@ -200,6 +205,9 @@ void SituationNodelet::onInit() {
     pnh.param("inclined_laser/calibration_scans", calibration_scans_, calibration_scans_);
     pnh.param("inclined_laser/calibration_timeout", calibration_timeout_, calibration_timeout_);
     pnh.param("inclined_laser/calibration_file", calibration_file_, std::string());
+    pnh.param("victims/recent", victim_params_.recent, victim_params_.recent);
+    pnh.param("victims/wait_timeout", victim_params_.wait_timeout, victim_params_.wait_timeout);
+    victim_params_.validate();
     if (calibration_scans_ < 1) throw std::invalid_argument("inclined_laser/calibration_scans must be >= 1");
     if (!(inclined_max_age_ > 0.0)) throw std::invalid_argument("inclined_laser/max_age must be > 0");
   } catch (const std::exception& e) {
@@ -220,6 +228,7 @@ void SituationNodelet::onInit() {
   imu_sub_ = nh.subscribe("imu/data", 10, &SituationNodelet::imuCb, this);
   motor_sub_ = nh.subscribe("motor_status", 10, &SituationNodelet::motorCb, this);
   cmd_sub_ = nh.subscribe("track_cmd", 10, &SituationNodelet::trackCmdCb, this);
+  victims_sub_ = nh.subscribe("victims", 2, &SituationNodelet::victimsCb, this);
   // The service waits for scans that arrive on the nodelet's own queue: it must run on another.
   calibrate_srv_ = getMTPrivateNodeHandle().advertiseService("calibrate_inclined_laser",
                                                             &SituationNodelet::calibrateCb, this);
@@ -274,6 +283,21 @@ void SituationNodelet::trackCmdCb(const rugbot_msgs::TrackCommand::ConstPtr& msg
   // A robot that is not asked to move is standing, not stuck: restart the window.
   driving_ = std::abs(msg->left) >= min_drive_speed_ || std::abs(msg->right) >= min_drive_speed_;
   if (!driving_) stuck_->reset();
+}
+
+void SituationNodelet::victimsCb(const rugbot_msgs::VictimArray::ConstPtr& msg) {
+  std::vector<VictimSummary> v;
+  for (const rugbot_msgs::Victim& m : msg->victims) {
+    VictimSummary s;
+    s.pending = m.state == rugbot_msgs::Victim::PENDING;
+    s.thermal_evidence = m.thermal_evidence;
+    s.motion_evidence = m.motion_evidence;
+    s.first_seen = m.first_seen.toSec();
+    s.last_seen = m.last_seen.toSec();
+    v.push_back(s);
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  victims_ = std::move(v);
 }
 
 void SituationNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -416,6 +440,7 @@ void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) 
     SituationBuilder::applyStuck(stuck_->stuck(), &s);
     SituationBuilder::applyAttitude(attitude_, &s);
     SituationBuilder::applyStall(stall_left_, stall_right_, stall_flipper_, &s);
+    SituationBuilder::applyVictims(victimFlags(victims_, msg->header.stamp.toSec(), victim_params_), &s);
   }
   std_msgs::Header header = msg->header;
   header.frame_id = base_frame_;
