@@ -59,6 +59,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_tracker_rostest ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_tracker_rostest ${catkin_EXPORTED_TARGETS})
   # In the simulator's yellow arena: each victim in view is reported where it is; the decoy is not.
+  add_rostest(test/detectors.test)
   foreach(scenario victim1 victim2 victim3 decoy)
     add_rostest(test/victims_sim_${scenario}.test)
   endforeach()
