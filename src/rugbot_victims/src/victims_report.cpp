@@ -14,6 +14,17 @@ namespace rugbot_victims {
 
 namespace fs = std::filesystem;
 
+namespace {
+/** Robot cameras are small (160 x 120 here): enlarged without smoothing to at least 480 wide, for reading. */
+cv::Mat forReading(const cv::Mat& image) {
+  if (image.cols >= 480) return image;
+  const int k = (480 + image.cols - 1) / image.cols;
+  cv::Mat big;
+  cv::resize(image, big, cv::Size(image.cols * k, image.rows * k), 0, 0, cv::INTER_NEAREST);
+  return big;
+}
+}  // namespace
+
 VictimsReport::VictimsReport(const std::string& directory, const std::string& map_frame)
     : directory_(directory), map_frame_(map_frame) {
   std::error_code ec;
@@ -48,7 +59,7 @@ void VictimsReport::write(const std::vector<Victim>& victims) const {
 
 std::string VictimsReport::saveCamera(std::uint32_t id, const cv::Mat& image) {
   const std::string name = "victim_" + std::to_string(id) + "_camera.png";
-  if (image.empty() || !cv::imwrite((fs::path(directory_) / name).string(), image)) return "";
+  if (image.empty() || !cv::imwrite((fs::path(directory_) / name).string(), forReading(image))) return "";
   images_.emplace_back(id, name);
   return name;
 }
@@ -59,7 +70,7 @@ std::string VictimsReport::saveThermal(std::uint32_t id, const cv::Mat& celsius)
   celsius.convertTo(grey, CV_8U, 255.0 / 30.0, -15.0 * 255.0 / 30.0);  // 15 deg C -> 0, 45 -> 255
   cv::applyColorMap(grey, colour, cv::COLORMAP_INFERNO);
   const std::string name = "victim_" + std::to_string(id) + "_thermal.png";
-  if (!cv::imwrite((fs::path(directory_) / name).string(), colour)) return "";
+  if (!cv::imwrite((fs::path(directory_) / name).string(), forReading(colour))) return "";
   images_.emplace_back(id, name);
   return name;
 }

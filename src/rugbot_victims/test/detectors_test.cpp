@@ -156,3 +156,39 @@ TEST(Co2Monitor, ARiseAboveTheBackgroundIsEvidenceAndTheBackgroundClimbsSlowly) 
 
 }  // namespace
 }  // namespace rugbot_victims
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "rugbot_victims/victims_report.h"
+
+namespace rugbot_victims {
+TEST(VictimsReport, ATableAndTheImagesARescueTeamCanRead) {
+  const std::string dir = ::testing::TempDir() + "rugbot_report_test";
+  std::filesystem::remove_all(dir);
+  VictimsReport report(dir, "map");
+  Victim v;
+  v.id = 1;
+  v.x = 2.0;
+  v.y = -1.5;
+  v.evidence = {0.5, 0.9, 0.0};
+  v.detections = 7;
+  v.temperature = 36.5;
+  v.first_seen = 10.0;
+  v.last_seen = 12.0;
+  cv::Mat thermal(120, 160, CV_32FC1, cv::Scalar(20.0f));
+  EXPECT_EQ(report.saveThermal(1, thermal), "victim_1_thermal.png");
+  EXPECT_EQ(report.saveCamera(1, cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 128, 255))), "victim_1_camera.png");
+  report.write({v});
+  std::ifstream f(dir + "/victims.md");
+  std::stringstream text;
+  text << f.rdbuf();
+  EXPECT_NE(text.str().find("| 1 | pending | 2.00 | -1.50 |"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("[victim_1_camera.png](victim_1_camera.png)"), std::string::npos);
+  EXPECT_EQ(cv::imread(dir + "/victim_1_camera.png").cols, 480) << "enlarged for reading";
+  EXPECT_THROW(VictimsReport("/proc/rugbot-no-such-dir/x", "map"), std::runtime_error);
+}
+}  // namespace rugbot_victims
