@@ -5,15 +5,30 @@
 #include <cmath>
 #include <string>
 
+#include <memory>
+
 #include <ros/ros.h>
 #include <rugbot_msgs/VictimDetection.h>
 #include <sensor_msgs/Image.h>
+#include <tf2_ros/transform_listener.h>
 
 #include "rugbot_victims/blob.h"
 #include "rugbot_victims/blob_locator.h"
 #include "rugbot_victims/ros_conversions.h"
 
 namespace rugbot_victims {
+
+/** The SwissRanger cloud and the tf to place it: what every locating detector subscribes to. */
+struct DepthSource {
+  explicit DepthSource(ros::NodeHandle& nh)
+      : listener(buffer, nh), depth(buffer),
+        sub(nh.subscribe<sensor_msgs::PointCloud2>("swissranger/points", 1,
+                                                   [this](const sensor_msgs::PointCloud2ConstPtr& m) { depth.set(m); })) {}
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener;
+  DepthCloud depth;
+  ros::Subscriber sub;
+};
 
 /**
  * @brief Locates `blob` from the depth cloud in the image's frame and publishes the detection;

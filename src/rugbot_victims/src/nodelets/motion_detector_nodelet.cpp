@@ -8,7 +8,6 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
-#include <tf2_ros/transform_listener.h>
 
 #include "detection_publisher.h"
 #include "rugbot_victims/motion_detector.h"
@@ -25,11 +24,9 @@ class MotionDetectorNodelet : public nodelet::Nodelet {
   double still_speed_ = 0.02, still_turn_ = 0.03;  // [m/s], [rad/s] below these the robot stands
   double max_cloud_age_ = 0.3;  // [s]
   float confidence_ = 0.7f;
-  ros::Subscriber image_sub_, odom_sub_, cloud_sub_;
+  ros::Subscriber image_sub_, odom_sub_;
   ros::Publisher detection_pub_, still_time_pub_;
-  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  std::unique_ptr<DepthCloud> depth_;
+  std::unique_ptr<DepthSource> depth_;
   std::mutex mutex_;
   std::unique_ptr<MotionDetector> detector_;
   bool still_ = false;
@@ -60,9 +57,7 @@ void MotionDetectorNodelet::onInit() {
     NODELET_FATAL("motion_detector: bad parameter in %s: %s", pnh.getNamespace().c_str(), e.what());
     return;
   }
-  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
-  depth_ = std::make_unique<DepthCloud>(*tf_buffer_);
+  depth_ = std::make_unique<DepthSource>(nh);
   detection_pub_ = nh.advertise<rugbot_msgs::VictimDetection>("victim_detections", 10);
   // How long autonomy must keep the robot still for the detector to see a victim.
   still_time_pub_ = nh.advertise<std_msgs::Float64>("victims/motion_still_time", 1, /*latch=*/true);
@@ -70,8 +65,6 @@ void MotionDetectorNodelet::onInit() {
   t.data = detector_->stillTimeNeeded(rate);
   still_time_pub_.publish(t);
   odom_sub_ = nh.subscribe("odom", 10, &MotionDetectorNodelet::odomCb, this);
-  cloud_sub_ = nh.subscribe<sensor_msgs::PointCloud2>("swissranger/points", 1,
-                                                      [this](const sensor_msgs::PointCloud2ConstPtr& m) { depth_->set(m); });
   image_sub_ = nh.subscribe("camera/image_raw", 2, &MotionDetectorNodelet::imageCb, this);
 }
 
@@ -102,7 +95,7 @@ void MotionDetectorNodelet::imageCb(const sensor_msgs::ImageConstPtr& msg) {
   if (!r.victim) return;
   std::string why;
   const Pinhole camera = Pinhole::fromFov(static_cast<int>(msg->width), static_cast<int>(msg->height), horizontal_fov_);
-  if (!publishLocated(detection_pub_, *depth_, max_cloud_age_, msg, camera, r.victim_blob,
+  if (!publishLocated(detection_pub_, depth_->depth, max_cloud_age_, msg, camera, r.victim_blob,
                       rugbot_msgs::VictimDetection::MOTION, confidence_, NAN, &why))
     NODELET_WARN_THROTTLE(5.0, "motion_detector: motion seen but not placed: %s", why.c_str());
 }

@@ -4,7 +4,6 @@
 
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
-#include <tf2_ros/transform_listener.h>
 
 #include "detection_publisher.h"
 #include "rugbot_victims/thermal_detector.h"
@@ -19,11 +18,9 @@ class ThermalDetectorNodelet : public nodelet::Nodelet {
   double horizontal_fov_ = 0.785;  // [rad] of the thermal camera
   double max_cloud_age_ = 0.3;     // [s]
   float confidence_ = 0.8f;
-  ros::Subscriber image_sub_, cloud_sub_;
+  ros::Subscriber image_sub_;
   ros::Publisher detection_pub_;
-  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
-  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  std::unique_ptr<DepthCloud> depth_;
+  std::unique_ptr<DepthSource> depth_;
   std::unique_ptr<ThermalDetector> detector_;
 };
 
@@ -44,12 +41,8 @@ void ThermalDetectorNodelet::onInit() {
     NODELET_FATAL("thermal_detector: bad parameter in %s: %s", pnh.getNamespace().c_str(), e.what());
     return;
   }
-  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
-  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
-  depth_ = std::make_unique<DepthCloud>(*tf_buffer_);
+  depth_ = std::make_unique<DepthSource>(nh);
   detection_pub_ = nh.advertise<rugbot_msgs::VictimDetection>("victim_detections", 10);
-  cloud_sub_ = nh.subscribe<sensor_msgs::PointCloud2>("swissranger/points", 1,
-                                                      [this](const sensor_msgs::PointCloud2ConstPtr& m) { depth_->set(m); });
   image_sub_ = nh.subscribe("thermal/image_raw", 2, &ThermalDetectorNodelet::imageCb, this);
 }
 
@@ -70,7 +63,7 @@ void ThermalDetectorNodelet::imageCb(const sensor_msgs::ImageConstPtr& msg) {
   const Pinhole camera = Pinhole::fromFov(static_cast<int>(msg->width), static_cast<int>(msg->height), horizontal_fov_);
   for (const Blob& b : blobs) {
     std::string why;
-    if (!publishLocated(detection_pub_, *depth_, max_cloud_age_, msg, camera, b, rugbot_msgs::VictimDetection::THERMAL,
+    if (!publishLocated(detection_pub_, depth_->depth, max_cloud_age_, msg, camera, b, rugbot_msgs::VictimDetection::THERMAL,
                         confidence_, static_cast<float>(b.temperature), &why))
       NODELET_WARN_THROTTLE(5.0, "thermal_detector: a warm blob (%.1f deg C) not placed: %s", b.temperature, why.c_str());
   }
