@@ -29,3 +29,10 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc video)
 add_executable(motion_bench src/motion_bench.cpp)
 target_include_directories(motion_bench PRIVATE ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(motion_bench ${catkin_LIBRARIES} ${OpenCV_LIBS})
+
+add_executable(octomap_bench src/octomap_bench.cpp)
+target_include_directories(octomap_bench PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(octomap_bench ${catkin_LIBRARIES})
+target_compile_definitions(octomap_bench PRIVATE
+  RUGBOT_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../worlds"
+  RUGBOT_URDF="${CMAKE_CURRENT_SOURCE_DIR}/../urdf/rugbot.urdf")

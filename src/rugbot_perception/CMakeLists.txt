@@ -10,7 +10,8 @@ find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib rugbot_msgs sen
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions ${PROJECT_NAME}_octomap
+  DEPENDS OCTOMAP
   CATKIN_DEPENDS rugbot_msgs sensor_msgs visualization_msgs
 )
 
@@ -30,6 +31,13 @@ add_library(${PROJECT_NAME}_core
   src/victim_flags.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+
+# ROS-free 3D mapping: the fast OctoMap inserter (octomap, Eigen).
+find_package(octomap REQUIRED)
+find_package(Eigen3 REQUIRED)
+add_library(${PROJECT_NAME}_octomap src/octomap_inserter.cpp)
+target_include_directories(${PROJECT_NAME}_octomap PUBLIC include ${OCTOMAP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(${PROJECT_NAME}_octomap PUBLIC ${OCTOMAP_LIBRARIES})
 
 # Message <-> core conversions and the Situation's markers, shared with the autonomy.
 add_library(${PROJECT_NAME}_conversions src/conversions.cpp src/situation_markers.cpp)
@@ -53,6 +61,9 @@ if(CATKIN_ENABLE_TESTING)
     test/inclined_laser_hazards_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
+  catkin_add_gtest(${PROJECT_NAME}_octomap_test test/octomap_inserter_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_octomap_test ${PROJECT_NAME}_octomap gtest_main)
+
   catkin_add_gtest(${PROJECT_NAME}_markers_test test/situation_markers_test.cpp)
   target_link_libraries(${PROJECT_NAME}_markers_test ${PROJECT_NAME}_conversions gtest_main)
 
@@ -68,7 +79,7 @@ endif()
 ## Install ##
 #############
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions ${PROJECT_NAME}_nodelets
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions ${PROJECT_NAME}_octomap ${PROJECT_NAME}_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
