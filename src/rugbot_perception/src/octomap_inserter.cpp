@@ -22,28 +22,40 @@ int64_t OctomapInserter::cell(const octomap::OcTreeKey& k) const {
 
 void OctomapInserter::castFree(const octomap::point3d& origin, const octomap::point3d& end,
                                const octomap::OcTreeKey& key_origin) {
-  // OcTreeBaseImpl::computeRayKeys, step for step, without the KeyRay: the same voxels in the
-  // same order, each marked in the grid as it is met.
+  // OcTreeBaseImpl::computeRayKeys, step for step (the same voxels in the same order), without
+  // the KeyRay: the key is kept packed in one integer and the grid cell as a running index, so
+  // a step is a few additions and one byte test.
   octomap::OcTreeKey key_end;
   if (!tree_->coordToKeyChecked(end, key_end) || key_origin == key_end) return;
-  auto mark = [this](const octomap::OcTreeKey& k) {
-    const int64_t c = cell(k);
-    if (c < 0 || (grid_[c] & (kFree | kOccupied))) return;
-    grid_[c] |= kFree;
-    touched_.push_back(k);
+  const auto pack = [](const octomap::OcTreeKey& k) {
+    return static_cast<uint64_t>(k[0]) | static_cast<uint64_t>(k[1]) << 16 | static_cast<uint64_t>(k[2]) << 32;
   };
-  mark(key_origin);
+  const int64_t stride[3] = {1, size_[0], static_cast<int64_t>(size_[0]) * size_[1]};
+  int64_t index = cell(key_origin);
+  uint64_t current = pack(key_origin);
+  const uint64_t last = pack(key_end);
+  auto mark = [&] {
+    uint8_t& g = grid_[index];
+    if (g & (kFree | kOccupied)) return;
+    g |= kFree;
+    touched_.emplace_back(static_cast<octomap::key_type>(current), static_cast<octomap::key_type>(current >> 16),
+                          static_cast<octomap::key_type>(current >> 32));
+  };
+  mark();
   octomap::point3d direction = end - origin;
   const float length = static_cast<float>(direction.norm());
   direction /= length;
   int step[3];
+  int64_t index_step[3];
+  uint64_t key_step[3];
   double t_max[3], t_delta[3];
-  octomap::OcTreeKey current = key_origin;
   const double resolution = tree_->getResolution();
   for (int i = 0; i < 3; ++i) {
     step[i] = direction(i) > 0.0 ? 1 : (direction(i) < 0.0 ? -1 : 0);
+    index_step[i] = step[i] * stride[i];
+    key_step[i] = static_cast<uint64_t>(static_cast<int64_t>(step[i])) << (16 * i);  // wraps like a signed add
     if (step[i] != 0) {
-      double border = tree_->keyToCoord(current[i]);
+      double border = tree_->keyToCoord(key_origin[i]);
       border += static_cast<float>(step[i] * resolution * 0.5);
       t_max[i] = (border - origin(i)) / direction(i);
       t_delta[i] = resolution / std::fabs(direction(i));
@@ -53,11 +65,12 @@ void OctomapInserter::castFree(const octomap::point3d& origin, const octomap::po
   }
   while (true) {
     const int dim = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    current[dim] += step[dim];
+    current += key_step[dim];
+    index += index_step[dim];
     t_max[dim] += t_delta[dim];
-    if (current == key_end) return;
+    if (current == last) return;
     if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) return;
-    mark(current);
+    mark();
   }
 }
 
@@ -114,38 +127,75 @@ void OctomapInserter::insert(const std::vector<Eigen::Vector3f>& points, const E
   for (std::size_t i = 0; i < rays.size(); ++i)
     if (cast[i]) castFree(origin, rays[i].end, key_origin);
 
-  updateLeaves();
-  updateInnerNodes();
+  updateTree();
 }
 
-void OctomapInserter::updateLeaves() {
-  // In the grid's order (x fastest), consecutive voxels share all but the last levels of their
-  // path from the root: keep the path and descend only from where two keys part. The stock
-  // updateNode walks from the root twice per voxel (a search, then the update).
-  octomap::OcTreeNode* path[kDepth + 1];
-  int valid = -1;  // path[0..valid] belongs to `previous`
-  octomap::OcTreeKey previous;
+namespace {
+/** The bits of a 16-bit value spread to every third of 48. */
+uint64_t spread(uint64_t v) {
+  v = (v | (v << 16)) & 0x0000FF0000FFull;
+  v = (v | (v << 8)) & 0x00F00F00F00Full;
+  v = (v | (v << 4)) & 0x0C30C30C30C3ull;
+  v = (v | (v << 2)) & 0x249249249249ull;
+  return v;
+}
+/** Morton code in octomap's child order (the x, y, z bits of a level make its child index). */
+uint64_t morton(const octomap::OcTreeKey& k) { return spread(k[0]) | (spread(k[1]) << 1) | (spread(k[2]) << 2); }
+octomap::OcTreeKey unmorton(uint64_t m) {
+  auto compact = [](uint64_t v) {
+    v &= 0x249249249249ull;
+    v = (v ^ (v >> 2)) & 0x0C30C30C30C3ull;
+    v = (v ^ (v >> 4)) & 0x00F00F00F00Full;
+    v = (v ^ (v >> 8)) & 0x0000FF0000FFull;
+    v = (v ^ (v >> 16)) & 0x00000000FFFFull;
+    return static_cast<octomap::key_type>(v);
+  };
+  return octomap::OcTreeKey(compact(m), compact(m >> 1), compact(m >> 2));
+}
+
+/** LSD radix sort of 49-bit codes, 11 bits a pass: a third of std::sort's time at 30k codes. */
+void radixSort(std::vector<uint64_t>* v, std::vector<uint64_t>* scratch) {
+  constexpr int kBits = 11, kBuckets = 1 << kBits;
+  scratch->resize(v->size());
+  for (int shift = 0; shift < 49; shift += kBits) {
+    std::size_t count[kBuckets + 1] = {0};
+    for (uint64_t x : *v) ++count[((x >> shift) & (kBuckets - 1)) + 1];
+    for (int i = 0; i < kBuckets; ++i) count[i + 1] += count[i];
+    for (uint64_t x : *v) (*scratch)[count[(x >> shift) & (kBuckets - 1)]++] = x;
+    v->swap(*scratch);
+  }
+}
+}  // namespace
+
+void OctomapInserter::updateTree() {
+  // In Morton order the voxels come in the tree's own depth-first order: consecutive ones share
+  // the path from the root down to where they part, so each descends only from there, and a
+  // subtree, once left, is never entered again: its inner nodes are final and take their
+  // children's occupancy as the pass leaves them. The stock updateNode walks from the root
+  // twice per voxel (a search, then the update) and refreshes every inner node on the way.
+  codes_.clear();
+  for (std::size_t i = 0; i < touched_.size(); ++i)
+    codes_.push_back(morton(touched_[i]) << 1 | static_cast<uint64_t>(i < occupied_count_));
+  radixSort(&codes_, &scratch_);
+  if (codes_.empty()) return;
+  if (!tree_->getRoot()) tree_->updateNode(unmorton(codes_[0] >> 1), static_cast<bool>(codes_[0] & 1), /*lazy_eval=*/true);
   const float hit = tree_->getProbHitLog(), miss = tree_->getProbMissLog();
-  const std::size_t cells = grid_.size();
-  for (std::size_t c = 0; c < cells; ++c) {
-    const uint8_t g = grid_[c];
-    if (!(g & (kFree | kOccupied))) continue;
-    const int x = static_cast<int>(c % size_[0]), y = static_cast<int>((c / size_[0]) % size_[1]),
-              z = static_cast<int>(c / (static_cast<std::size_t>(size_[0]) * size_[1]));
-    const octomap::OcTreeKey key(lo_[0] + x, lo_[1] + y, lo_[2] + z);
-    const bool occupied = g & kOccupied;
-    if (!tree_->getRoot()) {  // an empty tree: the stock call makes the root
-      tree_->updateNode(key, occupied, /*lazy_eval=*/true);
-      continue;
-    }
+  octomap::OcTreeNode* path[kDepth + 1];
+  path[0] = tree_->getRoot();
+  uint64_t previous = 0;
+  bool first = true;
+  for (const uint64_t code : codes_) {
+    const uint64_t m = code >> 1;
     int depth = 0;
-    if (valid >= 0) {
-      // Levels shared with the previous key: the leading bits all three coordinates agree on.
-      const unsigned diff = (key[0] ^ previous[0]) | (key[1] ^ previous[1]) | (key[2] ^ previous[2]);
-      const int shared = diff ? kDepth - (32 - __builtin_clz(diff)) : kDepth;
-      depth = std::min(valid, shared);
+    if (!first) {
+      const uint64_t diff = m ^ previous;
+      const int shared = diff ? kDepth - 1 - (63 - __builtin_clzll(diff)) / 3 : kDepth;
+      for (int d = kDepth - 1; d > shared; --d) path[d]->updateOccupancyChildren();  // left for good
+      depth = shared;
     }
-    path[0] = tree_->getRoot();
+    first = false;
+    previous = m;
+    const octomap::OcTreeKey key = unmorton(m);
     octomap::OcTreeNode* node = path[depth];
     bool created = false;  // `node` was made just now, on this descent
     for (; depth < kDepth; ++depth) {
@@ -163,35 +213,9 @@ void OctomapInserter::updateLeaves() {
       node = tree_->getNodeChild(node, pos);
       path[depth + 1] = node;
     }
-    valid = kDepth;
-    previous = key;
-    tree_->updateNodeLogOdds(node, occupied ? hit : miss);
+    tree_->updateNodeLogOdds(node, (code & 1) ? hit : miss);
   }
-}
-
-void OctomapInserter::updateInnerNodes() {
-  // Level by level up the tree, each changed node's parent once: a dense grid at the level
-  // removes the duplicates, as for the leaves.
-  std::vector<octomap::OcTreeKey> level = touched_, parents;
-  std::vector<uint8_t> seen;
-  for (int up = 1; up <= kDepth && !level.empty(); ++up) {
-    int lo[3], size[3];
-    for (int i = 0; i < 3; ++i) {
-      lo[i] = lo_[i] >> up;
-      size[i] = ((lo_[i] + size_[i] - 1) >> up) - lo[i] + 1;
-    }
-    seen.assign(static_cast<std::size_t>(size[0]) * size[1] * size[2], 0);
-    parents.clear();
-    for (const octomap::OcTreeKey& k : level) {
-      const std::size_t c = (static_cast<std::size_t>((k[2] >> up) - lo[2]) * size[1] + ((k[1] >> up) - lo[1])) * size[0] +
-                            ((k[0] >> up) - lo[0]);
-      if (seen[c]) continue;
-      seen[c] = 1;
-      parents.push_back(k);  // any key below the parent finds it
-      if (octomap::OcTreeNode* n = tree_->search(k, static_cast<unsigned>(kDepth - up))) n->updateOccupancyChildren();
-    }
-    level.swap(parents);
-  }
+  for (int d = kDepth - 1; d >= 0; --d) path[d]->updateOccupancyChildren();
 }
 
 double voxelAgreement(const octomap::OcTree& a, const octomap::OcTree& b) {

@@ -18,10 +18,10 @@ namespace rugbot_perception {
  *  - casts one ray per occupied endpoint voxel (from the first point in it), with octomap's own
  *    Amanatides-Woo stepping, so a ray visits the voxels stock would;
  *  - removes duplicates in a dense byte grid over the cloud's bounding box instead of hash sets;
- *  - updates the leaves in the grid's order, descending from where consecutive voxels' paths
- *    part instead of from the root (twice) for each, and then only the inner nodes above what
- *    changed, instead of every inner node on every update (or the whole tree, as
- *    updateInnerOccupancy() would).
+ *  - updates the voxels in Morton (depth-first) order, descending only from where consecutive
+ *    voxels' paths part instead of from the root (twice) for each, and refreshes each inner node
+ *    above them once, when the pass leaves it, instead of on every update (or the whole tree,
+ *    as updateInnerOccupancy() would).
  * One ray per voxel is the one difference of substance: rays to the same endpoint voxel differ
  * only near its walls; `bench/octomap_bench` and the gtests measure the agreement (>= 99 %).
  */
@@ -41,8 +41,8 @@ class OctomapInserter {
   void castFree(const octomap::point3d& origin, const octomap::point3d& end, const octomap::OcTreeKey& key_origin);
   /** The grid cell of a key, or -1 outside the grid. */
   int64_t cell(const octomap::OcTreeKey& k) const;
-  void updateLeaves();
-  void updateInnerNodes();
+  /** Leaves and the inner nodes above them, in one depth-first pass over the touched voxels. */
+  void updateTree();
 
   octomap::OcTree* tree_;
   double max_range_;
@@ -50,6 +50,7 @@ class OctomapInserter {
   std::vector<uint8_t> grid_;
   int lo_[3] = {0, 0, 0}, size_[3] = {0, 0, 0};
   std::vector<octomap::OcTreeKey> touched_;
+  std::vector<uint64_t> codes_, scratch_;  // Morton code << 1 | occupied, sorted
   std::size_t occupied_count_ = 0;
 };
 
