@@ -30,9 +30,10 @@ add_executable(motion_bench src/motion_bench.cpp)
 target_include_directories(motion_bench PRIVATE ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(motion_bench ${catkin_LIBRARIES} ${OpenCV_LIBS})
 
+find_package(PCL REQUIRED COMPONENTS common filters)
 add_executable(octomap_bench src/octomap_bench.cpp)
-target_include_directories(octomap_bench PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(octomap_bench ${catkin_LIBRARIES})
+target_include_directories(octomap_bench PRIVATE ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${PCL_INCLUDE_DIRS})
+target_link_libraries(octomap_bench ${catkin_LIBRARIES} ${PCL_LIBRARIES})
 target_compile_definitions(octomap_bench PRIVATE
   RUGBOT_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../worlds"
   RUGBOT_URDF="${CMAKE_CURRENT_SOURCE_DIR}/../urdf/rugbot.urdf")

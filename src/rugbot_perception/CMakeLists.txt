@@ -11,7 +11,7 @@ find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib rugbot_msgs sen
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_conversions ${PROJECT_NAME}_octomap
-  DEPENDS OCTOMAP
+  DEPENDS OCTOMAP PCL
   CATKIN_DEPENDS rugbot_msgs sensor_msgs visualization_msgs
 )
 
@@ -32,12 +32,13 @@ add_library(${PROJECT_NAME}_core
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
-# ROS-free 3D mapping: the fast OctoMap inserter (octomap, Eigen).
+# ROS-free 3D mapping: the depth sensors' filter chain (PCL) and the fast OctoMap inserter.
 find_package(octomap REQUIRED)
 find_package(Eigen3 REQUIRED)
-add_library(${PROJECT_NAME}_octomap src/octomap_inserter.cpp)
-target_include_directories(${PROJECT_NAME}_octomap PUBLIC include ${OCTOMAP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(${PROJECT_NAME}_octomap PUBLIC ${OCTOMAP_LIBRARIES})
+find_package(PCL REQUIRED COMPONENTS common filters)
+add_library(${PROJECT_NAME}_octomap src/octomap_inserter.cpp src/cloud_filter.cpp)
+target_include_directories(${PROJECT_NAME}_octomap PUBLIC include ${OCTOMAP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${PCL_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_octomap PUBLIC ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES})
 
 # Message <-> core conversions and the Situation's markers, shared with the autonomy.
 add_library(${PROJECT_NAME}_conversions src/conversions.cpp src/situation_markers.cpp)
@@ -61,7 +62,7 @@ if(CATKIN_ENABLE_TESTING)
     test/inclined_laser_hazards_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
-  catkin_add_gtest(${PROJECT_NAME}_octomap_test test/octomap_inserter_test.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_octomap_test test/octomap_inserter_test.cpp test/cloud_filter_test.cpp)
   target_link_libraries(${PROJECT_NAME}_octomap_test ${PROJECT_NAME}_octomap gtest_main)
 
   catkin_add_gtest(${PROJECT_NAME}_markers_test test/situation_markers_test.cpp)
