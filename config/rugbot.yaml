@@ -55,6 +55,49 @@ situation:                  # rugbot_perception/situation
     detected_victim_waiting_for_user: 1.0
     planner_timer: 0.3
 
+swissranger_filter:         # rugbot_perception/cloud_filter on swissranger/points (time of flight)
+  target_frame: odom        # 'map' once SLAM publishes map -> odom
+  min_range: 0.15           # [m]
+  max_range: 5.0            # [m]
+  jump_abs: 0.05            # [m] neighbour support: within jump_abs + jump_rel * range
+  jump_rel: 0.03
+  min_support: 3            # of 8 neighbours (flying pixels have none)
+  voxel: 0.025              # [m] PCL VoxelGrid leaf (0: off)
+  body_min: [-0.30, -0.32, -0.05]  # [m] the robot's box in base_link, cut out
+  body_max: [0.56, 0.32, 0.45]
+
+stereo_filter:              # rugbot_perception/cloud_filter on stereo/points
+  target_frame: odom
+  min_range: 0.3            # [m] stereo has no depth this close
+  max_range: 5.0            # [m] depth noise grows with range squared
+  jump_abs: 0.05
+  jump_rel: 0.05
+  min_support: 3            # speckle is a lone depth
+  voxel: 0.025
+  body_min: [-0.30, -0.32, -0.05]
+  body_max: [0.56, 0.32, 0.45]
+
+octomap:                    # rugbot_perception/octomap
+  frame: odom
+  resolution: 0.05          # [m]
+  prob_hit: 0.7
+  prob_miss: 0.4
+  clamping_min: 0.12
+  clamping_max: 0.97
+  max_range: 5.0            # [m] longer rays mark free space only up to this
+  clouds: [swissranger/points_filtered, stereo/points_filtered]
+  sensor_frames: [swissranger_link, stereo_link]  # where each cloud's rays start
+  chunk_voxels: 16          # markers are sent per chunk of 16^3 voxels that changed
+  points_rate: 1.0          # [Hz] octomap_points (every occupied voxel)
+  grid_rate: 1.0            # [Hz] octomap_grid (the 2D projection)
+  binary_rate: 0.2          # [Hz] octomap_binary
+  floor_z: 0.05             # [m] projection: voxels within +-floor_z are floor
+  obstacle_min_z: 0.10      # [m] voxels from here ...
+  obstacle_max_z: 0.50      # ... to here block the robot (higher ones are overhangs it passes under)
+  drop_z: 0.10              # [m] voxels this far below the floor are a drop-off
+  prune_every: 100          # clouds between prunes (memory only)
+  path: ""                  # ~save's default file; "" = $ROS_HOME/rugbot/octomap.bt
+
 autonomy:                   # rugbot_autonomy/autonomy
   rate: 10.0                # [Hz] behaviour selection cycles
   stale_timeout: 0.5        # [s] without a Situation: zero speed

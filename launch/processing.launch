@@ -4,6 +4,19 @@
   <arg name="bond" default="--no-bond"/>
   <node pkg="nodelet" type="nodelet" name="situation"
         args="load rugbot_perception/situation $(arg manager) $(arg bond)"/>
+  <!-- 3D: each depth sensor's filter chain, then the OctoMap of both. -->
+  <node pkg="nodelet" type="nodelet" name="swissranger_filter"
+        args="load rugbot_perception/cloud_filter $(arg manager) $(arg bond)">
+    <remap from="points" to="swissranger/points"/>
+    <remap from="points_filtered" to="swissranger/points_filtered"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="stereo_filter"
+        args="load rugbot_perception/cloud_filter $(arg manager) $(arg bond)">
+    <remap from="points" to="stereo/points"/>
+    <remap from="points_filtered" to="stereo/points_filtered"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="octomap"
+        args="load rugbot_perception/octomap $(arg manager) $(arg bond)"/>
   <node pkg="nodelet" type="nodelet" name="autonomy"
         args="load rugbot_autonomy/autonomy $(arg manager) $(arg bond)"/>
   <node pkg="nodelet" type="nodelet" name="motion_detector"

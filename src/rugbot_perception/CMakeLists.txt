@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib rugbot_msgs sensor_msgs std_msgs nav_msgs
-  std_srvs tf2 tf2_ros visualization_msgs)
+  std_srvs tf2 tf2_ros tf2_eigen visualization_msgs pcl_conversions)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -36,18 +36,22 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 find_package(octomap REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters)
-add_library(${PROJECT_NAME}_octomap src/octomap_inserter.cpp src/cloud_filter.cpp)
+add_library(${PROJECT_NAME}_octomap src/octomap_inserter.cpp src/cloud_filter.cpp src/occupied_voxels.cpp)
 target_include_directories(${PROJECT_NAME}_octomap PUBLIC include ${OCTOMAP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${PCL_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_octomap PUBLIC ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES})
 
 # Message <-> core conversions and the Situation's markers, shared with the autonomy.
-add_library(${PROJECT_NAME}_conversions src/conversions.cpp src/situation_markers.cpp)
+add_library(${PROJECT_NAME}_conversions src/conversions.cpp src/situation_markers.cpp src/cloud_conversions.cpp)
 target_include_directories(${PROJECT_NAME}_conversions PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_conversions ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
 
-add_library(${PROJECT_NAME}_nodelets src/nodelets/situation_nodelet.cpp)
-target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
+add_library(${PROJECT_NAME}_nodelets
+  src/nodelets/situation_nodelet.cpp
+  src/nodelets/cloud_filter_nodelet.cpp
+  src/nodelets/octomap_nodelet.cpp
+)
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_conversions ${PROJECT_NAME}_octomap ${catkin_LIBRARIES})
 
 #############
 ## Testing ##
@@ -70,6 +74,14 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest_gtest(${PROJECT_NAME}_situation_rostest test/situation.test test/situation_rostest.cpp)
   target_link_libraries(${PROJECT_NAME}_situation_rostest ${PROJECT_NAME}_conversions ${catkin_LIBRARIES})
+  # The OctoMap in the simulator: the ramp and the step appear; the saved .bt loads back.
+  add_executable(${PROJECT_NAME}_octomap_sim_rostest EXCLUDE_FROM_ALL test/octomap_sim_rostest.cpp)
+  target_include_directories(${PROJECT_NAME}_octomap_sim_rostest PRIVATE ${catkin_INCLUDE_DIRS} ${GTEST_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_octomap_sim_rostest ${PROJECT_NAME}_octomap ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_octomap_sim_rostest ${catkin_EXPORTED_TARGETS})
+  add_dependencies(tests ${PROJECT_NAME}_octomap_sim_rostest)
+  add_rostest(test/octomap_sim_ramp.test DEPENDENCIES ${PROJECT_NAME}_octomap_sim_rostest)
+  add_rostest(test/octomap_sim_step.test DEPENDENCIES ${PROJECT_NAME}_octomap_sim_rostest)
   # The Situation in the Bullet simulator: facing a wall, at a ditch edge, on a ramp, in a corner.
   foreach(scenario wall ditch ramp corner)
     add_rostest(test/situation_sim_${scenario}.test)
