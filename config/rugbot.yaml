@@ -69,7 +69,7 @@ swissranger_filter:         # rugbot_perception/cloud_filter on swissranger/poin
 stereo_filter:              # rugbot_perception/cloud_filter on stereo/points
   target_frame: odom
   min_range: 0.3            # [m] stereo has no depth this close
-  max_range: 5.0            # [m] depth noise grows with range squared
+  max_range: 3.5            # [m] depth noise grows with range squared: beyond, it speckles the map
   jump_abs: 0.05
   jump_rel: 0.05
   min_support: 3            # speckle is a lone depth

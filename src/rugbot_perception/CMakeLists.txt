@@ -69,6 +69,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_octomap_test test/octomap_inserter_test.cpp test/cloud_filter_test.cpp)
   target_link_libraries(${PROJECT_NAME}_octomap_test ${PROJECT_NAME}_octomap gtest_main)
 
+  catkin_add_gtest(${PROJECT_NAME}_octomap_view_test test/occupied_voxels_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_octomap_view_test ${PROJECT_NAME}_octomap ${PROJECT_NAME}_conversions gtest_main)
+
   catkin_add_gtest(${PROJECT_NAME}_markers_test test/situation_markers_test.cpp)
   target_link_libraries(${PROJECT_NAME}_markers_test ${PROJECT_NAME}_conversions gtest_main)
 

@@ -3,11 +3,13 @@
 picture (or, with ~expect_failure, that the tool fails with the expected message).
 
 Parameters: ~config (rviz file), ~wait_for (comma list), ~timeout [s], ~hue ("LO:HI" degrees
-that must cover ~min_fraction of the centre), ~expect_failure (substring of the error)."""
+that must cover ~min_fraction of the centre), ~expect_failure (substring of the error),
+~start_after (sim time [s] to wait for first, e.g. while the robot maps), ~output_dir, ~name."""
 import os
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import rospy
@@ -24,6 +26,10 @@ class ScreenshotCheck(unittest.TestCase):
         out_dir = rospy.get_param("~output_dir", "") or tempfile.mkdtemp(prefix="screenshot_")
         os.makedirs(out_dir, exist_ok=True)
         png = os.path.join(out_dir, rospy.get_param("~name", "screenshot") + ".png")
+        start_after = rospy.get_param("~start_after", 0.0)
+        deadline = time.time() + 120.0
+        while start_after > 0 and rospy.Time.now().to_sec() < start_after and time.time() < deadline:
+            time.sleep(0.1)
         cmd = [sys.executable, os.path.join(TOOLS, "rviz_screenshot"), "--config", config,
                "--output", png, "--wait-for", rospy.get_param("~wait_for", ""),
                "--timeout", str(rospy.get_param("~timeout", 60.0))]

@@ -119,7 +119,9 @@ void OctomapNodelet::onInit() {
   inserter_ = std::make_unique<OctomapInserter>(tree_.get(), max_range_);
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
-  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("octomap_markers", 20);
+  // Markers go out per changed chunk; a viewer that connects later gets every chunk once.
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>(
+      "octomap_markers", 20, [this](const ros::SingleSubscriberPublisher&) { publishChunks(occupied_.chunks(), ros::Time::now()); });
   points_pub_ = nh.advertise<sensor_msgs::PointCloud2>("octomap_points", 1, /*latch=*/true);
   grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("octomap_grid", 1, /*latch=*/true);
   binary_pub_ = nh.advertise<rugbot_msgs::OctomapBinary>("octomap_binary", 1, /*latch=*/true);
