@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(rugbot_mapping)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag sensor_msgs nav_msgs)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+)
+
+# ROS-free core: the grid, the matcher, the SLAM front end, files and the relation metric.
+add_library(${PROJECT_NAME}_core
+  src/occupancy_grid.cpp
+  src/scan_matcher.cpp
+  src/scan_slam.cpp
+  src/relation_metric.cpp
+)
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
+
+# The offline runner: a bag in, a trajectory and a map out (scripts/slam-offline).
+add_executable(slam_offline src/slam_offline_main.cpp)
+target_include_directories(slam_offline PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(slam_offline ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(${PROJECT_NAME}_core_test test/mapping_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
+endif()
+
+install(TARGETS ${PROJECT_NAME}_core slam_offline
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rugbot_mapping/pose2d.h"
+#include "rugbot_mapping/scan_slam.h"
+
+namespace rugbot_mapping {
+
+/** @brief One ground-truth relation: the pose at t2 in the frame of the pose at t1. */
+struct Relation {
+  double t1 = 0.0, t2 = 0.0;
+  Pose2D delta;
+};
+
+/** @brief Reads `t1 t2 x y z roll pitch yaw` lines; throws naming the file and line. */
+std::vector<Relation> readRelations(const std::string& path);
+
+/** @brief Mean and standard deviation of the absolute errors, and how many relations were scored. */
+struct RelationErrors {
+  double translation_mean = 0.0, translation_std = 0.0;  ///< [m]
+  double rotation_mean = 0.0, rotation_std = 0.0;        ///< [deg]
+  std::size_t scored = 0, missing = 0;  ///< relations without both poses in the trajectory
+};
+
+/**
+ * The relation metric of Kuemmerle et al. 2009: for each relation, the error of the estimated
+ * relative pose against the true one, (est(t1)^-1 est(t2)) (-) delta; a pose is the trajectory's
+ * pose within `tolerance` [s] of the relation's time.
+ */
+RelationErrors relationErrors(const std::vector<StampedPose>& trajectory, const std::vector<Relation>& relations,
+                              double tolerance = 0.001);
+
+}  // namespace rugbot_mapping

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rugbot_mapping/relation_metric.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace rugbot_mapping {
+
+std::vector<Relation> readRelations(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::vector<Relation> out;
+  std::string line;
+  int number = 0;
+  while (std::getline(f, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    Relation r;
+    double z, roll, pitch;
+    if (!(in >> r.t1 >> r.t2 >> r.delta.x >> r.delta.y >> z >> roll >> pitch >> r.delta.theta))
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": not 't1 t2 x y z roll pitch yaw'");
+    out.push_back(r);
+  }
+  return out;
+}
+
+RelationErrors relationErrors(const std::vector<StampedPose>& trajectory, const std::vector<Relation>& relations,
+                              double tolerance) {
+  auto find = [&](double t, Pose2D* pose) {
+    auto it = std::lower_bound(trajectory.begin(), trajectory.end(), t - tolerance,
+                               [](const StampedPose& s, double v) { return s.time < v; });
+    if (it == trajectory.end() || it->time > t + tolerance) return false;
+    *pose = it->pose;
+    return true;
+  };
+  RelationErrors e;
+  std::vector<double> dt, dr;
+  for (const Relation& r : relations) {
+    Pose2D a, b;
+    if (!find(r.t1, &a) || !find(r.t2, &b)) {
+      ++e.missing;
+      continue;
+    }
+    const Pose2D err = r.delta.between(a.between(b));
+    dt.push_back(std::hypot(err.x, err.y));
+    dr.push_back(std::abs(err.theta) * 180.0 / M_PI);
+  }
+  e.scored = dt.size();
+  auto stats = [](const std::vector<double>& v, double* mean, double* sd) {
+    if (v.empty()) return;
+    double s = 0.0, s2 = 0.0;
+    for (double x : v) s += x, s2 += x * x;
+    *mean = s / v.size();
+    *sd = std::sqrt(std::max(0.0, s2 / v.size() - *mean * *mean));
+  };
+  stats(dt, &e.translation_mean, &e.translation_std);
+  stats(dr, &e.rotation_mean, &e.rotation_std);
+  return e;
+}
+
+}  // namespace rugbot_mapping

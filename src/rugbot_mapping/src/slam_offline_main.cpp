@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// slam_offline BAG OUTDIR [--scan-topic T] [--odom-topic T] [--relations FILE]
+// Reads every scan of a bag in order with rosbag::View, as fast as the machine allows, runs the
+// scan-matching SLAM with the bag's odometry as the prior, and writes OUTDIR/trajectory.tum,
+// OUTDIR/map.pgm and OUTDIR/map.yaml; with --relations, scores the trajectory against them.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/LaserScan.h>
+
+#include "rugbot_mapping/relation_metric.h"
+#include "rugbot_mapping/scan_slam.h"
+
+using namespace rugbot_mapping;
+
+namespace {
+int usage() {
+  std::fprintf(stderr, "usage: slam_offline BAG OUTDIR [--scan-topic /scan] [--odom-topic /odom] [--relations FILE] [--odometry-only]\n");
+  return 2;
+}
+
+Pose2D planar(const nav_msgs::Odometry& o) {
+  const auto& q = o.pose.pose.orientation;
+  return {o.pose.pose.position.x, o.pose.pose.position.y, std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))};
+}
+
+double tiltOf(const nav_msgs::Odometry& o) {
+  const auto& q = o.pose.pose.orientation;
+  const double roll = std::atan2(2.0 * (q.w * q.x + q.y * q.z), 1.0 - 2.0 * (q.x * q.x + q.y * q.y));
+  const double pitch = std::asin(std::clamp(2.0 * (q.w * q.y - q.z * q.x), -1.0, 1.0));
+  return std::max(std::abs(roll), std::abs(pitch));
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) return usage();
+  const std::string bag_path = argv[1], out = argv[2];
+  std::string scan_topic = "/scan", odom_topic = "/odom", relations;
+  SlamParams params;
+  for (int i = 3; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--odometry-only") {  // the baseline: the map built on odometry alone
+      params.matcher.levels = 0;
+      continue;
+    }
+    if (i + 1 >= argc) return usage();
+    if (a == "--scan-topic") scan_topic = argv[i + 1];
+    else if (a == "--odom-topic") odom_topic = argv[i + 1];
+    else if (a == "--relations") relations = argv[i + 1];
+    else return usage();
+    ++i;
+  }
+  try {
+    std::filesystem::create_directories(out);
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
+    rosbag::View count(bag, rosbag::TopicQuery({scan_topic}));
+    const std::size_t total = count.size();
+    if (total == 0) {
+      std::fprintf(stderr, "slam_offline: no messages on %s in %s\n", scan_topic.c_str(), bag_path.c_str());
+      return 1;
+    }
+    rosbag::View view(bag, rosbag::TopicQuery({scan_topic, odom_topic}));
+    ScanSlam slam{params};
+    bool have_odom = false;
+    nav_msgs::Odometry odom;
+    std::size_t done = 0, next_report = total / 20;
+    double first_stamp = -1.0, last_stamp = 0.0;
+    const auto start = std::chrono::steady_clock::now();
+    for (const rosbag::MessageInstance& m : view) {
+      if (m.getTopic() == odom_topic) {
+        if (auto o = m.instantiate<nav_msgs::Odometry>()) odom = *o, have_odom = true;
+        continue;
+      }
+      auto s = m.instantiate<sensor_msgs::LaserScan>();
+      if (!s) continue;
+      ++done;
+      if (!have_odom) continue;  // no prior yet
+      PlanarScan scan;
+      scan.ranges = s->ranges;
+      scan.angle_min = s->angle_min;
+      scan.angle_increment = s->angle_increment;
+      scan.range_min = s->range_min;
+      scan.range_max = s->range_max;
+      const double t = s->header.stamp.toSec();
+      if (first_stamp < 0) first_stamp = t;
+      last_stamp = t;
+      slam.add(scan, planar(odom), t, tiltOf(odom));
+      if (done >= next_report) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "slam_offline: %3.0f%%  %zu of %zu scans  %.1f s of log in %.1f s (%.0fx real time)\n",
+                     100.0 * done / total, done, total, last_stamp - first_stamp, wall, (last_stamp - first_stamp) / std::max(wall, 1e-9));
+        next_report += total / 20;
+      }
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    writeTum(slam.trajectory(), out + "/trajectory.tum");
+    slam.map().save(out + "/map");
+    std::printf("slam_offline: %zu scans (%zu skipped) of %.0f s in %.1f s: %.1fx real time; wrote %s/{trajectory.tum,map.pgm,map.yaml}\n",
+                slam.trajectory().size(), slam.skipped(), last_stamp - first_stamp, wall, (last_stamp - first_stamp) / wall, out.c_str());
+    if (!relations.empty()) {
+      const RelationErrors e = relationErrors(slam.trajectory(), readRelations(relations));
+      std::printf("relation errors (%zu relations, %zu without poses): translation %.4f +- %.4f m, rotation %.3f +- %.3f deg\n",
+                  e.scored, e.missing, e.translation_mean, e.translation_std, e.rotation_mean, e.rotation_std);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "slam_offline: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

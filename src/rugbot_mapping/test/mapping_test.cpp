@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The grid marks free and occupied cells; maps survive a save; the matcher recovers known
+// offsets on synthetic scans of a room; bad scans are skipped with a count; the relation metric
+// on hand-made trajectories.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "rugbot_mapping/occupancy_grid.h"
+#include "rugbot_mapping/relation_metric.h"
+#include "rugbot_mapping/scan_matcher.h"
+#include "rugbot_mapping/scan_slam.h"
+
+namespace rugbot_mapping {
+namespace {
+
+/** A scan of 360 beams over 360 deg (or `beams` over `fov`) from `pose` in a 6 x 4 m room with a pillar. */
+PlanarScan roomScan(const Pose2D& pose, int beams = 360, double fov = 2 * M_PI, std::mt19937* rng = nullptr) {
+  PlanarScan s;
+  s.angle_min = -fov / 2;
+  s.angle_increment = fov / beams;
+  s.range_min = 0.05;
+  s.range_max = 20.0;
+  std::normal_distribution<double> noise(0.0, 0.01);
+  for (int i = 0; i < beams; ++i) {
+    const double a = pose.theta + s.angle_min + i * s.angle_increment, dx = std::cos(a), dy = std::sin(a);
+    double t = 1e9;
+    if (dx > 0) t = std::min(t, (3.0 - pose.x) / dx);
+    if (dx < 0) t = std::min(t, (-3.0 - pose.x) / dx);
+    if (dy > 0) t = std::min(t, (2.0 - pose.y) / dy);
+    if (dy < 0) t = std::min(t, (-2.0 - pose.y) / dy);
+    // A 0.4 m square pillar at (1, 0.8).
+    double t0 = 0, t1 = 1e9;
+    const double lo[2] = {0.8, 0.6}, hi[2] = {1.2, 1.0}, o[2] = {pose.x, pose.y}, d[2] = {dx, dy};
+    for (int k = 0; k < 2; ++k) {
+      if (std::abs(d[k]) < 1e-12) {
+        if (o[k] < lo[k] || o[k] > hi[k]) t0 = 1e9;
+        continue;
+      }
+      double u = (lo[k] - o[k]) / d[k], v = (hi[k] - o[k]) / d[k];
+      if (u > v) std::swap(u, v);
+      t0 = std::max(t0, u), t1 = std::min(t1, v);
+    }
+    if (t0 <= t1 && t0 > 0) t = std::min(t, t0);
+    s.ranges.push_back(static_cast<float>(t + (rng ? noise(*rng) : 0.0)));
+  }
+  return s;
+}
+
+TEST(OccupancyGrid, MarksFreeAlongTheBeamAndOccupiedAtItsEnd) {
+  OccupancyGrid g{GridParams()};
+  ScanPoints p;
+  p.x = {2.0, 5.0};
+  p.y = {0.0, 0.0};
+  p.hit = {true, false};  // the second beam had no return: free only
+  g.insert(p, Pose2D{0.0, 1.0, 0.0});
+  EXPECT_GT(g.probability(2.02, 1.02), 0.7);
+  EXPECT_LT(g.probability(1.0, 1.02), 0.45);
+  EXPECT_LT(g.probability(4.5, 1.02), 0.5);  // the clipped beam
+  EXPECT_DOUBLE_EQ(g.probability(1.0, 3.0), 0.5) << "never seen";
+  // Growing keeps what was there.
+  p.x = {-30.0};
+  p.y = {0.0};
+  p.hit = {true};
+  g.insert(p, Pose2D{0.0, 1.0, 0.0});
+  EXPECT_GT(g.probability(2.02, 1.02), 0.7);
+  EXPECT_GT(g.probability(-29.98, 1.02), 0.7);
+}
+
+TEST(OccupancyGrid, SavedMapsLoadBack) {
+  OccupancyGrid g{GridParams()};
+  g.insert(ScanSlam::points(roomScan(Pose2D{}), 20.0), Pose2D{});
+  const std::string base = ::testing::TempDir() + "rugbot_grid_test";
+  g.save(base);
+  const OccupancyGrid l = OccupancyGrid::load(base + ".yaml");
+  EXPECT_EQ(l.width(), g.width());
+  EXPECT_EQ(l.height(), g.height());
+  EXPECT_NEAR(l.originX(), g.originX(), 1e-6);
+  EXPECT_GT(std::max(l.probability(2.99, 0.52), l.probability(3.01, 0.52)), 0.6);  // the wall at x = 3
+  EXPECT_LT(l.probability(0.5, -0.5), 0.4);   // free inside
+  EXPECT_DOUBLE_EQ(l.probability(5.0, 5.0), 0.5);
+  EXPECT_THROW(OccupancyGrid::load(base + ".missing.yaml"), std::runtime_error);
+}
+
+TEST(ScanMatcher, RecoversKnownOffsetsInARoom) {
+  std::mt19937 rng(3);
+  OccupancyGrid map{GridParams()};
+  for (int i = 0; i < 5; ++i) map.insert(ScanSlam::points(roomScan(Pose2D{}, 360, 2 * M_PI, &rng), 20.0), Pose2D{});
+  const ScanMatcher m{MatcherParams()};
+  // The robot really is at `truth`; odometry says `prior`.
+  const Pose2D truth{0.3, -0.2, 0.15};
+  for (const Pose2D& error : {Pose2D{0.10, 0.0, 0.0}, Pose2D{-0.08, 0.12, 0.0}, Pose2D{0.0, 0.0, 0.08}, Pose2D{0.15, -0.1, -0.06}}) {
+    const Pose2D prior{truth.x + error.x, truth.y + error.y, truth.theta + error.theta};
+    const ScanPoints scan = ScanSlam::points(roomScan(truth, 360, 2 * M_PI, &rng), 20.0);
+    double score = 0.0;
+    const Pose2D got = m.match(map, scan, prior, &score);
+    EXPECT_NEAR(got.x, truth.x, 0.02) << "offset " << error.x << ", " << error.y << ", " << error.theta;
+    EXPECT_NEAR(got.y, truth.y, 0.02);
+    EXPECT_NEAR(got.theta, truth.theta, 0.01);
+    EXPECT_GT(score, 0.6);
+  }
+}
+
+TEST(ScanSlam, AnyBeamCountAndBadScansAreSkippedWithACount) {
+  SlamParams p;
+  ScanSlam slam(p);
+  // The Rugbot's 682 beams over 240 deg, then a 180-beam scan over 180 deg (the Intel log's).
+  EXPECT_TRUE(slam.add(roomScan(Pose2D{}, 682, 240 * M_PI / 180), Pose2D{}, 0.0));
+  EXPECT_TRUE(slam.add(roomScan(Pose2D{0.1, 0, 0}, 180, M_PI), Pose2D{0.1, 0, 0}, 0.1));
+  PlanarScan bad = roomScan(Pose2D{}, 180, M_PI);
+  for (float& r : bad.ranges) r = NAN;
+  EXPECT_FALSE(slam.add(bad, Pose2D{0.1, 0, 0}, 0.2)) << "no usable beam";
+  EXPECT_FALSE(slam.add(roomScan(Pose2D{}, 180, M_PI), Pose2D{0.1, 0, 0}, 0.3, 0.3)) << "tilted on a ramp";
+  EXPECT_EQ(slam.skipped(), 2u);
+  EXPECT_EQ(slam.trajectory().size(), 2u);
+  EXPECT_NEAR(slam.trajectory().back().pose.x, 0.1, 0.02);
+}
+
+TEST(RelationMetric, ErrorsOfHandMadeTrajectories) {
+  std::vector<StampedPose> t = {{1.0, {0, 0, 0}}, {2.0, {1.0, 0, 0}}, {3.0, {1.0, 1.0, M_PI / 2}}};
+  std::vector<Relation> r = {{1.0, 2.0, {1.0, 0, 0}}, {2.0, 3.0, {0.0, 0.9, M_PI / 2 - 0.1}}, {1.0, 9.0, {}}};
+  const RelationErrors e = relationErrors(t, r);
+  EXPECT_EQ(e.scored, 2u);
+  EXPECT_EQ(e.missing, 1u);
+  // Relation 2: the estimate is (0, 1, 90 deg) in the frame of t=2 against (0, 0.9, 90 - 5.7 deg).
+  const Pose2D err = Pose2D{0.0, 0.9, M_PI / 2 - 0.1}.between(Pose2D{0.0, 1.0, M_PI / 2});
+  EXPECT_NEAR(e.translation_mean, 0.5 * std::hypot(err.x, err.y), 1e-9);
+  EXPECT_NEAR(e.rotation_mean, 0.5 * 0.1 * 180 / M_PI, 1e-9);
+  const std::string path = ::testing::TempDir() + "rugbot_traj.tum";
+  writeTum(t, path);
+  const auto back = readTum(path);
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_NEAR(back[2].pose.theta, M_PI / 2, 1e-6);
+  EXPECT_NEAR(back[1].time, 2.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace rugbot_mapping
