@@ -19,6 +19,8 @@ add_library(${PROJECT_NAME}_core
   src/scan_matcher.cpp
   src/scan_slam.cpp
   src/relation_metric.cpp
+  src/pose_graph.cpp
+  src/graph_slam.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
 

@@ -30,14 +30,6 @@ void OccupancyGrid::cellOf(double x, double y, int* i, int* j) const {
   *j = static_cast<int>(std::floor((y - origin_y_) / params_.resolution));
 }
 
-bool OccupancyGrid::known(int i, int j) const {
-  return i >= 0 && j >= 0 && i < width_ && j < height_ && known_[static_cast<std::size_t>(j) * width_ + i];
-}
-
-float OccupancyGrid::logOdds(int i, int j) const {
-  return (i >= 0 && j >= 0 && i < width_ && j < height_) ? log_odds_[static_cast<std::size_t>(j) * width_ + i] : 0.0f;
-}
-
 double OccupancyGrid::probability(double x, double y) const {
   int i, j;
   cellOf(x, y, &i, &j);

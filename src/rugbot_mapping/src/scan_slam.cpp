@@ -12,7 +12,7 @@ namespace rugbot_mapping {
 void SlamParams::validate() const {
   grid.validate();
   matcher.validate();
-  if (!(max_range > 0.0)) throw std::invalid_argument("slam: max_range must be > 0");
+  if (!(max_range > 0.0 && max_free_range > 0.0)) throw std::invalid_argument("slam: max_range and max_free_range must be > 0");
   if (!(max_tilt > 0.0)) throw std::invalid_argument("slam: max_tilt must be > 0");
 }
 
@@ -20,14 +20,14 @@ ScanSlam::ScanSlam(const SlamParams& params) : params_(params), map_(params.grid
   params_.validate();
 }
 
-ScanPoints ScanSlam::points(const PlanarScan& scan, double max_range) {
+ScanPoints ScanSlam::points(const PlanarScan& scan, double max_range, double max_free_range) {
   ScanPoints p;
-  const double limit = std::min(max_range, scan.range_max);
+  const double limit = std::min(max_range, scan.range_max), free_limit = std::min(limit, max_free_range);
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double r = scan.ranges[i];
     if (std::isnan(r) || r < scan.range_min) continue;  // errors, and REP 117's -Inf: nothing known
     const bool hit = std::isfinite(r) && r < limit;
-    const double d = hit ? r : limit;
+    const double d = hit ? r : free_limit;
     if (!hit && !(r >= limit)) continue;
     const double a = scan.angle_min + i * scan.angle_increment;
     p.x.push_back(d * std::cos(a));
@@ -42,7 +42,7 @@ bool ScanSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time, 
     ++skipped_;
     return false;
   }
-  const ScanPoints pts = points(scan, params_.max_range);
+  const ScanPoints pts = points(scan, params_.max_range, params_.max_free_range);
   std::size_t hits = 0;
   for (bool h : pts.hit) hits += h;
   if (hits < 10) {

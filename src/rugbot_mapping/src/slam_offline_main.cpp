@@ -14,6 +14,7 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/LaserScan.h>
 
+#include "rugbot_mapping/graph_slam.h"
 #include "rugbot_mapping/relation_metric.h"
 #include "rugbot_mapping/scan_slam.h"
 
@@ -42,11 +43,12 @@ int main(int argc, char** argv) {
   if (argc < 3) return usage();
   const std::string bag_path = argv[1], out = argv[2];
   std::string scan_topic = "/scan", odom_topic = "/odom", relations;
-  SlamParams params;
+  GraphSlamParams params;
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--odometry-only") {  // the baseline: the map built on odometry alone
-      params.matcher.levels = 0;
+      params.front.matcher.levels = 0;
+      params.loop_candidates = 0;
       continue;
     }
     if (i + 1 >= argc) return usage();
@@ -66,7 +68,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     rosbag::View view(bag, rosbag::TopicQuery({scan_topic, odom_topic}));
-    ScanSlam slam{params};
+    GraphSlam slam{params};
     bool have_odom = false;
     nav_msgs::Odometry odom;
     std::size_t done = 0, next_report = total / 20;
@@ -99,12 +101,15 @@ int main(int argc, char** argv) {
       }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    writeTum(slam.trajectory(), out + "/trajectory.tum");
+    const std::vector<StampedPose> trajectory = slam.trajectory();
+    writeTum(trajectory, out + "/trajectory.tum");
     slam.map().save(out + "/map");
-    std::printf("slam_offline: %zu scans (%zu skipped) of %.0f s in %.1f s: %.1fx real time; wrote %s/{trajectory.tum,map.pgm,map.yaml}\n",
-                slam.trajectory().size(), slam.skipped(), last_stamp - first_stamp, wall, (last_stamp - first_stamp) / wall, out.c_str());
+    std::printf("slam_offline: %zu scans (%zu skipped, %zu keyframes, %zu loop closures) of %.0f s in %.1f s: %.1fx real time; "
+                "wrote %s/{trajectory.tum,map.pgm,map.yaml}\n",
+                trajectory.size(), slam.skipped(), slam.keyframes(), slam.loopClosures(), last_stamp - first_stamp, wall,
+                (last_stamp - first_stamp) / wall, out.c_str());
     if (!relations.empty()) {
-      const RelationErrors e = relationErrors(slam.trajectory(), readRelations(relations));
+      const RelationErrors e = relationErrors(trajectory, readRelations(relations));
       std::printf("relation errors (%zu relations, %zu without poses): translation %.4f +- %.4f m, rotation %.3f +- %.3f deg\n",
                   e.scored, e.missing, e.translation_mean, e.translation_std, e.rotation_mean, e.rotation_std);
     }

@@ -70,7 +70,7 @@ TEST(OccupancyGrid, MarksFreeAlongTheBeamAndOccupiedAtItsEnd) {
 
 TEST(OccupancyGrid, SavedMapsLoadBack) {
   OccupancyGrid g{GridParams()};
-  g.insert(ScanSlam::points(roomScan(Pose2D{}), 20.0), Pose2D{});
+  g.insert(ScanSlam::points(roomScan(Pose2D{}), 20.0, 20.0), Pose2D{});
   const std::string base = ::testing::TempDir() + "rugbot_grid_test";
   g.save(base);
   const OccupancyGrid l = OccupancyGrid::load(base + ".yaml");
@@ -86,13 +86,13 @@ TEST(OccupancyGrid, SavedMapsLoadBack) {
 TEST(ScanMatcher, RecoversKnownOffsetsInARoom) {
   std::mt19937 rng(3);
   OccupancyGrid map{GridParams()};
-  for (int i = 0; i < 5; ++i) map.insert(ScanSlam::points(roomScan(Pose2D{}, 360, 2 * M_PI, &rng), 20.0), Pose2D{});
+  for (int i = 0; i < 5; ++i) map.insert(ScanSlam::points(roomScan(Pose2D{}, 360, 2 * M_PI, &rng), 20.0, 20.0), Pose2D{});
   const ScanMatcher m{MatcherParams()};
   // The robot really is at `truth`; odometry says `prior`.
   const Pose2D truth{0.3, -0.2, 0.15};
   for (const Pose2D& error : {Pose2D{0.10, 0.0, 0.0}, Pose2D{-0.08, 0.12, 0.0}, Pose2D{0.0, 0.0, 0.08}, Pose2D{0.15, -0.1, -0.06}}) {
     const Pose2D prior{truth.x + error.x, truth.y + error.y, truth.theta + error.theta};
-    const ScanPoints scan = ScanSlam::points(roomScan(truth, 360, 2 * M_PI, &rng), 20.0);
+    const ScanPoints scan = ScanSlam::points(roomScan(truth, 360, 2 * M_PI, &rng), 20.0, 20.0);
     double score = 0.0;
     const Pose2D got = m.match(map, scan, prior, &score);
     EXPECT_NEAR(got.x, truth.x, 0.02) << "offset " << error.x << ", " << error.y << ", " << error.theta;

@@ -33,9 +33,13 @@ class OccupancyGrid {
   void insert(const ScanPoints& scan, const Pose2D& sensor_pose);
   /** @brief Occupancy probability at a world point, 0.5 where unknown. */
   double probability(double x, double y) const;
-  /** @brief Log-odds of cell (i, j), 0 where unknown or outside. */
-  float logOdds(int i, int j) const;
-  bool known(int i, int j) const;
+  /** @brief Log-odds of cell (i, j), 0 where unknown or outside. Inline: the matchers call it per beam. */
+  float logOdds(int i, int j) const {
+    return (i >= 0 && j >= 0 && i < width_ && j < height_) ? log_odds_[static_cast<std::size_t>(j) * width_ + i] : 0.0f;
+  }
+  bool known(int i, int j) const {
+    return i >= 0 && j >= 0 && i < width_ && j < height_ && known_[static_cast<std::size_t>(j) * width_ + i];
+  }
 
   int width() const { return width_; }
   int height() const { return height_; }

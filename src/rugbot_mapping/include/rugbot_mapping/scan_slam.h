@@ -18,7 +18,8 @@ struct PlanarScan {
 struct SlamParams {
   GridParams grid;
   MatcherParams matcher;
-  double max_range = 30.0;  ///< [m] longer returns are inserted as free space up to here
+  double max_range = 30.0;      ///< [m] longer returns are inserted as free space up to max_free_range
+  double max_free_range = 30.0; ///< [m] a beam without a return clears this far (less: a tidier picture, worse matching)
   double max_tilt = 0.17;   ///< [rad] scans taken tilted more than this (a ramp) are skipped
   void validate() const;
 };
@@ -51,7 +52,7 @@ class ScanSlam {
   Pose2D mapToOdom() const { return map_to_odom_; }
 
   /** @brief The scan's endpoints in the sensor frame: valid returns hit, longer ones clipped free. */
-  static ScanPoints points(const PlanarScan& scan, double max_range);
+  static ScanPoints points(const PlanarScan& scan, double max_range, double max_free_range);
 
  private:
   SlamParams params_;
