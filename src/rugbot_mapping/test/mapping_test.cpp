@@ -137,3 +137,66 @@ TEST(RelationMetric, ErrorsOfHandMadeTrajectories) {
 
 }  // namespace
 }  // namespace rugbot_mapping
+
+#include "rugbot_mapping/graph_slam.h"
+#include "rugbot_mapping/pose_graph.h"
+
+namespace rugbot_mapping {
+namespace {
+
+TEST(PoseGraph, ALoopClosureRemovesTheDriftOfASquareAndOutvotesAFalseOne) {
+  // A 4 x 4 m square in 16 steps of 1 m; odometry turns 1 deg too little at each corner.
+  PoseGraph g;
+  Pose2D odo;
+  g.addNode(odo);
+  // The information GraphSlam gives its edges: matches 2 cm / 0.01 rad, closures 5 cm / 0.02 rad.
+  const Eigen::Matrix3d info = Eigen::Vector3d(2500, 2500, 10000).asDiagonal();
+  const Eigen::Matrix3d loop = Eigen::Vector3d(400, 400, 2500).asDiagonal();
+  for (int k = 1; k <= 16; ++k) {
+    const bool corner = k % 4 == 0;
+    const Pose2D step{1.0, 0.0, corner ? M_PI / 2 - 1.0 * M_PI / 180 : 0.0};
+    odo = odo * step;
+    g.addNode(odo);
+    g.addEdge({k - 1, k, step, info});
+  }
+  EXPECT_GT(std::hypot(g.poses()[16].x, g.poses()[16].y), 0.1) << "the drift to be removed";
+  PoseEdge closure{0, 16, Pose2D{}, loop};
+  closure.robust = true;
+  g.addEdge(closure);
+  PoseEdge wrong{0, 8, Pose2D{2.0, 3.0, 1.0}, loop};  // a false closure
+  wrong.robust = true;
+  g.addEdge(wrong);
+  g.optimize(30);
+  EXPECT_NEAR(g.poses()[16].x, 0.0, 0.05);
+  EXPECT_NEAR(g.poses()[16].y, 0.0, 0.05);
+  EXPECT_NEAR(g.poses()[8].x, 4.0, 0.3) << "the false closure pulled the far corner";
+  EXPECT_NEAR(g.poses()[8].y, 4.0, 0.3);
+}
+
+TEST(GraphSlam, ClosesALoopInARoomAndKeepsEveryScansPose) {
+  // Drive around the room's pillar twice with odometry that drifts in heading; the second lap's
+  // scans find the first lap's keyframes.
+  std::mt19937 rng(8);
+  GraphSlamParams p;
+  p.loop_min_separation = 10;
+  GraphSlam slam(p);
+  Pose2D odo_drift;
+  int n = 0;
+  for (int lap = 0; lap < 2; ++lap)
+    for (int i = 0; i < 60; ++i, ++n) {
+      const double a = 2 * M_PI * i / 60.0;
+      const Pose2D truth{1.0 + 1.6 * std::cos(a) - 1.6, 0.8 + 1.2 * std::sin(a) - 0.8, a + M_PI / 2};
+      const Pose2D odo{truth.x, truth.y, truth.theta + 0.002 * n};  // slowly turning away
+      ASSERT_TRUE(slam.add(roomScan(truth, 360, 2 * M_PI, &rng), odo, 0.1 * n));
+    }
+  EXPECT_EQ(slam.trajectory().size(), 120u);
+  EXPECT_GT(slam.loopClosures(), 0u);
+  const Pose2D last = slam.trajectory().back().pose;
+  const Pose2D first_lap = slam.trajectory()[59].pose;
+  EXPECT_NEAR(last.x, first_lap.x, 0.05);
+  EXPECT_NEAR(last.y, first_lap.y, 0.05);
+  EXPECT_NEAR(std::remainder(last.theta - first_lap.theta, 2 * M_PI), 0.0, 0.03);
+}
+
+}  // namespace
+}  // namespace rugbot_mapping

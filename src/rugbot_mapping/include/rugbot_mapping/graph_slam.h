@@ -17,9 +17,9 @@ struct GraphSlamParams {
   int local_keyframes = 20;         ///< the front end matches against a map of the last ones
   int loop_min_separation = 40;     ///< keyframes between a loop's two ends, at least
   double loop_radius = 3.5;         ///< [m] candidates within this of the current estimate
-  int loop_candidates = 2;          ///< tried per keyframe, nearest first
+  int loop_candidates = 3;          ///< tried per keyframe, nearest first
   int loop_every = 2;               ///< keyframes between searches for closures
-  double loop_window = 1.2;         ///< [m] correlative search +- around the estimate
+  double loop_window = 0.9;         ///< [m] correlative search +- around the estimate
   double loop_angle_window = 0.4;   ///< [rad]
   double loop_min_score = 0.68;     ///< mean occupancy at the endpoints to accept a closure
   void validate() const;
