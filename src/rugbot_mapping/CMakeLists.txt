@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag sensor_msgs nav_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag sensor_msgs nav_msgs geometry_msgs nodelet pluginlib rugbot_msgs tf2 tf2_ros)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
@@ -29,13 +29,20 @@ add_executable(slam_offline src/slam_offline_main.cpp)
 target_include_directories(slam_offline PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(slam_offline ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
+# Live SLAM as a nodelet.
+add_library(${PROJECT_NAME}_nodelets src/nodelets/slam_nodelet.cpp)
+target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_core_test test/mapping_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core slam_offline
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets slam_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -45,6 +45,7 @@ struct Level {
 void MatcherParams::validate() const {
   if (iterations < 1 || levels < 0 || levels > 5) throw std::invalid_argument("matcher: iterations >= 1, levels 0..5 (0: no matching)");
   if (!(max_correction > 0.0)) throw std::invalid_argument("matcher: max_correction must be > 0");
+  if (!(prior_weight >= 0.0)) throw std::invalid_argument("matcher: prior_weight must be >= 0");
 }
 
 ScanMatcher::ScanMatcher(const MatcherParams& params) : params_(params) { params_.validate(); }
@@ -67,6 +68,13 @@ Pose2D ScanMatcher::match(const OccupancyGrid& map, const ScanPoints& scan, cons
         h += j * j.transpose();
         g += j * (1.0 - m);
       }
+      // A weak pull to the odometry prior: where the scan constrains nothing (a corridor's
+      // length, a lone wall) Gauss-Newton would otherwise step freely; elsewhere it is 1 % of
+      // what the scan says.
+      const double n = h.trace() / 3.0 + 1e-9;
+      const Eigen::Vector3d w = params_.prior_weight * n * Eigen::Vector3d(1.0, 1.0, 1.0);
+      h += w.asDiagonal();
+      g += w.cwiseProduct(Eigen::Vector3d(prior.x - pose.x, prior.y - pose.y, std::remainder(prior.theta - pose.theta, 2.0 * M_PI)));
       if (h.determinant() < 1e-12) break;
       const Eigen::Vector3d step = h.ldlt().solve(g);
       pose.x += step.x();

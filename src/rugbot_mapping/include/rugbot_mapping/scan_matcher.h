@@ -10,6 +10,7 @@ struct MatcherParams {
   int iterations = 15;          ///< Gauss-Newton steps per level
   int levels = 3;               ///< coarse-to-fine: the map at 4x, 2x, 1x its cell size (0: the prior as it is)
   double max_correction = 0.5;  ///< [m] a match that moves the prior further is refused
+  double prior_weight = 0.0;    ///< pull to the prior, as a fraction of the scan's mean information (0: none)
   void validate() const;
 };
 

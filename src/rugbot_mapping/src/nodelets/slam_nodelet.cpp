@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Live SLAM on the front laser: scan_front with the odometry (tf odom -> base_link at the scan's
+// stamp) and the gyro's tilt -> `map` (nav_msgs/OccupancyGrid, map_rate), tf map -> odom and
+// `slam/pose`; `slam/save` writes the map (PGM + YAML) and the trajectory (TUM), as does the
+// shutdown when `save_on_shutdown` names a folder.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <rugbot_msgs/SaveMap.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2/LinearMath/Matrix3x3.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "rugbot_mapping/graph_slam.h"
+
+namespace rugbot_mapping {
+
+class SlamNodelet : public nodelet::Nodelet {
+ public:
+  ~SlamNodelet() override {
+    if (!save_on_shutdown_.empty() && slam_) save(save_on_shutdown_);
+  }
+
+ private:
+  void onInit() override;
+  void scanCb(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void publishMap(const ros::Time& stamp);
+  std::string save(const std::string& folder);
+
+  std::string map_frame_ = "map", odom_frame_ = "odom", base_frame_ = "base_link", save_on_shutdown_;
+  ros::Subscriber scan_sub_, imu_sub_;
+  ros::Publisher map_pub_, pose_pub_;
+  ros::ServiceServer save_srv_;
+  ros::Timer map_timer_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_pub_;
+  std::mutex mutex_;  // the imu callback's tilt
+  double tilt_ = 0.0;
+  std::unique_ptr<GraphSlam> slam_;  // used on the nodelet's single-threaded queue only
+  Pose2D map_to_odom_;
+};
+
+namespace {
+Pose2D planar(const geometry_msgs::Transform& t) {
+  double r, p, y;
+  tf2::Matrix3x3(tf2::Quaternion(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w)).getRPY(r, p, y);
+  return {t.translation.x, t.translation.y, y};
+}
+geometry_msgs::Quaternion yawQuaternion(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+}  // namespace
+
+void SlamNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  GraphSlamParams p;
+  double map_rate = 0.5;
+  pnh.param("map_frame", map_frame_, map_frame_);
+  pnh.param("odom_frame", odom_frame_, odom_frame_);
+  pnh.param("base_frame", base_frame_, base_frame_);
+  pnh.param("resolution", p.front.grid.resolution, p.front.grid.resolution);
+  pnh.param("max_range", p.front.max_range, p.front.max_range);
+  pnh.param("max_free_range", p.front.max_free_range, p.front.max_free_range);
+  pnh.param("max_tilt", p.front.max_tilt, p.front.max_tilt);
+  pnh.param("keyframe_distance", p.keyframe_distance, p.keyframe_distance);
+  pnh.param("keyframe_angle", p.keyframe_angle, p.keyframe_angle);
+  pnh.param("loop_candidates", p.loop_candidates, p.loop_candidates);
+  pnh.param("loop_min_score", p.loop_min_score, p.loop_min_score);
+  pnh.param("map_rate", map_rate, map_rate);
+  pnh.param("matcher_levels", p.front.matcher.levels, p.front.matcher.levels);
+  pnh.param("save_on_shutdown", save_on_shutdown_, save_on_shutdown_);
+  try {
+    slam_ = std::make_unique<GraphSlam>(p);
+  } catch (const std::exception& e) {
+    NODELET_FATAL("slam: bad parameter in %s: %s", pnh.getNamespace().c_str(), e.what());
+    return;
+  }
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+  tf_pub_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
+  pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("slam/pose", 5);
+  imu_sub_ = nh.subscribe<sensor_msgs::Imu>("imu/data", 10, [this](const sensor_msgs::Imu::ConstPtr& m) {
+    double r, pitch, y;
+    tf2::Matrix3x3(tf2::Quaternion(m->orientation.x, m->orientation.y, m->orientation.z, m->orientation.w)).getRPY(r, pitch, y);
+    std::lock_guard<std::mutex> lock(mutex_);
+    tilt_ = std::max(std::abs(r), std::abs(pitch));
+  });
+  scan_sub_ = nh.subscribe("scan_front", 5, &SlamNodelet::scanCb, this);
+  save_srv_ = nh.advertiseService<rugbot_msgs::SaveMap::Request, rugbot_msgs::SaveMap::Response>(
+      "slam/save", [this](rugbot_msgs::SaveMap::Request& req, rugbot_msgs::SaveMap::Response& res) {
+        const std::string folder = req.path.empty() ? std::string(std::getenv("ROS_HOME") ? std::getenv("ROS_HOME") : ".") + "/rugbot/slam" : req.path;
+        res.message = save(folder);
+        res.success = res.message == folder;
+        return true;
+      });
+  if (map_rate > 0) map_timer_ = nh.createTimer(ros::Duration(1.0 / map_rate), [this](const ros::TimerEvent& e) { publishMap(e.current_real); });
+}
+
+void SlamNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  geometry_msgs::TransformStamped odom;
+  try {
+    // The odometry at the scan's time, and the laser's mount (the SLAM maps the laser's pose).
+    const auto base = tf_buffer_->lookupTransform(odom_frame_, base_frame_, msg->header.stamp, ros::Duration(0.1));
+    const auto mount = tf_buffer_->lookupTransform(base_frame_, msg->header.frame_id, ros::Time(0));
+    const Pose2D laser = planar(base.transform) * planar(mount.transform);
+    PlanarScan scan;
+    scan.ranges = msg->ranges;
+    scan.angle_min = msg->angle_min;
+    scan.angle_increment = msg->angle_increment;
+    scan.range_min = msg->range_min;
+    scan.range_max = msg->range_max;
+    double tilt;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      tilt = tilt_;
+    }
+    if (!slam_->add(scan, laser, msg->header.stamp.toSec(), tilt)) return;
+    const Pose2D laser_in_map = slam_->trajectory().back().pose;
+    // map -> odom, so that map -> odom -> base_link -> laser puts the laser where SLAM says (the
+    // map frame is the laser's first pose).
+    map_to_odom_ = laser_in_map * laser.inverse();
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = msg->header.stamp;
+    t.header.frame_id = map_frame_;
+    t.child_frame_id = odom_frame_;
+    t.transform.translation.x = map_to_odom_.x;
+    t.transform.translation.y = map_to_odom_.y;
+    t.transform.rotation = yawQuaternion(map_to_odom_.theta);
+    tf_pub_->sendTransform(t);
+    const Pose2D base_in_map = map_to_odom_ * planar(base.transform);
+    geometry_msgs::PoseStamped pose;
+    pose.header = t.header;
+    pose.pose.position.x = base_in_map.x;
+    pose.pose.position.y = base_in_map.y;
+    pose.pose.orientation = yawQuaternion(base_in_map.theta);
+    pose_pub_.publish(pose);
+  } catch (const tf2::TransformException& e) {
+    NODELET_WARN_THROTTLE(10.0, "slam: scan_front skipped: no odometry at its stamp: %s", e.what());
+  }
+}
+
+void SlamNodelet::publishMap(const ros::Time& stamp) {
+  if (map_pub_.getNumSubscribers() == 0 || slam_->keyframes() == 0) return;
+  const OccupancyGrid g = slam_->map();
+  nav_msgs::OccupancyGrid m;
+  m.header.stamp = stamp;
+  m.header.frame_id = map_frame_;
+  m.info.resolution = static_cast<float>(g.resolution());
+  m.info.width = static_cast<uint32_t>(g.width());
+  m.info.height = static_cast<uint32_t>(g.height());
+  m.info.origin.position.x = g.originX();
+  m.info.origin.position.y = g.originY();
+  m.info.origin.orientation.w = 1.0;
+  m.data.resize(static_cast<std::size_t>(g.width()) * g.height());
+  for (int j = 0; j < g.height(); ++j)
+    for (int i = 0; i < g.width(); ++i)
+      m.data[static_cast<std::size_t>(j) * g.width() + i] =
+          g.known(i, j) ? static_cast<int8_t>(std::lround(100.0 / (1.0 + std::exp(-g.logOdds(i, j))))) : -1;
+  map_pub_.publish(m);
+}
+
+std::string SlamNodelet::save(const std::string& folder) {
+  try {
+    std::filesystem::create_directories(folder);
+    slam_->map().save(folder + "/map");
+    writeTum(slam_->trajectory(), folder + "/trajectory.tum");
+    NODELET_INFO("slam: map and trajectory saved to %s", folder.c_str());
+    return folder;
+  } catch (const std::exception& e) {
+    NODELET_ERROR("slam: %s", e.what());
+    return e.what();
+  }
+}
+
+}  // namespace rugbot_mapping
+
+#include <pluginlib/class_list_macros.hpp>
+PLUGINLIB_EXPORT_CLASS(rugbot_mapping::SlamNodelet, nodelet::Nodelet)
