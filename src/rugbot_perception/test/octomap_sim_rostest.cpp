@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <octomap/OcTree.h>
 #include <ros/ros.h>
 #include <rugbot_msgs/SaveMap.h>
 #include <rugbot_msgs/TrackCommand.h>
+#include <std_srvs/Trigger.h>
 
 namespace {
 
@@ -77,6 +79,21 @@ TEST(OctomapInTheSimulator, TheFeatureAppearsAndTheSavedMapLoadsBack) {
     const auto [fx, fy] = odom(-3.5, 1.0);
     expectSurface(tree, fx, fy, 0.0, 0.05, 0.15, "floor before the step");
   }
+  // ~reset empties the map: saved again right after, it holds at most the cloud that may have
+  // come in between (seen from one place), well under the map of the whole drive; without the
+  // reset it would hold the drive's map give or take a cloud's changes (a few percent).
+  std::size_t before = 0;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) before += tree.isNodeOccupied(*it);
+  std_srvs::Trigger reset;
+  ASSERT_TRUE(ros::service::call("octomap/reset", reset));
+  ASSERT_TRUE(reset.response.success);
+  save.request.path += ".reset.bt";
+  ASSERT_TRUE(ros::service::call("octomap/save", save));
+  octomap::OcTree after(save.response.message);
+  std::size_t occupied = 0;
+  for (auto it = after.begin_leafs(), end = after.end_leafs(); it != end; ++it) occupied += after.isNodeOccupied(*it);
+  EXPECT_LT(occupied, before * 9 / 10) << "the map was not reset: " << occupied << " occupied voxels of " << before;
+  std::printf("octomap: %zu occupied voxels before ~reset, %zu after\n", before, occupied);
 }
 
 }  // namespace
