@@ -1,31 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rugbot_mapping/relation_metric.h"
 
+#include "rugbot_mapping/text_records.h"
+
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace rugbot_mapping {
 
 std::vector<Relation> readRelations(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read " + path);
-  std::vector<Relation> out;
-  std::string line;
-  int number = 0;
-  while (std::getline(f, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream in(line);
-    Relation r;
+  return readRecords<Relation>(path, "t1 t2 x y z roll pitch yaw", [](std::istringstream& in, Relation* r) {
     double z, roll, pitch;
-    if (!(in >> r.t1 >> r.t2 >> r.delta.x >> r.delta.y >> z >> roll >> pitch >> r.delta.theta))
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": not 't1 t2 x y z roll pitch yaw'");
-    out.push_back(r);
-  }
-  return out;
+    return static_cast<bool>(in >> r->t1 >> r->t2 >> r->delta.x >> r->delta.y >> z >> roll >> pitch >> r->delta.theta);
+  });
 }
 
 RelationErrors relationErrors(const std::vector<StampedPose>& trajectory, const std::vector<Relation>& relations,

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rugbot_mapping/scan_slam.h"
 
+#include "rugbot_mapping/text_records.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace rugbot_mapping {
@@ -78,21 +79,12 @@ void writeTum(const std::vector<StampedPose>& trajectory, const std::string& pat
 }
 
 std::vector<StampedPose> readTum(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read " + path);
-  std::vector<StampedPose> out;
-  std::string line;
-  int number = 0;
-  while (std::getline(f, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream in(line);
-    double t, x, y, z, qx, qy, qz, qw;
-    if (!(in >> t >> x >> y >> z >> qx >> qy >> qz >> qw))
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": not 'timestamp x y z qx qy qz qw'");
-    out.push_back({t, {x, y, 2.0 * std::atan2(qz, qw)}});
-  }
-  return out;
+  return readRecords<StampedPose>(path, "timestamp x y z qx qy qz qw", [](std::istringstream& in, StampedPose* s) {
+    double z, qx, qy, qz, qw;
+    if (!(in >> s->time >> s->pose.x >> s->pose.y >> z >> qx >> qy >> qz >> qw)) return false;
+    s->pose.theta = 2.0 * std::atan2(qz, qw);
+    return true;
+  });
 }
 
 }  // namespace rugbot_mapping

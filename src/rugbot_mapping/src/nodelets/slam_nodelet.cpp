@@ -60,6 +60,13 @@ Pose2D planar(const geometry_msgs::Transform& t) {
   tf2::Matrix3x3(tf2::Quaternion(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w)).getRPY(r, p, y);
   return {t.translation.x, t.translation.y, y};
 }
+/** $ROS_HOME (else ~/.ros)/rugbot/slam, as the other nodelets keep their files. */
+std::string defaultFolder() {
+  const char* ros_home = std::getenv("ROS_HOME");
+  const char* home = std::getenv("HOME");
+  return (ros_home ? std::string(ros_home) : std::string(home ? home : ".") + "/.ros") + "/rugbot/slam";
+}
+
 geometry_msgs::Quaternion yawQuaternion(double yaw) {
   geometry_msgs::Quaternion q;
   q.z = std::sin(0.5 * yaw);
@@ -107,7 +114,7 @@ void SlamNodelet::onInit() {
   scan_sub_ = nh.subscribe("scan_front", 5, &SlamNodelet::scanCb, this);
   save_srv_ = nh.advertiseService<rugbot_msgs::SaveMap::Request, rugbot_msgs::SaveMap::Response>(
       "slam/save", [this](rugbot_msgs::SaveMap::Request& req, rugbot_msgs::SaveMap::Response& res) {
-        const std::string folder = req.path.empty() ? std::string(std::getenv("ROS_HOME") ? std::getenv("ROS_HOME") : ".") + "/rugbot/slam" : req.path;
+        const std::string folder = req.path.empty() ? defaultFolder() : req.path;
         res.message = save(folder);
         res.success = res.message == folder;
         return true;
