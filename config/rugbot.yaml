@@ -35,7 +35,7 @@ situation:                  # rugbot_perception/situation
     window: 10              # N_w samples
     min_translation: 0.05   # [m] over the window
     min_rotation: 0.10      # [rad] over the window
-    min_drive_speed: 0.05   # [m/s] commanded speed below which the robot is not trying to move
+    min_drive_speed: 0.0    # [m/s] a command at or below this is a deliberate stop, not trying to move
   attitude:                 # RollPitch from the gyro [rad]
     roll_warn: 0.35
     roll_max: 0.61
@@ -99,17 +99,70 @@ octomap:                    # rugbot_perception/octomap
   path: ""                  # ~save's default file; "" = $ROS_HOME/rugbot/octomap.bt
 
 autonomy:                   # rugbot_autonomy/autonomy
-  rate: 10.0                # [Hz] behaviour selection cycles
-  stale_timeout: 0.5        # [s] without a Situation: zero speed
+  rate: 10.0                # [Hz] watchdog: cycles run on every Situation, and at this rate without
+  stale_timeout: 0.5        # [s] without a Situation or scan: zero speed
   last_repeat_priority: 0.5 # LastRepeatPriority of Algorithm III.3
   default_behaviour: obstacle_avoidance
-  behaviours:
+  odom_frame: odom
+  behaviours:               # Algorithm III.3 scores each; a tie goes to the first listed
+    - {name: victim_found, type: rugbot_autonomy/VictimFound}
+    - {name: back_off, type: rugbot_autonomy/BackOff}
+    - {name: motion_planner, type: rugbot_autonomy/MotionPlanner}
     - {name: obstacle_avoidance, type: rugbot_autonomy/ObstacleAvoidance}
   obstacle_avoidance:       # Eq. (2) and (3)
     priority: 0.5
     flags: {obstacle: 1.0}
     v_fwd: 1.75             # V_Fwd [m/s], Table I
     v_rot: 1.25             # V_Rot [m/s], Table I
+  victim_found:             # stops and waits for the operator; not interruptible
+    priority: 1.0
+    flags: {ir_detected_victim: 1.0, motion_detector_detected_victim: 1.0, detected_victim_waiting_for_user: 1.0}
+    timeout: 60.0           # [s] without an answer it drives on (situation/victims/wait_timeout too)
+  back_off:                 # reverse along the trail, then Largest Opening
+    priority: 0.8
+    flags: {stuck: 1.0, ditch: 1.0, roll_pitch: 1.0, motors_stalling: 1.0}
+    distance: 0.4           # [m] reversed
+    speed: 0.25             # [m/s] reversing
+    max_time: 6.0           # [s] reversing ends after this even if short of distance
+    lookahead: 0.25         # [m] pure pursuit carrot on the trail
+    max_turn_rate: 1.0      # [rad/s]
+    retries: 3              # a 5th start (1 + 3 retries) within retry_window stops autonomy, asks for help
+    retry_window: 30.0      # [s]
+    exclude_half: 0.6       # [rad] openings this near the trouble's direction are left out
+    track_width: 0.5        # [m]
+    opening: {open_range: 1.2, min_width: 0.7, turn_rate: 0.8, min_turn_rate: 0.3, tolerance: 0.1, timeout: 8.0}
+  motion_planner:           # turns onto, then follows, the path to the best frontier
+    priority: 1.0
+    flags: {planner_timer: 1.0}
+    speed: 0.35             # [m/s] along the path, times (1 - front obstacle severity)
+    follow_distance: 1.5    # [m] per run (0: turn onto the path only, as in the paper)
+    lookahead: 0.4          # [m]
+    max_turn_rate: 0.8      # [rad/s]
+    turn_tolerance: 0.25    # [rad] facing the path this closely, it starts to follow
+    goal_tolerance: 0.3     # [m]
+    max_plan_age: 3.0       # [s] an older plan is not used
+    timeout: 12.0           # [s] per run
+    yield_severity: 0.7     # front obstacle severity that hands over to Obstacle Avoidance
+    min_progress: 0.15      # [m] closer to the goal per run, or the run failed
+    max_failures: 2         # failed runs in a row on one goal blacklist it
+    track_width: 0.5
+  planner:                  # the motion planner thread, on `map` (frontier exploration)
+    period: 3.0             # [s] PlannerTimer is raised this long after the planner last ran
+    occupied_threshold: 50  # [%]
+    inscribed_radius: 0.32  # [m] half the robot's width
+    inflation_radius: 0.6   # [m]
+    inflation_cost: 4.0
+    escape_radius: 0.5      # [m]
+    min_frontier_cells: 6
+    min_goal_distance: 0.5  # [m]
+    blacklist_radius: 0.5   # [m]
+
+slam:                       # rugbot_mapping/slam
+  # The matcher is off (the map is built on odometry) until it beats odometry in the simulator:
+  # see src/rugbot_mapping/README.md.
+  matcher_levels: 0
+  loop_candidates: 0
+  map_rate: 1.0             # [Hz]
 
 victim_tracker:             # rugbot_victims/victim_tracker
   map_frame: odom           # 'map' once SLAM publishes map -> odom

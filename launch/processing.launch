@@ -17,6 +17,9 @@
   </node>
   <node pkg="nodelet" type="nodelet" name="octomap"
         args="load rugbot_perception/octomap $(arg manager) $(arg bond)"/>
+  <!-- 2D: the occupancy grid `map` and tf map -> odom from the front laser. -->
+  <node pkg="nodelet" type="nodelet" name="slam"
+        args="load rugbot_mapping/slam $(arg manager) $(arg bond)"/>
   <node pkg="nodelet" type="nodelet" name="autonomy"
         args="load rugbot_autonomy/autonomy $(arg manager) $(arg bond)"/>
   <node pkg="nodelet" type="nodelet" name="motion_detector"

@@ -9,6 +9,8 @@
        real_time_factor:=1  sim speed (0: as fast as the machine allows)
        cameras:=true      SwissRanger, stereo, webcam and thermal (false: lasers, gyro, CO2 only)
        seed:=1            every noise source of the simulator derives from it
+       start_x:= start_y:= start_yaw:=  the robot's start pose [m, rad] (default: the world's)
+       profile:=arena     a speed profile from config/profiles/ over Table I's values (default: none)
        rviz:=true         an rviz window (needs a display; use the screenshot tool off-screen). -->
   <arg name="world" default="$(dirname)/../worlds/orange_arena.world"/>
   <arg name="driver" default="bullet"/>
@@ -16,11 +18,16 @@
   <arg name="cameras" default="true"/>
   <arg name="seed" default="1"/>
   <arg name="rviz" default="false"/>
+  <arg name="profile" default=""/>
+  <arg name="start_x" default=""/>
+  <arg name="start_y" default=""/>
+  <arg name="start_yaw" default=""/>
   <arg name="manager" default="rugbot_manager"/>
   <arg name="cube_port" default="/tmp/rugbot_$(anon cube_pty)"/>
 
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
+  <rosparam if="$(eval profile != '')" command="load" file="$(dirname)/../config/profiles/$(arg profile).yaml"/>
   <include file="$(dirname)/robot_model.launch"/>
 
   <!-- The base driver runs in a process of its own, so a failing processing nodelet cannot
@@ -38,6 +45,9 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="cameras" value="$(arg cameras)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param if="$(eval start_x != '')" name="start_x" value="$(arg start_x)"/>
+    <param if="$(eval start_y != '')" name="start_y" value="$(arg start_y)"/>
+    <param if="$(eval start_yaw != '')" name="start_yaw" value="$(arg start_yaw)"/>
     <param if="$(eval driver == 'cube')" name="cube_link" value="$(arg cube_port)"/>
   </node>
   <node if="$(eval driver == 'cube')" pkg="nodelet" type="nodelet" name="cube"

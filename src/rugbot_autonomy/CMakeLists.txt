@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib rugbot_msgs rugbot_perception sensor_msgs std_srvs)
+  roscpp nodelet pluginlib rugbot_msgs rugbot_perception sensor_msgs std_srvs nav_msgs tf2 tf2_ros)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -24,7 +24,13 @@ add_library(${PROJECT_NAME}_core
   src/behaviour.cpp
   src/behaviour_selector.cpp
   src/supervisor.cpp
+  src/track_drive.cpp
+  src/frontier_planner.cpp
   src/behaviours/obstacle_avoidance.cpp
+  src/behaviours/largest_opening.cpp
+  src/behaviours/back_off.cpp
+  src/behaviours/victim_found.cpp
+  src/behaviours/motion_planner.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${rugbot_perception_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core rugbot_perception_core)
@@ -49,9 +55,15 @@ if(CATKIN_ENABLE_TESTING)
     test/behaviour_selector_test.cpp
     test/obstacle_avoidance_test.cpp
     test/supervisor_test.cpp
+    test/behaviours_test.cpp
+    test/frontier_planner_test.cpp
   )
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
+  # The behaviours on the full simulated stack (Bullet, sim time).
+  foreach(scenario arena dead_end ditch victim)
+    add_rostest(test/autonomy_sim_${scenario}.test)
+  endforeach()
   add_rostest_gtest(${PROJECT_NAME}_autonomy_rostest test/autonomy.test test/autonomy_rostest.cpp)
   target_include_directories(${PROJECT_NAME}_autonomy_rostest PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_autonomy_rostest ${catkin_LIBRARIES})

@@ -15,9 +15,16 @@
   <depend>rugbot_perception</depend>
   <depend>sensor_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>nav_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
   <build_depend>pluginlib</build_depend>
   <exec_depend>pluginlib</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>rugbot_driver</test_depend>
+  <test_depend>rugbot_mapping</test_depend>
+  <test_depend>rugbot_victims</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

@@ -14,6 +14,7 @@ add_message_files(FILES
   VictimArray.msg
   OctomapBinary.msg
   AutonomyState.msg
+  AutonomyTrace.msg
   SimEvent.msg
   SimVictim.msg
   SimVictimArray.msg

@@ -31,6 +31,7 @@ void Behaviour::initialize(const std::string& name, const ParameterSource& param
 }
 
 Status Behaviour::start(const BehaviourInput& in, TrackCommand* cmd) {
+  help_request_.clear();
   return status_ = onStart(in, cmd);
 }
 

@@ -8,3 +8,4 @@ std_msgs/Header header
 uint8 mode
 string behaviour     # the winning behaviour's name, empty when none runs
 string[] flags_set   # names of the Situation flags set this cycle
+string message       # why autonomy stopped on its own (a behaviour asked for help), else empty

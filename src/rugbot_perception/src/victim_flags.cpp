@@ -12,7 +12,9 @@ void VictimFlagParams::validate() const {
 VictimFlags victimFlags(const std::vector<VictimSummary>& victims, double now, const VictimFlagParams& p) {
   VictimFlags f;
   for (const VictimSummary& v : victims) {
-    if (!v.pending) continue;
+    // Past the wait a pending victim raises nothing, or Victim Found would hold the robot for good:
+    // it stays pending in the tracker for the operator to answer later.
+    if (!v.pending || now - v.first_seen > p.wait_timeout) continue;
     const bool recent = now - v.last_seen <= p.recent;
     f.ir |= recent && v.thermal_evidence > 0.0;
     f.motion |= recent && v.motion_evidence > 0.0;

@@ -79,6 +79,9 @@ TEST(VictimFlags, PendingVictimsRaiseTheirDetectorsFlagsAndWaitForTheOperator) {
   EXPECT_FALSE(f.ir || f.motion);
   EXPECT_TRUE(f.waiting);
   EXPECT_FALSE(victimFlags({warm}, 70.1, p).waiting) << "the wait for the operator times out";
+  warm.last_seen = 70.0;  // still in view after the wait: it no longer holds the robot either
+  EXPECT_FALSE(victimFlags({warm}, 70.1, p).ir);
+  warm.last_seen = 12.0;
   warm.pending = false;  // confirmed or discarded
   f = victimFlags({warm}, 12.5, p);
   EXPECT_FALSE(f.ir || f.motion || f.waiting);

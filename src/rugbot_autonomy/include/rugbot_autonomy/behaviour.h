@@ -5,6 +5,8 @@
 #include <string>
 
 #include "rugbot_autonomy/parameter_source.h"
+#include "rugbot_autonomy/plan.h"
+#include "rugbot_autonomy/pose2d.h"
 #include "rugbot_perception/laser_scan.h"
 #include "rugbot_perception/situation.h"
 
@@ -22,6 +24,10 @@ struct BehaviourInput {
   const rugbot_perception::Situation* situation = nullptr;
   const rugbot_perception::LaserScan* front_scan = nullptr;  ///< may be null
   double time = 0.0;                                          ///< [s]
+  const Pose2D* pose = nullptr;      ///< odometry pose; may be null
+  const Trail* trail = nullptr;      ///< the way the robot came (odometry frame); may be null
+  const Plan* plan = nullptr;        ///< the motion planner's latest plan; may be null
+  PlanFeedback* planner = nullptr;   ///< where failed goals go; may be null
 };
 
 /** @brief kRunning: the motion sequence is not finished (paper Remark 3.1). */
@@ -62,6 +68,9 @@ class Behaviour {
   /** @brief Interrupts an unfinished sequence. */
   void halt();
 
+  /** @brief Non-empty when the behaviour gave up and needs the operator (cleared on start). */
+  const std::string& helpRequest() const { return help_request_; }
+
  protected:
   Behaviour() = default;
 
@@ -72,12 +81,14 @@ class Behaviour {
   virtual Status onStart(const BehaviourInput& in, TrackCommand* cmd) { return onRunning(in, cmd); }
   virtual Status onRunning(const BehaviourInput& in, TrackCommand* cmd) = 0;
   virtual void onHalted() {}
+  void requestHelp(const std::string& why) { help_request_ = why; }
 
  private:
   std::string name_;
   double priority_ = 0.0;
   std::array<double, rugbot_perception::kNumFlags> flag_priorities_{};
   Status status_ = Status::kFinished;
+  std::string help_request_;
 };
 
 }  // namespace rugbot_autonomy

@@ -1,23 +1,33 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The paper's autonomy thread: every cycle it scores the behaviours on the latest Situation,
-// runs the winner and sends its track command; the operator starts and stops it, and teleop
-// takes over at once.
+// The paper's autonomy thread: on every Situation it scores the behaviours, runs the winner and
+// sends its track command; the operator starts and stops it, and teleop takes over at once. The
+// motion planner thread plans to frontiers on the occupancy grid beside it (paper Fig. 7).
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <rugbot_msgs/AutonomyState.h>
+#include <rugbot_msgs/AutonomyTrace.h>
 #include <rugbot_msgs/Situation.h>
 #include <rugbot_msgs/TrackCommand.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_srvs/Trigger.h>
+#include <tf2/utils.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 
 #include "rugbot_autonomy/behaviour.h"
 #include "rugbot_autonomy/behaviour_selector.h"
+#include "rugbot_autonomy/frontier_planner.h"
 #include "rugbot_autonomy/supervisor.h"
 #include "rugbot_perception/conversions.h"
 
@@ -37,44 +47,115 @@ class RosParameterSource : public ParameterSource {
  private:
   ros::NodeHandle nh_;
 };
+
+/** A planar rigid transform: p_parent = T * p_child. */
+struct Transform2D {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+  Pose2D apply(const Pose2D& p) const {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    return Pose2D{x + c * p.x - s * p.y, y + s * p.x + c * p.y, normalizeAngle(yaw + p.yaw)};
+  }
+  Transform2D inverse() const {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    return Transform2D{-(c * x + s * y), s * x - c * y, -yaw};
+  }
+};
 }  // namespace
 
-class AutonomyNodelet : public nodelet::Nodelet {
+class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
  public:
   AutonomyNodelet() : loader_("rugbot_autonomy", "rugbot_autonomy::Behaviour") {}
   ~AutonomyNodelet() override {
+    {
+      std::lock_guard<std::mutex> lock(planner_mutex_);
+      shutting_down_ = true;
+    }
+    planner_cv_.notify_all();
+    if (planner_thread_.joinable()) planner_thread_.join();
     timer_.stop();
     selector_.reset();
     behaviours_.clear();  // before loader_ unloads their libraries
   }
 
+  /** PlanFeedback: a goal the Motion Planner could not reach (called inside a cycle). */
+  void goalFailed(const Pose2D& goal_in_odom) override;
+
  private:
   void onInit() override;
+  void readParameters(const ros::NodeHandle& pnh, std::string* default_name);
   void loadBehaviours(const ros::NodeHandle& pnh, const std::string& default_name);
   void situationCb(const rugbot_msgs::Situation::ConstPtr& msg);
   void scanCb(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
+  void mapCb(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg);
   bool startCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool stopCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
-  void cycle(const ros::TimerEvent& e);
+  void watchdog(const ros::TimerEvent& e);
+  /** One cycle of selection at `now`; the callers guard it. */
+  void cycle(const ros::Time& now);
   void publishCommand(const TrackCommand& cmd, const ros::Time& stamp);
+  void plannerLoop();
 
   // ROS communication
-  ros::Subscriber situation_sub_, scan_sub_, teleop_sub_;
-  ros::Publisher cmd_pub_, state_pub_;
+  ros::Subscriber situation_sub_, scan_sub_, odom_sub_, map_sub_, teleop_sub_;
+  ros::Publisher cmd_pub_, state_pub_, trace_pub_, path_pub_;
   ros::ServiceServer start_srv_, stop_srv_;
   ros::Timer timer_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+
+  // Parameters
+  double rate_ = 10.0, stale_timeout_ = 0.5, planner_period_ = 3.0;
+  std::string odom_frame_ = "odom";
+  FrontierPlannerParams planner_params_;
 
   // Processing state, guarded by mutex_ (the manager may run callbacks on several threads)
   std::mutex mutex_;
   pluginlib::ClassLoader<Behaviour> loader_;
   std::vector<boost::shared_ptr<Behaviour>> behaviours_;
+  std::vector<std::string> behaviour_names_;
   std::unique_ptr<BehaviourSelector> selector_;
   std::unique_ptr<Supervisor> supervisor_;
   rugbot_perception::Situation situation_;
   rugbot_perception::LaserScan scan_;
-  bool have_scan_ = false;
+  bool have_scan_ = false, have_pose_ = false;
+  double last_situation_ = -1e300, last_scan_ = -1e300, last_cycle_ = -1e300;
+  double planner_due_ = 0.0;  ///< when the PlannerTimer flag is next raised [s]
+  Pose2D pose_;
+  Trail trail_;
+  Plan plan_;  ///< the planner thread's latest, copied in under planner_mutex_
+  std::string help_;
+
+  // The motion planner thread's state, guarded by planner_mutex_
+  std::mutex planner_mutex_;
+  std::condition_variable planner_cv_;
+  std::thread planner_thread_;
+  bool shutting_down_ = false;
+  nav_msgs::OccupancyGrid::ConstPtr pending_map_;
+  std::unique_ptr<FrontierPlanner> planner_;
+  Plan latest_plan_;
+  Transform2D odom_from_map_;  ///< of the latest plan
 };
+
+void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* default_name) {
+  pnh.param("rate", rate_, rate_);
+  pnh.param("stale_timeout", stale_timeout_, stale_timeout_);
+  pnh.param("default_behaviour", *default_name, *default_name);
+  pnh.param("odom_frame", odom_frame_, odom_frame_);
+  pnh.param("planner/period", planner_period_, planner_period_);
+  pnh.param("planner/occupied_threshold", planner_params_.occupied_threshold, planner_params_.occupied_threshold);
+  pnh.param("planner/inscribed_radius", planner_params_.inscribed_radius, planner_params_.inscribed_radius);
+  pnh.param("planner/inflation_radius", planner_params_.inflation_radius, planner_params_.inflation_radius);
+  pnh.param("planner/inflation_cost", planner_params_.inflation_cost, planner_params_.inflation_cost);
+  pnh.param("planner/escape_radius", planner_params_.escape_radius, planner_params_.escape_radius);
+  pnh.param("planner/min_frontier_cells", planner_params_.min_frontier_cells, planner_params_.min_frontier_cells);
+  pnh.param("planner/min_goal_distance", planner_params_.min_goal_distance, planner_params_.min_goal_distance);
+  pnh.param("planner/blacklist_radius", planner_params_.blacklist_radius, planner_params_.blacklist_radius);
+  if (!(rate_ > 0.0 && rate_ <= 100.0)) throw std::invalid_argument("rate must be in (0, 100] Hz");
+  if (!(planner_period_ > 0.0)) throw std::invalid_argument("planner/period must be > 0 s");
+  planner_params_.validate();
+}
 
 void AutonomyNodelet::loadBehaviours(const ros::NodeHandle& pnh, const std::string& default_name) {
   XmlRpc::XmlRpcValue list;
@@ -100,6 +181,7 @@ void AutonomyNodelet::loadBehaviours(const ros::NodeHandle& pnh, const std::stri
     // Inside a nodelet "~" is the manager's namespace; the behaviour's own is below ours.
     b->initialize(name, RosParameterSource(ros::NodeHandle(pnh, name)));
     behaviours_.push_back(b);
+    behaviour_names_.push_back(name);
     raw.push_back(b.get());
     if (name == default_name) fallback = b.get();
   }
@@ -112,41 +194,145 @@ void AutonomyNodelet::loadBehaviours(const ros::NodeHandle& pnh, const std::stri
 void AutonomyNodelet::onInit() {
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
-  double rate = 10.0, stale_timeout = 0.5;
   std::string default_name = "obstacle_avoidance";
-  pnh.param("rate", rate, rate);
-  pnh.param("stale_timeout", stale_timeout, stale_timeout);
-  pnh.param("default_behaviour", default_name, default_name);
   try {
-    if (!(rate > 0.0 && rate <= 100.0)) throw std::invalid_argument("rate must be in (0, 100] Hz");
-    supervisor_ = std::make_unique<Supervisor>(stale_timeout);
+    readParameters(pnh, &default_name);
+    supervisor_ = std::make_unique<Supervisor>(stale_timeout_);
+    planner_ = std::make_unique<FrontierPlanner>(planner_params_);
     loadBehaviours(pnh, default_name);
   } catch (const std::exception& e) {
     NODELET_FATAL("autonomy: bad configuration in %s: %s; autonomy is unavailable",
                   pnh.getNamespace().c_str(), e.what());
     return;
   }
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
   cmd_pub_ = nh.advertise<rugbot_msgs::TrackCommand>("track_cmd", 1);
   state_pub_ = nh.advertise<rugbot_msgs::AutonomyState>("autonomy/state", 1, /*latch=*/true);
-  situation_sub_ = nh.subscribe("situation", 1, &AutonomyNodelet::situationCb, this);
+  trace_pub_ = nh.advertise<rugbot_msgs::AutonomyTrace>("autonomy/trace", 10);
+  path_pub_ = nh.advertise<nav_msgs::Path>("autonomy/plan", 1, /*latch=*/true);
+  situation_sub_ = nh.subscribe("situation", 1, &AutonomyNodelet::situationCb, this,
+                                ros::TransportHints().tcpNoDelay());
   scan_sub_ = nh.subscribe("scan_front", 1, &AutonomyNodelet::scanCb, this);
+  odom_sub_ = nh.subscribe("odom", 5, &AutonomyNodelet::odomCb, this);
+  map_sub_ = nh.subscribe("map", 1, &AutonomyNodelet::mapCb, this);
   teleop_sub_ = nh.subscribe("teleop/track_cmd", 1, &AutonomyNodelet::teleopCb, this);
   start_srv_ = nh.advertiseService("autonomy/start", &AutonomyNodelet::startCb, this);
   stop_srv_ = nh.advertiseService("autonomy/stop", &AutonomyNodelet::stopCb, this);
-  timer_ = nh.createTimer(ros::Duration(1.0 / rate), &AutonomyNodelet::cycle, this);
+  // Cycles run on each Situation; the watchdog runs them when Situations stop coming, so stale
+  // data still brings the robot to a stop.
+  timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &AutonomyNodelet::watchdog, this);
+  planner_thread_ = std::thread(&AutonomyNodelet::plannerLoop, this);
   NODELET_INFO("autonomy: %zu behaviours loaded, stopped until autonomy/start", behaviours_.size());
 }
 
 void AutonomyNodelet::situationCb(const rugbot_msgs::Situation::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  situation_ = rugbot_perception::fromMsg(*msg);
-  supervisor_->sensorData(ros::Time::now().toSec());
+  try {
+    const ros::Time now = ros::Time::now();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      situation_ = rugbot_perception::fromMsg(*msg);
+      last_situation_ = now.toSec();
+    }
+    cycle(now);
+  } catch (const std::exception& e) {
+    NODELET_ERROR_THROTTLE(5.0, "autonomy: situation: %s", e.what());
+  }
 }
 
 void AutonomyNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   scan_ = rugbot_perception::fromMsg(*msg);
   have_scan_ = true;
+  last_scan_ = ros::Time::now().toSec();
+}
+
+void AutonomyNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  pose_.x = msg->pose.pose.position.x;
+  pose_.y = msg->pose.pose.position.y;
+  pose_.yaw = tf2::getYaw(msg->pose.pose.orientation);
+  have_pose_ = true;
+  trail_.add(pose_);
+}
+
+void AutonomyNodelet::mapCb(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(planner_mutex_);
+    pending_map_ = msg;
+  }
+  planner_cv_.notify_one();
+}
+
+void AutonomyNodelet::plannerLoop() {
+  while (true) {
+    nav_msgs::OccupancyGrid::ConstPtr map;
+    {
+      std::unique_lock<std::mutex> lock(planner_mutex_);
+      planner_cv_.wait(lock, [&] { return shutting_down_ || pending_map_; });
+      if (shutting_down_) return;
+      map.swap(pending_map_);
+    }
+    try {
+      // The robot in the grid's frame: odometry pose moved by odom <- map.
+      Transform2D odom_from_map;
+      if (map->header.frame_id != odom_frame_) {
+        const auto t = tf_buffer_->lookupTransform(odom_frame_, map->header.frame_id, ros::Time(0));
+        odom_from_map = Transform2D{t.transform.translation.x, t.transform.translation.y,
+                                    tf2::getYaw(t.transform.rotation)};
+      }
+      Pose2D robot;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!have_pose_) continue;
+        robot = odom_from_map.inverse().apply(pose_);
+      }
+      GridMap grid;
+      grid.width = static_cast<int>(map->info.width);
+      grid.height = static_cast<int>(map->info.height);
+      grid.resolution = map->info.resolution;
+      grid.origin_x = map->info.origin.position.x;
+      grid.origin_y = map->info.origin.position.y;
+      grid.cells = map->data;
+      FrontierPlan fp;
+      {
+        std::lock_guard<std::mutex> lock(planner_mutex_);
+        fp = planner_->plan(grid, robot.x, robot.y);
+        odom_from_map_ = odom_from_map;
+      }
+      Plan plan;
+      plan.valid = fp.found;
+      plan.stamp = ros::Time::now().toSec();
+      plan.goal = odom_from_map.apply(fp.goal);
+      nav_msgs::Path path;
+      path.header.stamp = ros::Time::now();
+      path.header.frame_id = odom_frame_;
+      for (const Pose2D& p : fp.path) {
+        plan.path.push_back(odom_from_map.apply(p));
+        geometry_msgs::PoseStamped ps;
+        ps.header = path.header;
+        ps.pose.position.x = plan.path.back().x;
+        ps.pose.position.y = plan.path.back().y;
+        ps.pose.orientation.w = 1.0;
+        path.poses.push_back(ps);
+      }
+      if (!fp.found)
+        NODELET_INFO_THROTTLE(10.0, "autonomy: no frontier to explore (%d reachable, %d blacklisted)",
+                              fp.frontiers, fp.blacklisted);
+      path_pub_.publish(path);
+      std::lock_guard<std::mutex> lock(mutex_);
+      plan_ = std::move(plan);
+    } catch (const std::exception& e) {
+      NODELET_WARN_THROTTLE(5.0, "autonomy: planner: %s", e.what());
+    }
+  }
+}
+
+void AutonomyNodelet::goalFailed(const Pose2D& goal_in_odom) {
+  std::lock_guard<std::mutex> lock(planner_mutex_);
+  planner_->blacklist(odom_from_map_.inverse().apply(goal_in_odom));
+  NODELET_INFO("autonomy: frontier at (%.2f, %.2f) could not be reached; not chosen again", goal_in_odom.x,
+               goal_in_odom.y);
 }
 
 void AutonomyNodelet::teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
@@ -164,6 +350,8 @@ void AutonomyNodelet::teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
 bool AutonomyNodelet::startCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
   supervisor_->start();
+  help_.clear();
+  planner_due_ = ros::Time::now().toSec() + planner_period_;
   res.success = true;
   res.message = "autonomy running";
   return true;
@@ -190,29 +378,75 @@ void AutonomyNodelet::publishCommand(const TrackCommand& cmd, const ros::Time& s
   cmd_pub_.publish(msg);
 }
 
-void AutonomyNodelet::cycle(const ros::TimerEvent& e) {
-  rugbot_msgs::AutonomyState state;
-  state.header.stamp = e.current_real;
+void AutonomyNodelet::watchdog(const ros::TimerEvent& e) {
+  try {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (e.current_real.toSec() - last_cycle_ < 1.5 / rate_) return;  // Situations keep coming
+    }
+    cycle(e.current_real);
+  } catch (const std::exception& ex) {
+    NODELET_ERROR_THROTTLE(5.0, "autonomy: cycle: %s", ex.what());
+  }
+}
+
+void AutonomyNodelet::cycle(const ros::Time& stamp) {
+  rugbot_msgs::AutonomyState::Ptr state(new rugbot_msgs::AutonomyState);
+  rugbot_msgs::AutonomyTrace::Ptr trace(new rugbot_msgs::AutonomyTrace);
+  state->header.stamp = trace->header.stamp = stamp;
+  trace->behaviours = behaviour_names_;
+  const double now = stamp.toSec();
   std::unique_lock<std::mutex> lock(mutex_);
-  const Supervisor::Mode mode = supervisor_->update(e.current_real.toSec());
-  state.mode = static_cast<uint8_t>(mode);  // Mode's order is AutonomyState's
+  last_cycle_ = now;
+  // Stale when either the Situation or the scan behind it stopped coming.
+  supervisor_->sensorData(std::min(last_situation_, have_scan_ ? last_scan_ : last_situation_));
+  const Supervisor::Mode mode = supervisor_->update(now);
+  state->mode = trace->mode = static_cast<uint8_t>(mode);  // Mode's order is AutonomyState's
+  state->message = help_;
+  // The paper's PlannerTimer flag: raised every planner/period, lowered once the planner ran.
+  auto& timer_flag = situation_[rugbot_perception::Flag::kPlannerTimer];
+  timer_flag.set = mode == Supervisor::Mode::kRunning && now >= planner_due_;
+  timer_flag.severity = timer_flag.set ? 1.0 : 0.0;
   for (std::size_t i = 0; i < rugbot_perception::kNumFlags; ++i)
     if (situation_.flags[i].set)
-      state.flags_set.push_back(rugbot_perception::flagName(static_cast<rugbot_perception::Flag>(i)));
+      state->flags_set.push_back(rugbot_perception::flagName(static_cast<rugbot_perception::Flag>(i)));
+  trace->flags_set = state->flags_set;
+  TrackCommand command;
+  bool drive = mode == Supervisor::Mode::kStale;  // zero speed on stale data
   if (mode == Supervisor::Mode::kRunning) {
     BehaviourInput in;
     in.situation = &situation_;
     in.front_scan = have_scan_ ? &scan_ : nullptr;
-    in.time = e.current_real.toSec();
+    in.time = now;
+    in.pose = have_pose_ ? &pose_ : nullptr;
+    in.trail = &trail_;
+    in.plan = &plan_;
+    in.planner = this;
     const Selection sel = selector_->cycle(in);
-    state.behaviour = sel.winner->name();
-    lock.unlock();
-    publishCommand(sel.command, e.current_real);
-  } else {
-    lock.unlock();
-    if (mode == Supervisor::Mode::kStale) publishCommand(TrackCommand{}, e.current_real);
+    command = sel.command;
+    drive = true;
+    if (timer_flag.set && sel.winner->handles(rugbot_perception::Flag::kPlannerTimer))
+      planner_due_ = now + planner_period_;
+    state->behaviour = trace->winner = sel.winner->name();
+    trace->unfinished = sel.winner->sequenceUnfinished();
+    trace->suitability.assign(sel.suitability.begin(), sel.suitability.end());
+    if (!sel.winner->helpRequest().empty()) {
+      help_ = sel.winner->name() + ": " + sel.winner->helpRequest();
+      NODELET_WARN("autonomy: stopped: %s", help_.c_str());
+      supervisor_->stop();
+      selector_->reset();
+      command = TrackCommand{};
+      state->mode = trace->mode = rugbot_msgs::AutonomyState::STOPPED;
+      state->message = help_;
+    }
   }
+  lock.unlock();
+  trace->left = static_cast<float>(command.left);
+  trace->right = static_cast<float>(command.right);
+  trace->flipper = static_cast<float>(command.flipper);
+  if (drive) publishCommand(command, stamp);
   state_pub_.publish(state);
+  trace_pub_.publish(trace);
 }
 
 }  // namespace rugbot_autonomy

@@ -25,7 +25,10 @@ struct VictimFlags {
   bool waiting = false;  ///< DetectedVictimWaitingForUser: a pending victim the operator has not answered
 };
 
-/** @brief The flags at time `now` [s]; confirmed and discarded victims raise none. */
+/**
+ * @brief The flags at time `now` [s]; confirmed and discarded victims raise none, nor do pending
+ * ones first seen more than wait_timeout ago.
+ */
 VictimFlags victimFlags(const std::vector<VictimSummary>& victims, double now, const VictimFlagParams& params);
 
 }  // namespace rugbot_perception

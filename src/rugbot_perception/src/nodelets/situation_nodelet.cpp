@@ -59,7 +59,7 @@ class SituationNodelet : public nodelet::Nodelet {
 
   // Configuration.
   std::string base_frame_ = "base_link";
-  double min_drive_speed_ = 0.05;  // [m/s] below this command the robot is not trying to move
+  double min_drive_speed_ = 0.0;  // [m/s] at or below this command the robot is not trying to move
   double inclined_max_age_ = 0.3;  // [s] an older inclined scan is not applied
   int front_beams_ = 682, inclined_beams_ = 682;  // what the config expects (warned, not refused)
   int calibration_scans_ = 20;
@@ -280,8 +280,9 @@ void SituationNodelet::checkScan(const char* topic, const sensor_msgs::LaserScan
 
 void SituationNodelet::trackCmdCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  // A robot that is not asked to move is standing, not stuck: restart the window.
-  driving_ = std::abs(msg->left) >= min_drive_speed_ || std::abs(msg->right) >= min_drive_speed_;
+  // A robot that is not asked to move is standing, not stuck: restart the window. Deliberate
+  // stops are exact zeros; Obstacle Avoidance's near-zero balance in a dead end is being stuck.
+  driving_ = std::abs(msg->left) > min_drive_speed_ || std::abs(msg->right) > min_drive_speed_;
   if (!driving_) stuck_->reset();
 }
 

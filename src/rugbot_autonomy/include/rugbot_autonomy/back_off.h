@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <deque>
+
+#include "rugbot_autonomy/largest_opening.h"
+
+namespace rugbot_autonomy {
+
+/**
+ * Back Off (paper Sec. III-E.3): handles Stuck, Ditch, RollPitch and MotorsStalling. It reverses
+ * `distance` [m] along the trail, into space it has just driven through (straight back when it has
+ * none), then runs Largest Opening with the direction of the trouble left out. Bounded: reversing
+ * ends after `distance` or `max_time` [s], the turn after its own timeout; and the
+ * start after 1 + retries starts within `retry_window` [s] stands still and asks the operator for help.
+ * Interruptible at every cycle.
+ * Parameters: distance, speed [m/s], max_time, lookahead [m], max_turn_rate [rad/s],
+ * retries, retry_window, exclude_half [rad], track_width, opening/<LargestOpeningParams>.
+ */
+class BackOff : public Behaviour {
+ public:
+  BackOff() = default;
+  enum class Phase { kIdle, kReversing, kTurning };
+  Phase phase() const { return phase_; }
+
+ protected:
+  double defaultPriority() const override { return 0.8; }
+  double defaultFlagPriority(rugbot_perception::Flag f) const override;
+  void onInitialize(const ParameterSource& params) override;
+  Status onStart(const BehaviourInput& in, TrackCommand* cmd) override;
+  Status onRunning(const BehaviourInput& in, TrackCommand* cmd) override;
+  void onHalted() override { phase_ = Phase::kIdle; }
+
+ private:
+  /** @brief Bearing [rad] of the worst handled trouble (front for undirected flags). */
+  static double troubleBearing(const rugbot_perception::Situation& s);
+  Status startTurn(const BehaviourInput& in, TrackCommand* cmd);
+
+  double distance_ = 0.4, speed_ = 0.25, max_time_ = 6.0, lookahead_ = 0.25, max_turn_rate_ = 1.0;
+  int retries_ = 3;
+  double retry_window_ = 30.0, exclude_half_ = 0.6;
+  LargestOpeningParams opening_params_;
+
+  Phase phase_ = Phase::kIdle;
+  Pose2D start_pose_;
+  double phase_start_ = 0.0, trouble_bearing_ = 0.0;
+  PathFollower follower_;
+  OpeningTurn turn_;
+  std::deque<double> starts_;  ///< start times within retry_window
+};
+
+}  // namespace rugbot_autonomy

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <vector>
+
+#include "rugbot_autonomy/grid_map.h"
+#include "rugbot_autonomy/plan.h"
+
+namespace rugbot_autonomy {
+
+struct FrontierPlannerParams {
+  int occupied_threshold = 50;    ///< cells at or above [%] are obstacles
+  double inscribed_radius = 0.32; ///< [m] nearer an obstacle the robot's body touches it
+  double inflation_radius = 0.6;  ///< [m] out to here cells cost more, so paths keep off walls
+  double inflation_cost = 4.0;    ///< extra cost per metre right at inscribed_radius, falling to 0
+  double escape_radius = 0.5;     ///< [m] around the robot, inscribed cells are passable (to get out)
+  int min_frontier_cells = 6;     ///< smaller frontiers are noise
+  double min_goal_distance = 0.5; ///< [m] frontiers this near the robot are its own blind spot
+  double blacklist_radius = 0.5;  ///< [m] around a failed goal no frontier is chosen
+  void validate() const;
+};
+
+/** @brief What a planning run found, in the grid's frame. */
+struct FrontierPlan {
+  bool found = false;
+  Pose2D goal;
+  std::vector<Pose2D> path;  ///< robot to goal, one point per cell
+  double cost = 0.0;         ///< [m] path length weighted by the inflation
+  int frontiers = 0;         ///< reachable frontiers of min_frontier_cells or more
+  int blacklisted = 0;       ///< of those, left out because a goal failed there
+};
+
+/**
+ * Frontier exploration on the occupancy grid: frontier cells are known-free cells beside unknown
+ * ones; Dijkstra from the robot over free cells (unknown is never entered, obstacles grown by the
+ * robot's inscribed radius, an inflation cost beyond) reaches some of them; of the reachable
+ * frontiers the cheapest to get to wins. Unreachable frontiers are never chosen; a goal the robot
+ * failed to reach is blacklisted and nothing near it is chosen again.
+ */
+class FrontierPlanner {
+ public:
+  explicit FrontierPlanner(const FrontierPlannerParams& params = {});
+
+  FrontierPlan plan(const GridMap& grid, double robot_x, double robot_y) const;
+  void blacklist(const Pose2D& goal) { blacklist_.push_back(goal); }
+  const std::vector<Pose2D>& blacklisted() const { return blacklist_; }
+
+ private:
+  bool isBlacklisted(double x, double y) const;
+
+  FrontierPlannerParams params_;
+  std::vector<Pose2D> blacklist_;
+};
+
+}  // namespace rugbot_autonomy

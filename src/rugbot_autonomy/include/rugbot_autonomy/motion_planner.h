@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "rugbot_autonomy/behaviour.h"
+#include "rugbot_autonomy/track_drive.h"
+
+namespace rugbot_autonomy {
+
+/**
+ * Motion Planner (paper Sec. III-E.5): runs when the PlannerTimer flag is set, on the motion
+ * planner thread's latest plan to a frontier. It turns the robot onto the planned path, as the
+ * paper does, and then follows it for up to `follow_distance` [m] at `speed` [m/s] slowed by the
+ * front obstacle severity. It yields at once when a critical flag is set (Ditch, RollPitch, Stuck,
+ * MotorsStalling, a victim flag) or the front obstacle severity reaches `yield_severity`.
+ * A goal the robot does not get `min_progress` [m] closer to in `max_failures` runs in a row is
+ * reported failed, so the planner never chooses it again. Interruptible.
+ */
+class MotionPlanner : public Behaviour {
+ public:
+  MotionPlanner() = default;
+  enum class Phase { kIdle, kTurning, kFollowing };
+  Phase phase() const { return phase_; }
+
+ protected:
+  double defaultPriority() const override { return 1.0; }
+  double defaultFlagPriority(rugbot_perception::Flag f) const override {
+    return f == rugbot_perception::Flag::kPlannerTimer ? 1.0 : 0.0;
+  }
+  void onInitialize(const ParameterSource& params) override;
+  Status onStart(const BehaviourInput& in, TrackCommand* cmd) override;
+  Status onRunning(const BehaviourInput& in, TrackCommand* cmd) override;
+  void onHalted() override { finishRun(nullptr); }
+
+ private:
+  Status finish(const BehaviourInput& in, TrackCommand* cmd);
+  /** @brief Books a run's progress towards its goal; reports the goal after repeated failures. */
+  void finishRun(const BehaviourInput* in);
+
+  double speed_ = 0.35, follow_distance_ = 1.5, lookahead_ = 0.4, max_turn_rate_ = 0.8;
+  double turn_tolerance_ = 0.25, goal_tolerance_ = 0.3, max_plan_age_ = 3.0, timeout_ = 12.0;
+  double yield_severity_ = 0.7, min_progress_ = 0.15;
+  int max_failures_ = 2;
+  TrackGeometry geometry_;
+
+  Phase phase_ = Phase::kIdle;
+  PathFollower follower_;
+  Pose2D goal_, start_pose_;
+  double started_ = 0.0, start_goal_distance_ = 0.0;
+  double last_goal_distance_ = 0.0;
+  Pose2D failing_goal_;
+  int failures_ = 0;
+};
+
+}  // namespace rugbot_autonomy

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <deque>
+
+namespace rugbot_autonomy {
+
+/** @brief A planar pose [m, m, rad]. */
+struct Pose2D {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+};
+
+/** @brief `a` wrapped into (-pi, pi]. */
+inline double normalizeAngle(double a) {
+  a = std::remainder(a, 2.0 * M_PI);
+  return a <= -M_PI ? a + 2.0 * M_PI : a;
+}
+
+/** @brief The point (x, y), given in the frame of `p`'s parent, in the frame of `p`. */
+inline void toLocal(const Pose2D& p, double x, double y, double* lx, double* ly) {
+  const double dx = x - p.x, dy = y - p.y, c = std::cos(p.yaw), s = std::sin(p.yaw);
+  *lx = c * dx + s * dy;
+  *ly = -s * dx + c * dy;
+}
+
+/**
+ * The way the robot came: its odometry positions, one every `spacing` metres, newest last, at most
+ * `length` metres of them. Back Off reverses along it, into space the robot has just driven through.
+ */
+class Trail {
+ public:
+  explicit Trail(double spacing = 0.05, double length = 3.0) : spacing_(spacing), length_(length) {}
+
+  void add(const Pose2D& p) {
+    if (!points_.empty() && std::hypot(p.x - points_.back().x, p.y - points_.back().y) < spacing_) return;
+    points_.push_back(p);
+    while (points_.size() > 1 && static_cast<double>(points_.size() - 1) * spacing_ > length_) points_.pop_front();
+  }
+  void clear() { points_.clear(); }
+  const std::deque<Pose2D>& points() const { return points_; }
+
+ private:
+  double spacing_, length_;
+  std::deque<Pose2D> points_;
+};
+
+}  // namespace rugbot_autonomy

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <vector>
+
+#include "rugbot_autonomy/behaviour.h"
+#include "rugbot_autonomy/pose2d.h"
+
+namespace rugbot_autonomy {
+
+/** @brief Differential-drive kinematics of the tracks. */
+struct TrackGeometry {
+  double track_width = 0.5;  ///< [m] between the belts' centres
+  /** @brief Belt speeds for a body speed v [m/s] and turn rate w [rad/s] (counter-clockwise +). */
+  TrackCommand command(double v, double w) const {
+    TrackCommand c;
+    c.left = v - 0.5 * w * track_width;
+    c.right = v + 0.5 * w * track_width;
+    return c;
+  }
+};
+
+/**
+ * @brief Turns in place towards `target_yaw` [rad]: a proportional turn rate clamped to
+ * `max_rate` [rad/s] with a floor of `min_rate` so friction cannot stall it short.
+ * @return whether the heading is within `tolerance` [rad] (the command is then zero).
+ */
+bool turnTowards(const TrackGeometry& g, const Pose2D& pose, double target_yaw, double max_rate,
+                 double min_rate, double tolerance, TrackCommand* cmd);
+
+/**
+ * Pure pursuit along a polyline, forwards or backwards: the carrot is the first point at least
+ * `lookahead` [m] ahead along the path from the point nearest the robot, and the arc through it
+ * sets the turn rate for body speed `speed` [m/s] (negative: reversing).
+ */
+class PathFollower {
+ public:
+  void setPath(std::vector<Pose2D> path) {
+    path_ = std::move(path);
+    index_ = 0;
+  }
+  const std::vector<Pose2D>& path() const { return path_; }
+  /** @brief Whether the robot is within `tolerance` [m] of the last point. */
+  bool reached(const Pose2D& pose, double tolerance) const;
+  /** @brief The carrot in the robot's frame; false on an empty path. */
+  bool carrot(const Pose2D& pose, double lookahead, double* lx, double* ly);
+  /** @brief Pursuit command; the turn rate is clamped to `max_rate` [rad/s]. */
+  TrackCommand command(const TrackGeometry& g, const Pose2D& pose, double lookahead, double speed,
+                       double max_rate);
+
+ private:
+  std::vector<Pose2D> path_;
+  std::size_t index_ = 0;  ///< progress: the nearest point never moves backwards along the path
+};
+
+}  // namespace rugbot_autonomy

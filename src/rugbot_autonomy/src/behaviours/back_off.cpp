@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rugbot_autonomy/back_off.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace rugbot_autonomy {
+
+using rugbot_perception::Direction;
+using rugbot_perception::Flag;
+
+namespace {
+constexpr Flag kHandled[] = {Flag::kStuck, Flag::kDitch, Flag::kRollPitch, Flag::kMotorsStalling};
+// Centres of the Situation's directions in the laser's frame (front, left, right, back).
+constexpr double kDirectionBearing[] = {0.0, 1.3, -1.3, M_PI};
+}  // namespace
+
+double BackOff::defaultFlagPriority(Flag f) const {
+  for (Flag h : kHandled)
+    if (f == h) return 1.0;
+  return 0.0;
+}
+
+void BackOff::onInitialize(const ParameterSource& params) {
+  distance_ = params.get("distance", distance_);
+  speed_ = params.get("speed", speed_);
+  max_time_ = params.get("max_time", max_time_);
+  lookahead_ = params.get("lookahead", lookahead_);
+  max_turn_rate_ = params.get("max_turn_rate", max_turn_rate_);
+  retries_ = static_cast<int>(params.get("retries", retries_));
+  retry_window_ = params.get("retry_window", retry_window_);
+  exclude_half_ = params.get("exclude_half", exclude_half_);
+  if (!(distance_ > 0.0 && speed_ > 0.0 && max_time_ > 0.0 && lookahead_ > 0.0 && max_turn_rate_ > 0.0 &&
+        retries_ >= 0 && retry_window_ > 0.0 && exclude_half_ >= 0.0 && exclude_half_ < M_PI))
+    throw std::invalid_argument(name() + ": distance, speed, max_time, lookahead, max_turn_rate, retry_window "
+                                         "must be > 0, retries >= 0, exclude_half in [0, pi)");
+  opening_params_.read(params, "opening/", name());
+}
+
+double BackOff::troubleBearing(const rugbot_perception::Situation& s) {
+  double worst = 0.0, bearing = 0.0;
+  for (Flag f : kHandled) {
+    if (!s[f].set) continue;
+    for (std::size_t d = 0; d < rugbot_perception::kNumDirections; ++d)
+      if (s[f].directional[d] > worst) worst = s[f].directional[d], bearing = kDirectionBearing[d];
+  }
+  return bearing;
+}
+
+Status BackOff::onStart(const BehaviourInput& in, TrackCommand* cmd) {
+  *cmd = TrackCommand{};
+  while (!starts_.empty() && in.time - starts_.front() > retry_window_) starts_.pop_front();
+  starts_.push_back(in.time);
+  if (static_cast<int>(starts_.size()) > retries_ + 1) {
+    requestHelp("Back Off started " + std::to_string(starts_.size()) + " times within " +
+                std::to_string(static_cast<int>(retry_window_)) + " s: the robot needs the operator");
+    starts_.clear();  // a restart by the operator begins afresh
+    phase_ = Phase::kIdle;
+    return Status::kFinished;
+  }
+  trouble_bearing_ = troubleBearing(*in.situation);
+  if (!in.pose) return startTurn(in, cmd);  // no odometry: nothing to measure the distance by
+  start_pose_ = *in.pose;
+  phase_start_ = in.time;
+  phase_ = Phase::kReversing;
+  // Reverse along the trail, newest point first, a little beyond `distance` for the carrot.
+  std::vector<Pose2D> path;
+  double length = 0.0;
+  if (in.trail) {
+    const auto& pts = in.trail->points();
+    for (auto it = pts.rbegin(); it != pts.rend() && length < distance_ + lookahead_; ++it) {
+      if (!path.empty()) length += std::hypot(it->x - path.back().x, it->y - path.back().y);
+      path.push_back(*it);
+    }
+  }
+  if (length < 0.5 * distance_) {  // no trail worth the name: straight back
+    path.clear();
+    for (double s = 0.0; s <= distance_ + lookahead_; s += 0.05)
+      path.push_back(Pose2D{in.pose->x - s * std::cos(in.pose->yaw), in.pose->y - s * std::sin(in.pose->yaw), 0.0});
+  }
+  follower_.setPath(std::move(path));
+  return onRunning(in, cmd);
+}
+
+Status BackOff::startTurn(const BehaviourInput& in, TrackCommand* cmd) {
+  phase_ = Phase::kTurning;
+  turn_.begin(in, opening_params_, trouble_bearing_, exclude_half_);
+  return turn_.step(in, opening_params_, cmd);
+}
+
+Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
+  *cmd = TrackCommand{};
+  if (phase_ == Phase::kReversing) {
+    const bool far_enough =
+        !in.pose || std::hypot(in.pose->x - start_pose_.x, in.pose->y - start_pose_.y) >= distance_;
+    if (far_enough || in.time - phase_start_ > max_time_) return startTurn(in, cmd);
+    *cmd = follower_.command(opening_params_.geometry, *in.pose, lookahead_, -speed_, max_turn_rate_);
+    return Status::kRunning;
+  }
+  if (phase_ == Phase::kTurning) {
+    const Status s = turn_.step(in, opening_params_, cmd);
+    if (s == Status::kFinished) phase_ = Phase::kIdle;
+    return s;
+  }
+  return Status::kFinished;
+}
+
+}  // namespace rugbot_autonomy

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rugbot_autonomy/motion_planner.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rugbot_autonomy {
+
+using rugbot_perception::Direction;
+using rugbot_perception::Flag;
+
+namespace {
+bool critical(const rugbot_perception::Situation& s) {
+  for (Flag f : {Flag::kDitch, Flag::kRollPitch, Flag::kStuck, Flag::kMotorsStalling, Flag::kIrDetectedVictim,
+                 Flag::kMotionDetectorDetectedVictim, Flag::kDetectedVictimWaitingForUser})
+    if (s[f].set) return true;
+  return false;
+}
+}  // namespace
+
+void MotionPlanner::onInitialize(const ParameterSource& params) {
+  speed_ = params.get("speed", speed_);
+  follow_distance_ = params.get("follow_distance", follow_distance_);
+  lookahead_ = params.get("lookahead", lookahead_);
+  max_turn_rate_ = params.get("max_turn_rate", max_turn_rate_);
+  turn_tolerance_ = params.get("turn_tolerance", turn_tolerance_);
+  goal_tolerance_ = params.get("goal_tolerance", goal_tolerance_);
+  max_plan_age_ = params.get("max_plan_age", max_plan_age_);
+  timeout_ = params.get("timeout", timeout_);
+  yield_severity_ = params.get("yield_severity", yield_severity_);
+  min_progress_ = params.get("min_progress", min_progress_);
+  max_failures_ = static_cast<int>(params.get("max_failures", max_failures_));
+  geometry_.track_width = params.get("track_width", geometry_.track_width);
+  if (!(speed_ > 0.0 && follow_distance_ >= 0.0 && lookahead_ > 0.0 && max_turn_rate_ > 0.0 &&
+        turn_tolerance_ > 0.0 && goal_tolerance_ > 0.0 && max_plan_age_ > 0.0 && timeout_ > 0.0 &&
+        yield_severity_ > 0.0 && yield_severity_ <= 1.0 && min_progress_ >= 0.0 && max_failures_ >= 1 &&
+        geometry_.track_width > 0.0))
+    throw std::invalid_argument(name() + ": speeds, distances, times must be > 0, yield_severity in (0, 1], "
+                                         "max_failures >= 1");
+}
+
+Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
+  *cmd = TrackCommand{};
+  phase_ = Phase::kIdle;
+  if (!in.pose || !in.plan || !in.plan->valid || in.plan->path.size() < 2 ||
+      in.time - in.plan->stamp > max_plan_age_ || critical(*in.situation))
+    return Status::kFinished;  // nothing to go by: Obstacle Avoidance drives on
+  follower_.setPath(in.plan->path);
+  goal_ = in.plan->goal;
+  start_pose_ = *in.pose;
+  started_ = in.time;
+  start_goal_distance_ = last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
+  phase_ = Phase::kTurning;
+  return onRunning(in, cmd);
+}
+
+Status MotionPlanner::finish(const BehaviourInput& in, TrackCommand* cmd) {
+  *cmd = TrackCommand{};
+  finishRun(&in);
+  return Status::kFinished;
+}
+
+void MotionPlanner::finishRun(const BehaviourInput* in) {
+  if (phase_ == Phase::kIdle) return;
+  phase_ = Phase::kIdle;
+  const bool progressed = start_goal_distance_ - last_goal_distance_ >= min_progress_ ||
+                          last_goal_distance_ <= goal_tolerance_;
+  const bool same_goal = failures_ > 0 && std::hypot(goal_.x - failing_goal_.x, goal_.y - failing_goal_.y) < 0.3;
+  if (progressed) {
+    failures_ = 0;
+    return;
+  }
+  failures_ = same_goal ? failures_ + 1 : 1;
+  failing_goal_ = goal_;
+  if (failures_ >= max_failures_ && in && in->planner) {
+    in->planner->goalFailed(goal_);
+    failures_ = 0;
+  }
+}
+
+Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
+  if (phase_ == Phase::kIdle || !in.pose) return finish(in, cmd);
+  const auto& obstacle = (*in.situation)[Flag::kObstacle];
+  const double front = obstacle.set ? obstacle[Direction::kFront] : 0.0;
+  last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
+  if (critical(*in.situation) || in.time - started_ > timeout_ || follower_.reached(*in.pose, goal_tolerance_))
+    return finish(in, cmd);
+
+  double lx = 0.0, ly = 0.0;
+  follower_.carrot(*in.pose, lookahead_, &lx, &ly);
+  if (phase_ == Phase::kTurning) {
+    const double bearing = std::atan2(ly, lx);
+    if (turnTowards(geometry_, *in.pose, in.pose->yaw + bearing, max_turn_rate_, 0.3, turn_tolerance_, cmd)) {
+      phase_ = Phase::kFollowing;
+      if (follow_distance_ <= 0.0) return finish(in, cmd);  // the paper's behaviour: turn only
+    } else {
+      return Status::kRunning;
+    }
+  }
+  const double travelled = std::hypot(in.pose->x - start_pose_.x, in.pose->y - start_pose_.y);
+  if (front >= yield_severity_ || travelled >= follow_distance_) return finish(in, cmd);
+  *cmd = follower_.command(geometry_, *in.pose, lookahead_, speed_ * (1.0 - front), max_turn_rate_);
+  return Status::kRunning;
+}
+
+}  // namespace rugbot_autonomy

@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rugbot_autonomy/frontier_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <utility>
+
+namespace rugbot_autonomy {
+
+void FrontierPlannerParams::validate() const {
+  if (!(occupied_threshold > 0 && occupied_threshold <= 100 && inscribed_radius >= 0.0 &&
+        inflation_radius >= inscribed_radius && inflation_cost >= 0.0 && escape_radius >= 0.0 &&
+        min_frontier_cells >= 1 && min_goal_distance >= 0.0 && blacklist_radius >= 0.0))
+    throw std::invalid_argument(
+        "planner: occupied_threshold in (0, 100], inflation_radius >= inscribed_radius >= 0, "
+        "min_frontier_cells >= 1, the other values >= 0");
+}
+
+FrontierPlanner::FrontierPlanner(const FrontierPlannerParams& params) : params_(params) { params_.validate(); }
+
+bool FrontierPlanner::isBlacklisted(double x, double y) const {
+  for (const Pose2D& b : blacklist_)
+    if (std::hypot(b.x - x, b.y - y) < params_.blacklist_radius) return true;
+  return false;
+}
+
+namespace {
+/** Chamfer distance [cells] from every cell to the nearest obstacle (two passes, 1 and sqrt 2). */
+std::vector<float> obstacleDistance(const GridMap& g, int threshold) {
+  const float inf = std::numeric_limits<float>::infinity(), d1 = 1.0f, d2 = static_cast<float>(M_SQRT2);
+  std::vector<float> d(g.cells.size(), inf);
+  for (std::size_t k = 0; k < g.cells.size(); ++k)
+    if (g.cells[k] >= threshold) d[k] = 0.0f;
+  auto relax = [&](int i, int j, int di, int dj, float w) {
+    if (g.contains(i + di, j + dj)) {
+      float& here = d[static_cast<std::size_t>(g.index(i, j))];
+      here = std::min(here, d[static_cast<std::size_t>(g.index(i + di, j + dj))] + w);
+    }
+  };
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      relax(i, j, -1, 0, d1), relax(i, j, 0, -1, d1), relax(i, j, -1, -1, d2), relax(i, j, 1, -1, d2);
+    }
+  for (int j = g.height - 1; j >= 0; --j)
+    for (int i = g.width - 1; i >= 0; --i) {
+      relax(i, j, 1, 0, d1), relax(i, j, 0, 1, d1), relax(i, j, 1, 1, d2), relax(i, j, -1, 1, d2);
+    }
+  return d;
+}
+
+constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+}  // namespace
+
+FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robot_y) const {
+  FrontierPlan result;
+  if (g.width <= 0 || g.height <= 0 || g.cells.size() != static_cast<std::size_t>(g.width) * g.height ||
+      !(g.resolution > 0.0))
+    return result;
+  int si = 0, sj = 0;
+  g.cellOf(robot_x, robot_y, &si, &sj);
+  if (!g.contains(si, sj)) return result;
+
+  const std::vector<float> dist = obstacleDistance(g, params_.occupied_threshold);
+  const double res = g.resolution;
+  const std::size_t n = g.cells.size();
+  // Cost per metre of entering a cell; infinity where the robot cannot go.
+  auto cellCost = [&](int i, int j) {
+    const std::size_t k = static_cast<std::size_t>(g.index(i, j));
+    const int8_t c = g.cells[k];
+    if (c < 0 || c >= params_.occupied_threshold) return std::numeric_limits<double>::infinity();
+    const double d = dist[k] * res;
+    if (d < params_.inscribed_radius) {
+      double cx, cy;
+      g.centreOf(i, j, &cx, &cy);
+      if (std::hypot(cx - robot_x, cy - robot_y) > params_.escape_radius)
+        return std::numeric_limits<double>::infinity();
+      return 1.0 + params_.inflation_cost * 4.0;  // getting out of a tight spot, not a way to go
+    }
+    if (d >= params_.inflation_radius || params_.inflation_radius <= params_.inscribed_radius) return 1.0;
+    const double t = (params_.inflation_radius - d) / (params_.inflation_radius - params_.inscribed_radius);
+    return 1.0 + params_.inflation_cost * t;
+  };
+
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  const int start = g.index(si, sj);
+  cost[static_cast<std::size_t>(start)] = 0.0;
+  open.push({0.0, start});
+  while (!open.empty()) {
+    const auto [c, k] = open.top();
+    open.pop();
+    if (c > cost[static_cast<std::size_t>(k)]) continue;
+    const int i = k % g.width, j = k / g.width;
+    for (int m = 0; m < 8; ++m) {
+      const int ni = i + kDi[m], nj = j + kDj[m];
+      if (!g.contains(ni, nj)) continue;
+      const double step = cellCost(ni, nj);
+      if (!std::isfinite(step)) continue;
+      const double nc = c + step * res * (m < 4 ? 1.0 : M_SQRT2);
+      const std::size_t nk = static_cast<std::size_t>(g.index(ni, nj));
+      if (nc < cost[nk]) {
+        cost[nk] = nc;
+        parent[nk] = k;
+        open.push({nc, static_cast<int>(nk)});
+      }
+    }
+  }
+
+  // Reached frontier cells, clustered 8-connected; each cluster's goal is its cheapest cell.
+  auto isFrontier = [&](int i, int j) {
+    if (!std::isfinite(cost[static_cast<std::size_t>(g.index(i, j))])) return false;
+    for (int m = 0; m < 4; ++m)
+      if (g.contains(i + kDi[m], j + kDj[m]) && g.at(i + kDi[m], j + kDj[m]) < 0) return true;
+    return false;
+  };
+  std::vector<char> seen(n, 0);
+  int best_goal = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::size_t best_size = 0;
+  std::vector<int> stack;
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      const std::size_t k0 = static_cast<std::size_t>(g.index(i, j));
+      if (seen[k0] || !isFrontier(i, j)) continue;
+      std::size_t size = 0;
+      int goal = -1;
+      stack.assign(1, static_cast<int>(k0));
+      seen[k0] = 1;
+      while (!stack.empty()) {
+        const int k = stack.back();
+        stack.pop_back();
+        ++size;
+        if (goal < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(goal)]) goal = k;
+        const int ci = k % g.width, cj = k / g.width;
+        for (int m = 0; m < 8; ++m) {
+          const int ni = ci + kDi[m], nj = cj + kDj[m];
+          if (!g.contains(ni, nj)) continue;
+          const std::size_t nk = static_cast<std::size_t>(g.index(ni, nj));
+          if (!seen[nk] && isFrontier(ni, nj)) seen[nk] = 1, stack.push_back(static_cast<int>(nk));
+        }
+      }
+      if (static_cast<int>(size) < params_.min_frontier_cells) continue;
+      double gx, gy;
+      g.centreOf(goal % g.width, goal / g.width, &gx, &gy);
+      if (std::hypot(gx - robot_x, gy - robot_y) < params_.min_goal_distance) continue;
+      ++result.frontiers;
+      if (isBlacklisted(gx, gy)) {
+        ++result.blacklisted;
+        continue;
+      }
+      const double c = cost[static_cast<std::size_t>(goal)];
+      if (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size))
+        best_cost = c, best_goal = goal, best_size = size;
+    }
+  if (best_goal < 0) return result;
+
+  result.found = true;
+  result.cost = best_cost;
+  for (int k = best_goal; k >= 0; k = parent[static_cast<std::size_t>(k)]) {
+    Pose2D p;
+    g.centreOf(k % g.width, k / g.width, &p.x, &p.y);
+    result.path.push_back(p);
+  }
+  std::reverse(result.path.begin(), result.path.end());
+  result.goal = result.path.back();
+  return result;
+}
+
+}  // namespace rugbot_autonomy

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rugbot_autonomy/track_drive.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rugbot_autonomy {
+
+bool turnTowards(const TrackGeometry& g, const Pose2D& pose, double target_yaw, double max_rate,
+                 double min_rate, double tolerance, TrackCommand* cmd) {
+  const double err = normalizeAngle(target_yaw - pose.yaw);
+  if (std::abs(err) <= tolerance) {
+    *cmd = TrackCommand{};
+    return true;
+  }
+  const double rate = std::clamp(2.0 * std::abs(err), min_rate, max_rate);
+  *cmd = g.command(0.0, std::copysign(rate, err));
+  return false;
+}
+
+bool PathFollower::reached(const Pose2D& pose, double tolerance) const {
+  return !path_.empty() && std::hypot(path_.back().x - pose.x, path_.back().y - pose.y) <= tolerance;
+}
+
+bool PathFollower::carrot(const Pose2D& pose, double lookahead, double* lx, double* ly) {
+  if (path_.empty()) return false;
+  // Advance the nearest point over a short window only, so a path that doubles back is not cut.
+  std::size_t best = index_;
+  double best_d = std::hypot(path_[index_].x - pose.x, path_[index_].y - pose.y);
+  for (std::size_t i = index_ + 1; i < path_.size() && i < index_ + 40; ++i) {
+    const double d = std::hypot(path_[i].x - pose.x, path_[i].y - pose.y);
+    if (d < best_d) best_d = d, best = i;
+  }
+  index_ = best;
+  std::size_t c = index_;
+  while (c + 1 < path_.size() && std::hypot(path_[c].x - pose.x, path_[c].y - pose.y) < lookahead) ++c;
+  toLocal(pose, path_[c].x, path_[c].y, lx, ly);
+  return true;
+}
+
+TrackCommand PathFollower::command(const TrackGeometry& g, const Pose2D& pose, double lookahead,
+                                   double speed, double max_rate) {
+  double lx = 0.0, ly = 0.0;
+  if (!carrot(pose, lookahead, &lx, &ly)) return TrackCommand{};
+  const double d2 = lx * lx + ly * ly;
+  if (d2 < 1e-9) return TrackCommand{};
+  // A carrot on the wrong side (behind when driving forwards) is turned to in place first.
+  if ((speed >= 0.0) != (lx >= 0.0) && std::abs(lx) > std::abs(ly) * 0.2) {
+    const double bearing = speed >= 0.0 ? std::atan2(ly, lx) : std::atan2(-ly, -lx);
+    return g.command(0.0, std::copysign(max_rate, bearing));
+  }
+  const double curvature = 2.0 * ly / d2;  // the arc through the robot and the carrot
+  double w = speed * curvature;
+  if (std::abs(w) > max_rate) {
+    // Keep the arc, slow down along it.
+    const double v = speed * max_rate / std::abs(w);
+    return g.command(v, std::copysign(max_rate, w));
+  }
+  return g.command(speed, w);
+}
+
+}  // namespace rugbot_autonomy

@@ -1,0 +1,245 @@
+#!/usr/bin/env python3
+"""rostest: the autonomy on the full simulated stack, one scenario per .test file (~scenario).
+
+The checker is the operator: it starts the autonomy, answers victims, stops it and teleoperates.
+Waits are on sim time with wall-clock deadlines; nothing sleeps for a result.
+"""
+import math
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from nav_msgs.msg import Odometry
+from rugbot_msgs.msg import AutonomyState, AutonomyTrace, SimEvent, TrackCommand, VictimArray, Victim
+from rugbot_msgs.srv import ConfirmVictim
+from std_srvs.srv import Trigger
+
+EVENT_NAMES = {SimEvent.COLLISION: "collision", SimEvent.FALL: "fall", SimEvent.TIP_OVER: "tip-over"}
+
+
+class Scenario(unittest.TestCase):
+    def setUp(self):
+        self.lock = threading.Lock()
+        self.truth = None
+        self.state = None
+        self.trace = None
+        self.victims = []
+        self.events = []
+        self.winners = {}        # behaviour -> cycles it won
+        self.cmds = []           # (sim time of arrival, TrackCommand), the last few seconds
+        self.path_length = 0.0
+        self._last_xy = None
+        self.subs = [
+            rospy.Subscriber("sim/ground_truth", Odometry, self._on_truth),
+            rospy.Subscriber("sim/events", SimEvent, self._on_event),
+            rospy.Subscriber("autonomy/state", AutonomyState, self._keep("state")),
+            rospy.Subscriber("autonomy/trace", AutonomyTrace, self._on_trace),
+            rospy.Subscriber("track_cmd", TrackCommand, self._on_cmd),
+            rospy.Subscriber("victims", VictimArray, lambda m: self._set("victims", list(m.victims))),
+        ]
+        self.teleop_pub = rospy.Publisher("teleop/track_cmd", TrackCommand, queue_size=1)
+        self.wait_for(lambda: self.truth is not None and self.state is not None, "ground truth and autonomy/state", 120)
+        rospy.wait_for_service("autonomy/start", 60)
+        self.start = rospy.ServiceProxy("autonomy/start", Trigger)
+        self.stop = rospy.ServiceProxy("autonomy/stop", Trigger)
+        self.sim_sleep(2.0)  # sensors and the first map
+
+    def tearDown(self):
+        for s in self.subs:
+            s.unregister()
+
+    # --- subscriptions
+    def _set(self, name, value):
+        with self.lock:
+            setattr(self, name, value)
+
+    def _keep(self, name):
+        return lambda msg: self._set(name, msg)
+
+    def _on_truth(self, m):
+        with self.lock:
+            self.truth = m
+            xy = (m.pose.pose.position.x, m.pose.pose.position.y)
+            if self._last_xy is not None:
+                self.path_length += math.hypot(xy[0] - self._last_xy[0], xy[1] - self._last_xy[1])
+            self._last_xy = xy
+
+    def _on_event(self, m):
+        with self.lock:
+            self.events.append("%s %s at %.1f s" % (EVENT_NAMES.get(m.type, "?"), m.what, m.header.stamp.to_sec()))
+
+    def _on_trace(self, m):
+        with self.lock:
+            self.trace = m
+            if m.winner:
+                self.winners[m.winner] = self.winners.get(m.winner, 0) + 1
+
+    def _on_cmd(self, m):
+        with self.lock:
+            self.cmds.append((rospy.Time.now().to_sec(), m))
+            del self.cmds[:-200]
+
+    # --- helpers
+    def now(self):
+        return rospy.Time.now().to_sec()
+
+    def wait_for(self, condition, what, sim_timeout, wall_timeout=None):
+        """Waits until condition() holds (under the lock); fails after sim_timeout sim seconds."""
+        wall_end = time.time() + (wall_timeout or 4.0 * sim_timeout + 30.0)
+        sim_end = None
+        while not rospy.is_shutdown() and time.time() < wall_end:
+            with self.lock:
+                if condition():
+                    return
+            now = self.now()
+            if now > 0:
+                sim_end = sim_end or now + sim_timeout
+                if now > sim_end:
+                    break
+            time.sleep(0.01)
+        self.fail("timed out waiting for " + what)
+
+    def sim_sleep(self, seconds):
+        end = [None]
+
+        def passed():
+            end[0] = end[0] or self.now() + seconds
+            return self.now() >= end[0]
+        self.wait_for(passed, "sim time to pass", seconds + 1.0)
+
+    def position(self):
+        p = self.truth.pose.pose.position
+        return p.x, p.y
+
+    def assert_safe(self):
+        with self.lock:
+            self.assertEqual(self.events, [], "the simulator saw: " + "; ".join(self.events))
+
+    def run_autonomy(self):
+        self.assertTrue(self.start().success)
+        self.wait_for(lambda: self.state.mode == AutonomyState.RUNNING, "autonomy running", 5)
+
+    # --- scenarios
+    def scenario_arena(self):
+        duration = rospy.get_param("~duration", 300.0)
+        self.run_autonomy()
+        t0 = self.now()
+        next_report = t0
+        while self.now() - t0 < duration:
+            self.assert_safe()
+            with self.lock:
+                self.assertNotEqual(self.state.mode, AutonomyState.STOPPED, "autonomy stopped: " + self.state.message)
+            if self.now() >= next_report:
+                rospy.loginfo("arena: %.0f s, at (%.2f, %.2f), %.1f m driven, %s", self.now() - t0,
+                              *self.position(), self.path_length, self.winners)
+                next_report += 30.0
+            self.sim_sleep(1.0)
+        rospy.loginfo("arena: %.1f m driven; cycles won: %s", self.path_length, self.winners)
+        self.assertGreater(self.path_length, 15.0, "the robot explored, it did not stand about")
+        self.assertGreater(self.winners.get("motion_planner", 0), 0)
+        self.assertGreater(self.winners.get("obstacle_avoidance", 0), 0)
+        self.check_stop_and_teleop()
+
+    def check_stop_and_teleop(self):
+        cycle = 0.1  # [s] one autonomy cycle at the Situation's 10 Hz
+        # Stop: the zero command is out before the service returns; nothing else follows.
+        self.wait_for(lambda: self.cmds and abs(self.cmds[-1][1].left) + abs(self.cmds[-1][1].right) > 0.05,
+                      "the autonomy driving", 30)
+        t_stop = self.now()
+        self.assertTrue(self.stop().success)
+        self.wait_for(lambda: self.cmds[-1][0] >= t_stop and self.cmds[-1][1].left == 0.0, "a zero command", cycle + 0.05)
+        self.wait_for(lambda: self.state.mode == AutonomyState.STOPPED, "mode STOPPED", cycle + 0.05)
+        self.sim_sleep(1.0)
+        with self.lock:
+            late = [c for t, c in self.cmds if t > t_stop + cycle and (c.left != 0.0 or c.right != 0.0)]
+        self.assertEqual(late, [], "a stopped autonomy sent commands")
+        # Teleop: takes over at once, autonomy does not come back by itself.
+        self.run_autonomy()
+        self.wait_for(lambda: self.trace.winner != "" and self.cmds[-1][0] > self.now() - 0.2, "autonomy commands", 10)
+        teleop = TrackCommand(left=-0.12, right=0.12)
+        t_teleop = self.now()
+        stop_feed = threading.Event()
+
+        def feed():
+            while not stop_feed.is_set() and not rospy.is_shutdown():
+                teleop.header.stamp = rospy.Time.now()
+                self.teleop_pub.publish(teleop)
+                time.sleep(0.02)
+        feeder = threading.Thread(target=feed)
+        feeder.start()
+        try:
+            self.wait_for(lambda: self.state.mode == AutonomyState.TELEOP and self.cmds[-1][1].left == -0.12,
+                          "teleop taking over", cycle + 0.05)
+            t_took = self.now()
+            self.sim_sleep(2.0)
+            with self.lock:
+                others = [c for t, c in self.cmds if t > t_took + 0.01 and c.left != -0.12]
+                mode = self.state.mode
+            self.assertEqual(others, [], "autonomy commands while the operator drives")
+            self.assertEqual(mode, AutonomyState.TELEOP)
+            rospy.loginfo("teleop took over %.3f s (sim) after its first command", t_took - t_teleop)
+        finally:
+            stop_feed.set()
+            feeder.join()
+
+    def scenario_dead_end(self):
+        self.run_autonomy()
+        # Out of the corridor's open end (x = -1.5), facing away from the closed one.
+        self.wait_for(lambda: self.position()[0] < -1.7 or self.events, "the robot out of the dead end", 150)
+        self.assert_safe()
+        rospy.loginfo("dead end: out after %.1f m; cycles won: %s", self.path_length, self.winners)
+        self.assertGreater(self.winners.get("back_off", 0), 0, "Back Off got it out, not luck")
+
+    def scenario_ditch(self):
+        self.run_autonomy()
+        t0 = self.now()
+        saw_ditch = [False]
+
+        def watch():
+            saw_ditch[0] |= self.trace is not None and "ditch" in self.trace.flags_set
+            return self.now() - t0 > 60.0 or bool(self.events)
+        self.wait_for(watch, "60 sim seconds", 70)
+        self.assert_safe()
+        rospy.loginfo("ditch: %.1f m driven; cycles won: %s; state %d %s", self.path_length, self.winners,
+                      self.state.mode, self.state.message)
+        self.assertTrue(saw_ditch[0], "Ditch was raised")
+        self.assertGreater(self.winners.get("back_off", 0), 0)
+        x, y = self.position()
+        self.assertTrue(-3.4 < x < 0.6 and abs(y) < 1.5, "still on the deck: (%.2f, %.2f)" % (x, y))
+
+    def scenario_victim(self):
+        self.run_autonomy()
+        self.wait_for(lambda: self.trace.winner == "victim_found", "Victim Found", 60)
+        pending = [None]
+
+        def a_pending_victim():
+            pending[0] = next((v for v in self.victims if v.state == Victim.PENDING), None)
+            return pending[0] is not None
+        self.wait_for(a_pending_victim, "a pending victim", 10)
+        # It stands still while the victim waits for the operator.
+        t_found = self.now()
+        start_xy = self.position()
+        self.sim_sleep(8.0)
+        with self.lock:
+            self.assertEqual(self.trace.winner, "victim_found")
+            moved = math.hypot(self.position()[0] - start_xy[0], self.position()[1] - start_xy[1])
+            late = [c for t, c in self.cmds if t > t_found + 0.5 and (c.left != 0.0 or c.right != 0.0)]
+        self.assertLess(moved, 0.05)
+        self.assertEqual(late, [], "commands while waiting for the operator")
+        rospy.wait_for_service("victims/confirm", 10)
+        answer = rospy.ServiceProxy("victims/confirm", ConfirmVictim)(id=pending[0].id, accept=True)
+        self.assertTrue(answer.success, answer.message)
+        # Confirmed: the flags clear and the robot drives on.
+        self.wait_for(lambda: self.trace.winner not in ("", "victim_found") and
+                      abs(self.cmds[-1][1].left) + abs(self.cmds[-1][1].right) > 0.05, "driving on", 10)
+        self.assert_safe()
+
+    def test_scenario(self):
+        getattr(self, "scenario_" + rospy.get_param("~scenario"))()
+
+
+if __name__ == "__main__":
+    rospy.init_node("autonomy_sim_check")
+    rostest.rosrun("rugbot_autonomy", "autonomy_sim_" + rospy.get_param("~scenario", "x"), Scenario)

@@ -1,0 +1,332 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The paper's behaviours on synthetic inputs: Largest Opening on scans, Back Off's bounds, Victim
+// Found's wait, the Motion Planner's yielding and failure reports. A tiny kinematic loop stands in
+// for the tracks where a behaviour needs its own motion fed back.
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "rugbot_autonomy/back_off.h"
+#include "rugbot_autonomy/largest_opening.h"
+#include "rugbot_autonomy/motion_planner.h"
+#include "rugbot_autonomy/victim_found.h"
+
+using namespace rugbot_autonomy;
+using rugbot_perception::Direction;
+using rugbot_perception::Flag;
+using rugbot_perception::LaserScan;
+using rugbot_perception::Situation;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+/** The Rugbot's 682 beams over 240 degrees, range(bearing). */
+LaserScan scanOf(const std::function<float(double)>& range) {
+  LaserScan s;
+  s.angle_min = static_cast<float>(-120.0 * kDeg);
+  s.angle_increment = static_cast<float>(240.0 * kDeg / 681.0);
+  s.range_min = 0.02f;
+  s.range_max = 5.6f;
+  for (int i = 0; i < 682; ++i) s.ranges.push_back(range(s.angle_min + s.angle_increment * i));
+  return s;
+}
+
+/** Integrates a track command for dt [s] (differential drive, track width 0.5 m). */
+void drive(const TrackCommand& c, double dt, Pose2D* p) {
+  const double v = 0.5 * (c.left + c.right), w = (c.right - c.left) / 0.5;
+  p->x += v * std::cos(p->yaw) * dt;
+  p->y += v * std::sin(p->yaw) * dt;
+  p->yaw = normalizeAngle(p->yaw + w * dt);
+}
+
+template <class B>
+void init(B* b, std::map<std::string, double> params = {}) {
+  b->initialize("test", MapParameterSource(std::move(params)));
+}
+}  // namespace
+
+TEST(LargestOpening, FindsTheWidestGapAmongObstacles) {
+  LargestOpeningParams p;  // open beyond 1.2 m, 0.7 m wide
+  // Walls at 0.8 m everywhere but a narrow gap at -60 deg (10 deg) and a wide one at +40 deg (40 deg).
+  const LaserScan s = scanOf([](double a) {
+    if (std::abs(a - 40 * kDeg) < 20 * kDeg) return 3.0f;
+    if (std::abs(a + 60 * kDeg) < 5 * kDeg) return 4.0f;
+    return 0.8f;
+  });
+  const Opening o = findLargestOpening(s, p);
+  ASSERT_TRUE(o.found);
+  EXPECT_NEAR(o.bearing, 40 * kDeg, 0.5 * kDeg);
+  EXPECT_NEAR(o.width, 2 * 1.2 * std::sin(20 * kDeg), 0.02);
+  // The narrow gap alone (0.21 m chord) is too narrow for the robot.
+  const LaserScan narrow = scanOf([](double a) { return std::abs(a + 60 * kDeg) < 5 * kDeg ? 4.0f : 0.8f; });
+  EXPECT_FALSE(findLargestOpening(narrow, p).found);
+}
+
+TEST(LargestOpening, InfinityIsOpenErrorsCloseAndExclusionTrims) {
+  LargestOpeningParams p;
+  // Nothing in range to the left (REP 117 +Inf); NaN error beams split the right half.
+  const LaserScan s = scanOf([](double a) {
+    if (a > 30 * kDeg) return INFINITY;
+    if (a < -30 * kDeg) return std::abs(a + 60 * kDeg) < 1 * kDeg ? NAN : 5.0f;
+    return 0.5f;
+  });
+  Opening o = findLargestOpening(s, p);
+  ASSERT_TRUE(o.found);
+  EXPECT_NEAR(o.bearing, 75 * kDeg, 0.5 * kDeg) << "the +Inf half, 90 deg wide";
+  // Leave out +-60 deg around the left opening: nothing of it remains, so the right half's larger
+  // piece (from -120 to -61 deg, left of it the NaN beams) wins.
+  o = findLargestOpening(s, p, 75 * kDeg, 60 * kDeg);
+  ASSERT_TRUE(o.found);
+  EXPECT_NEAR(o.bearing, -90.5 * kDeg, 0.5 * kDeg);
+}
+
+TEST(LargestOpening, TurnsInPlaceUntilFacingTheOpeningThenFinishes) {
+  LargestOpening lo;
+  init(&lo);
+  const LaserScan s = scanOf([](double a) { return std::abs(a + 90 * kDeg) < 25 * kDeg ? 3.0f : 0.6f; });
+  Situation sit;
+  Pose2D pose{1.0, 2.0, 0.3};
+  BehaviourInput in;
+  in.situation = &sit;
+  in.front_scan = &s;
+  in.pose = &pose;
+  TrackCommand c;
+  Status st = lo.start(in, &c);
+  EXPECT_EQ(st, Status::kRunning);
+  EXPECT_NEAR(c.left, -c.right, 1e-12) << "in place";
+  EXPECT_GT(c.left, 0.0) << "clockwise, to the right";
+  int cycles = 0;
+  for (; st == Status::kRunning && cycles < 200; ++cycles) {
+    drive(c, 0.1, &pose);
+    in.time += 0.1;
+    st = lo.step(in, &c);
+  }
+  EXPECT_EQ(st, Status::kFinished);
+  EXPECT_LT(cycles, 40);
+  EXPECT_NEAR(normalizeAngle(pose.yaw - (0.3 - 90 * kDeg)), 0.0, 0.1);
+  EXPECT_NEAR(pose.x, 1.0, 1e-9);
+  EXPECT_TRUE(lo.interruptible());
+}
+
+namespace {
+struct BackOffRig {
+  BackOff b;
+  Situation sit;
+  Pose2D pose;
+  Trail trail{0.05, 3.0};
+  LaserScan scan = scanOf([](double a) { return std::abs(a - 100 * kDeg) < 20 * kDeg ? 4.0f : 0.6f; });
+  BehaviourInput in;
+  BackOffRig(std::map<std::string, double> params = {}) {
+    init(&b, std::move(params));
+    sit[Flag::kDitch].set = true;
+    sit[Flag::kDitch][Direction::kFront] = 0.9;
+    in.situation = &sit;
+    in.front_scan = &scan;
+    in.pose = &pose;
+    in.trail = &trail;
+  }
+  /** Runs one Back Off; returns the cycles it took. */
+  int run(TrackCommand* first = nullptr, int max_cycles = 500) {
+    TrackCommand c;
+    Status st = b.start(in, &c);
+    if (first) *first = c;
+    int n = 1;
+    for (; st == Status::kRunning && n < max_cycles; ++n) {
+      drive(c, 0.1, &pose);
+      in.time += 0.1;
+      st = b.step(in, &c);
+    }
+    return n;
+  }
+};
+}  // namespace
+
+TEST(BackOff, ReversesItsDistanceAlongTheTrailThenTurnsToTheOpening) {
+  BackOffRig r;
+  // The robot came along a quarter circle of radius 1 m, ending at (1, 1) heading +x... then
+  // along +x: reversing must follow the straight part back, not swing out.
+  for (int k = 0; k <= 40; ++k) r.trail.add(Pose2D{-1.0 + 0.05 * k, 1.0, 0.0});
+  r.pose = Pose2D{1.0, 1.0, 0.0};
+  TrackCommand first;
+  double min_x = 1e9, max_dev = 0.0;
+  TrackCommand c;
+  Status st = r.b.start(r.in, &first);
+  c = first;
+  EXPECT_LT(first.left, 0.0);
+  EXPECT_LT(first.right, 0.0);
+  int n = 0;
+  while (st == Status::kRunning && n++ < 300) {
+    if (r.b.phase() == BackOff::Phase::kReversing) {
+      min_x = std::min(min_x, r.pose.x);
+      max_dev = std::max(max_dev, std::abs(r.pose.y - 1.0));
+    }
+    drive(c, 0.1, &r.pose);
+    r.in.time += 0.1;
+    st = r.b.step(r.in, &c);
+  }
+  EXPECT_EQ(st, Status::kFinished);
+  EXPECT_NEAR(min_x, 0.6, 0.05) << "backed 0.4 m";
+  EXPECT_LT(max_dev, 0.02) << "along the trail";
+  // Then Largest Opening turned to the only opening, at +100 deg.
+  EXPECT_NEAR(normalizeAngle(r.pose.yaw - 100 * kDeg), 0.0, 0.12);
+  EXPECT_TRUE(r.b.helpRequest().empty());
+}
+
+TEST(BackOff, ReversingIsBoundedInTimeWhenTheRobotDoesNotMove) {
+  BackOffRig r({{"max_time", 2.0}, {"opening/timeout", 1.0}});
+  TrackCommand c;
+  Status st = r.b.start(r.in, &c);
+  int cycles = 1;
+  while (st == Status::kRunning && cycles < 1000) {  // a wedged robot: the pose never changes
+    r.in.time += 0.1;
+    st = r.b.step(r.in, &c);
+    ++cycles;
+  }
+  EXPECT_EQ(st, Status::kFinished);
+  EXPECT_LE(cycles, 32) << "2 s reversing + 1 s turning, at 10 Hz";
+}
+
+TEST(BackOff, AsksForHelpAfterRepeatedTriesAndCanBeHaltedAnyCycle) {
+  BackOffRig r({{"retries", 2}, {"retry_window", 60.0}});
+  for (int i = 0; i < 3; ++i) {
+    TrackCommand c;
+    r.b.start(r.in, &c);
+    EXPECT_TRUE(r.b.sequenceUnfinished());
+    r.b.halt();  // cancelled at its first cycle
+    EXPECT_FALSE(r.b.sequenceUnfinished());
+    EXPECT_TRUE(r.b.helpRequest().empty()) << "try " << i;
+    r.in.time += 5.0;
+  }
+  TrackCommand c{1, 1, 0};
+  EXPECT_EQ(r.b.start(r.in, &c), Status::kFinished);
+  EXPECT_EQ(c.left, 0.0);
+  EXPECT_EQ(c.right, 0.0);
+  EXPECT_NE(r.b.helpRequest().find("needs the operator"), std::string::npos);
+  // Outside the window the count starts over.
+  r.in.time += 100.0;
+  r.b.start(r.in, &c);
+  EXPECT_TRUE(r.b.helpRequest().empty());
+}
+
+TEST(BackOff, HandlesItsFourFlagsAndRejectsBadParameters) {
+  BackOff b;
+  init(&b);
+  for (Flag f : {Flag::kStuck, Flag::kDitch, Flag::kRollPitch, Flag::kMotorsStalling}) EXPECT_TRUE(b.handles(f));
+  EXPECT_FALSE(b.handles(Flag::kObstacle));
+  EXPECT_THROW(init(&b, {{"distance", -1.0}}), std::invalid_argument);
+  EXPECT_THROW(init(&b, {{"opening/turn_rate", 0.0}}), std::invalid_argument);
+}
+
+TEST(VictimFound, StopsUntilTheFlagsClearOrTheTimeout) {
+  VictimFound v;
+  init(&v, {{"timeout", 30.0}});
+  EXPECT_FALSE(v.interruptible());
+  EXPECT_DOUBLE_EQ(v.priority(), 1.0);
+  Situation s;
+  s[Flag::kIrDetectedVictim].set = true;
+  s[Flag::kDetectedVictimWaitingForUser].set = true;
+  BehaviourInput in;
+  in.situation = &s;
+  TrackCommand c{0.5, 0.5, 0.0};
+  EXPECT_EQ(v.start(in, &c), Status::kRunning);
+  EXPECT_EQ(c.left, 0.0);
+  in.time = 10.0;
+  s[Flag::kIrDetectedVictim].set = false;  // out of sight, still waiting
+  EXPECT_EQ(v.step(in, &c), Status::kRunning);
+  s[Flag::kDetectedVictimWaitingForUser].set = false;  // the operator answered
+  EXPECT_EQ(v.step(in, &c), Status::kFinished);
+  s[Flag::kDetectedVictimWaitingForUser].set = true;
+  EXPECT_EQ(v.start(in, &c), Status::kRunning);
+  in.time = 40.1;
+  EXPECT_EQ(v.step(in, &c), Status::kFinished) << "30 s without an answer";
+}
+
+namespace {
+struct Failures : PlanFeedback {
+  std::vector<Pose2D> goals;
+  void goalFailed(const Pose2D& g) override { goals.push_back(g); }
+};
+}  // namespace
+
+TEST(MotionPlanner, TurnsOntoThePathFollowsItAndYieldsToCriticalFlags) {
+  MotionPlanner mp;
+  init(&mp, {{"follow_distance", 1.0}});
+  Situation s;
+  s[Flag::kPlannerTimer].set = true;
+  Plan plan;
+  plan.valid = true;
+  for (int k = 0; k <= 60; ++k) plan.path.push_back(Pose2D{0.0, 0.05 * k, 0.0});  // straight up +y
+  plan.goal = plan.path.back();
+  Pose2D pose{0.0, 0.0, 0.0};  // facing +x: a quarter turn left first
+  BehaviourInput in;
+  in.situation = &s;
+  in.pose = &pose;
+  in.plan = &plan;
+  TrackCommand c;
+  Status st = mp.start(in, &c);
+  EXPECT_EQ(mp.phase(), MotionPlanner::Phase::kTurning);
+  EXPECT_LT(c.left, 0.0);
+  EXPECT_GT(c.right, 0.0);
+  int n = 0;
+  while (st == Status::kRunning && n++ < 200) {
+    drive(c, 0.1, &pose);
+    in.time += 0.1;
+    st = mp.step(in, &c);
+  }
+  EXPECT_EQ(st, Status::kFinished);
+  EXPECT_NEAR(pose.y, 1.0, 0.1) << "followed for follow_distance";
+  EXPECT_LT(std::abs(pose.x), 0.1);
+
+  // A ditch ends the run at once.
+  pose = Pose2D{0.0, 0.0, M_PI / 2};
+  in.time = 0.0;
+  ASSERT_EQ(mp.start(in, &c), Status::kRunning);
+  s[Flag::kDitch].set = true;
+  EXPECT_EQ(mp.step(in, &c), Status::kFinished);
+  EXPECT_EQ(c.left, 0.0);
+  // And a plan older than max_plan_age is not used.
+  s[Flag::kDitch].set = false;
+  in.time = 10.0;
+  EXPECT_EQ(mp.start(in, &c), Status::kFinished);
+}
+
+TEST(MotionPlanner, AGoalWithoutProgressIsReportedAfterRepeatedRuns) {
+  MotionPlanner mp;
+  init(&mp, {{"max_failures", 2}, {"timeout", 1.0}});
+  Situation s;
+  Plan plan;
+  plan.valid = true;
+  plan.path = {Pose2D{0, 0, 0}, Pose2D{1, 0, 0}, Pose2D{2, 0, 0}};
+  plan.goal = plan.path.back();
+  Pose2D pose;
+  Failures failures;
+  BehaviourInput in;
+  in.situation = &s;
+  in.pose = &pose;
+  in.plan = &plan;
+  in.planner = &failures;
+  for (int run = 0; run < 2; ++run) {
+    plan.stamp = in.time;
+    TrackCommand c;
+    Status st = mp.start(in, &c);
+    while (st == Status::kRunning) {  // blocked: the robot never moves
+      in.time += 0.1;
+      st = mp.step(in, &c);
+    }
+    EXPECT_EQ(failures.goals.size(), static_cast<std::size_t>(run)) << "run " << run;
+  }
+  ASSERT_EQ(failures.goals.size(), 1u);
+  EXPECT_DOUBLE_EQ(failures.goals[0].x, 2.0);
+}
+
+TEST(TrackDrive, PathFollowerReversesAlongAPath) {
+  PathFollower f;
+  TrackGeometry g;
+  f.setPath({Pose2D{0, 0, 0}, Pose2D{-0.5, 0.0, 0}, Pose2D{-1.0, 0.2, 0}});
+  Pose2D pose;
+  for (int k = 0; k < 60 && !f.reached(pose, 0.1); ++k) drive(f.command(g, pose, 0.3, -0.3, 1.0), 0.1, &pose);
+  EXPECT_TRUE(f.reached(pose, 0.1));
+  EXPECT_LT(std::abs(normalizeAngle(pose.yaw)), 0.6) << "it reversed; it did not turn around";
+}

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The frontier planner on small hand-drawn grids.
+#include "rugbot_autonomy/frontier_planner.h"
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+using namespace rugbot_autonomy;
+
+namespace {
+/** '#' occupied, '.' free, '?' unknown; row 0 of `rows` is the top (largest y). 0.1 m cells. */
+GridMap draw(const std::vector<std::string>& rows) {
+  GridMap g;
+  g.resolution = 0.1;
+  g.height = static_cast<int>(rows.size());
+  g.width = static_cast<int>(rows[0].size());
+  g.cells.resize(static_cast<std::size_t>(g.width * g.height));
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      const char c = rows[static_cast<std::size_t>(g.height - 1 - j)][static_cast<std::size_t>(i)];
+      g.cells[static_cast<std::size_t>(g.index(i, j))] = c == '#' ? 100 : c == '.' ? 0 : -1;
+    }
+  return g;
+}
+
+FrontierPlannerParams small() {
+  FrontierPlannerParams p;
+  p.inscribed_radius = 0.15;  // 1.5 cells: a gap of 4 free cells passes, 2 do not
+  p.inflation_radius = 0.25;
+  p.min_frontier_cells = 2;
+  p.min_goal_distance = 0.2;
+  p.escape_radius = 0.0;
+  return p;
+}
+}  // namespace
+
+// Two openings to unknown space: a near one behind a wall gap too narrow for the robot, a far one
+// through a wide corridor. The near one is unreachable and never chosen.
+const std::vector<std::string> kTwoFrontiers = {
+    "##############????",
+    "#............#????",
+    "#............#????",
+    "#.............????",
+    "#.............????",
+    "#.............????",
+    "#.............????",
+    "#............#????",
+    "#............#????",
+    "#######..#####????",
+    "??????????????????",
+};
+
+TEST(FrontierPlanner, ChoosesTheReachableFrontierNotTheNearestUnreachableOne) {
+  const GridMap g = draw(kTwoFrontiers);
+  FrontierPlanner planner(small());
+  // Robot at cell (7, 3): right above the narrow gap (cells 7-8 of row 9 from the top).
+  const FrontierPlan p = planner.plan(g, 0.75, 0.45);
+  ASSERT_TRUE(p.found);
+  EXPECT_NEAR(p.goal.x, 1.35, 1e-9) << "the corridor's mouth at x = 13";
+  EXPECT_EQ(p.frontiers, 1) << "the gap's frontier is unreachable, so not even counted";
+  ASSERT_GE(p.path.size(), 2u);
+  EXPECT_NEAR(p.path.front().x, 0.75, 1e-9);
+  EXPECT_NEAR(p.path.front().y, 0.45, 1e-9);
+  EXPECT_EQ(p.path.back().x, p.goal.x);
+  // The path keeps off the walls: no cell of it is within the inscribed radius of one.
+  for (const Pose2D& q : p.path) {
+    int i, j;
+    g.cellOf(q.x, q.y, &i, &j);
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) EXPECT_NE(g.at(i + di, j + dj), 100) << q.x << " " << q.y;
+  }
+}
+
+TEST(FrontierPlanner, AFailedGoalIsNotChosenTwice) {
+  // Frontiers left and right of a room; the robot nearer the right one.
+  const GridMap g = draw({
+      "############",
+      "?..........?",
+      "?..........?",
+      "?..........?",
+      "?..........?",
+      "############",
+  });
+  FrontierPlanner planner(small());
+  FrontierPlan p = planner.plan(g, 0.85, 0.25);
+  ASSERT_TRUE(p.found);
+  EXPECT_GT(p.goal.x, 0.8);
+  planner.blacklist(p.goal);
+  p = planner.plan(g, 0.85, 0.25);
+  ASSERT_TRUE(p.found);
+  EXPECT_LT(p.goal.x, 0.3) << "the other side";
+  EXPECT_EQ(p.blacklisted, 1);
+  planner.blacklist(p.goal);
+  p = planner.plan(g, 0.85, 0.25);
+  EXPECT_FALSE(p.found) << "both failed: nothing left";
+  EXPECT_EQ(p.frontiers, 2);
+}
+
+TEST(FrontierPlanner, NothingToExploreOrNoGridGivesNoPlan) {
+  FrontierPlanner planner(small());
+  const GridMap closed = draw({"#####", "#...#", "#...#", "#...#", "#####"});
+  EXPECT_FALSE(planner.plan(closed, 0.25, 0.25).found);
+  EXPECT_FALSE(planner.plan(GridMap{}, 0.0, 0.0).found);
+  EXPECT_FALSE(planner.plan(closed, 5.0, 5.0).found) << "robot off the grid";
+  FrontierPlannerParams bad;
+  bad.inflation_radius = 0.1;  // below the inscribed radius
+  EXPECT_THROW(FrontierPlanner{bad}, std::invalid_argument);
+}
