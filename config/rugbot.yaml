@@ -130,6 +130,7 @@ autonomy:                   # rugbot_autonomy/autonomy
     retry_window: 30.0      # [s]
     exclude_half: 0.6       # [rad] openings this near the trouble's direction are left out
     track_width: 0.5        # [m]
+    sweep_radius: 0.7       # [m] the turn to the opening stops when a corner would hit something
     opening: {open_range: 1.2, min_width: 0.7, turn_rate: 0.8, min_turn_rate: 0.3, tolerance: 0.1, timeout: 8.0}
   motion_planner:           # turns onto, then follows, the path to the best frontier
     priority: 1.0
@@ -142,15 +143,17 @@ autonomy:                   # rugbot_autonomy/autonomy
     goal_tolerance: 0.3     # [m]
     max_plan_age: 3.0       # [s] an older plan is not used
     timeout: 12.0           # [s] per run
-    yield_severity: 0.7     # front obstacle severity that hands over to Obstacle Avoidance
+    yield_severity: 0.6     # obstacle severity (front, left or right) that hands over to Obstacle Avoidance
+    avoid_rate: 0.3         # [m/s] Eq. (2)-(3)'s turning term added to the path's command
+    sweep_radius: 0.7       # [m] a turn in place needs this circle around base_link free
     min_progress: 0.15      # [m] closer to the goal per run, or the run failed
     max_failures: 2         # failed runs in a row on one goal blacklist it
     track_width: 0.5
   planner:                  # the motion planner thread, on `map` (frontier exploration)
     period: 3.0             # [s] PlannerTimer is raised this long after the planner last ran
     occupied_threshold: 50  # [%]
-    inscribed_radius: 0.32  # [m] half the robot's width
-    inflation_radius: 0.6   # [m]
+    inscribed_radius: 0.40  # [m] half the robot's width and a margin: paths keep this off walls
+    inflation_radius: 0.8   # [m] and prefer this
     inflation_cost: 4.0
     escape_radius: 0.5      # [m]
     min_frontier_cells: 6

@@ -48,13 +48,19 @@ Selection BehaviourSelector::cycle(const BehaviourInput& in) {
   if (last_ && last_->sequenceUnfinished() && !last_->interruptible()) sel.winner = last_;
   if (!sel.winner) sel.winner = default_;
 
-  if (sel.winner == last_) {
-    sel.winner->step(in, &sel.command);
-  } else {
+  auto run = [&](Behaviour* b) {
+    if (b == last_) return b->step(in, &sel.command);
     if (last_) last_->halt();
-    sel.winner->start(in, &sel.command);
+    last_ = b;
+    return b->start(in, &sel.command);
+  };
+  // A behaviour with nothing to do (no plan, its sequence just ended) leaves this cycle's command
+  // to the default one, so the robot never gets a stray zero.
+  if (run(sel.winner) == Status::kDeclined && sel.winner != default_) {
+    sel.command = TrackCommand{};
+    sel.winner = default_;
+    run(default_);
   }
-  last_ = sel.winner;
   return sel;
 }
 

@@ -18,6 +18,19 @@ bool turnTowards(const TrackGeometry& g, const Pose2D& pose, double target_yaw, 
   return false;
 }
 
+bool turnInPlaceClear(const rugbot_perception::LaserScan& scan, const Pose2D& mount, double radius) {
+  const double r2 = radius * radius, c = std::cos(mount.yaw), s = std::sin(mount.yaw);
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const float d = scan.distance(i);
+    if (std::isnan(d) || std::isinf(d)) continue;
+    const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
+    const double lx = d * std::cos(a), ly = d * std::sin(a);
+    const double x = mount.x + c * lx - s * ly, y = mount.y + s * lx + c * ly;
+    if (x * x + y * y < r2) return false;
+  }
+  return true;
+}
+
 bool PathFollower::reached(const Pose2D& pose, double tolerance) const {
   return !path_.empty() && std::hypot(path_.back().x - pose.x, path_.back().y - pose.y) <= tolerance;
 }

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Wiring of the autonomy nodelet: stopped at launch, start, Eq. (2)/(3) from a Situation,
 // teleop override, stale data, stop.
+#include <algorithm>
 #include <mutex>
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rugbot_msgs/AutonomyState.h>
+#include <rugbot_msgs/AutonomyTrace.h>
 #include <rugbot_msgs/Situation.h>
 #include <rugbot_msgs/TrackCommand.h>
 #include <std_srvs/Trigger.h>
@@ -26,6 +28,10 @@ class AutonomyTest : public ::testing::Test {
       std::lock_guard<std::mutex> lock(mutex_);
       state_ = *m;
       ++states_;
+    });
+    trace_sub_ = nh_.subscribe<rugbot_msgs::AutonomyTrace>("autonomy/trace", 10, [this](const auto& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      trace_ = *m;
     });
     situation_.flags.resize(rugbot_msgs::SituationFlag::NUM_FLAGS);
     for (std::size_t i = 0; i < situation_.flags.size(); ++i) situation_.flags[i].type = i;
@@ -60,11 +66,12 @@ class AutonomyTest : public ::testing::Test {
   }
 
   // The spinner thread may be inside a callback: stop them before the members they write go.
-  ~AutonomyTest() override { cmd_sub_.shutdown(); state_sub_.shutdown(); }
+  ~AutonomyTest() override { cmd_sub_.shutdown(); state_sub_.shutdown(); trace_sub_.shutdown(); }
 
   ros::NodeHandle nh_;
   ros::Publisher situation_pub_, teleop_pub_;
-  ros::Subscriber cmd_sub_, state_sub_;
+  ros::Subscriber cmd_sub_, state_sub_, trace_sub_;
+  rugbot_msgs::AutonomyTrace trace_;
   std::mutex mutex_;
   rugbot_msgs::Situation situation_;
   rugbot_msgs::TrackCommand cmd_;
@@ -83,6 +90,16 @@ TEST_F(AutonomyTest, OperatorStartsStopsAndTeleopTakesOver) {
   EXPECT_EQ(state_.behaviour, "obstacle_avoidance");
   EXPECT_NEAR(cmd_.left, 1.75 * 0.6 - 1.25 * 0.6, 1e-6);
   EXPECT_NEAR(cmd_.right, 1.75 * 0.6 - 1.25 * 0.2, 1e-6);
+  // The trace explains the cycle: every behaviour's Algorithm III.3 score, the winner, the command.
+  ASSERT_TRUE(waitFor([&] { return trace_.winner == "obstacle_avoidance"; }, 5.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ASSERT_EQ(trace_.behaviours.size(), trace_.suitability.size());
+    for (std::size_t i = 0; i < trace_.behaviours.size(); ++i)
+      if (trace_.behaviours[i] == "obstacle_avoidance") EXPECT_FLOAT_EQ(trace_.suitability[i], 0.5f * 1.0f * 0.5f);
+    EXPECT_FLOAT_EQ(trace_.left, static_cast<float>(1.75 * 0.6 - 1.25 * 0.6));
+    EXPECT_NE(std::find(trace_.flags_set.begin(), trace_.flags_set.end(), "obstacle"), trace_.flags_set.end());
+  }
 
   // Teleop: its command goes out at once and autonomy yields.
   rugbot_msgs::TrackCommand teleop;

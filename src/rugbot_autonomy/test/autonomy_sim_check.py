@@ -127,8 +127,18 @@ class Scenario(unittest.TestCase):
         self.run_autonomy()
         t0 = self.now()
         next_report = t0
+        confirm = rospy.ServiceProxy("victims/confirm", ConfirmVictim)
+        answered = set()
         while self.now() - t0 < duration:
             self.assert_safe()
+            with self.lock:
+                pending = [v.id for v in self.victims if v.state == Victim.PENDING and v.id not in answered]
+                waiting = self.trace is not None and self.trace.winner == "victim_found"
+            if pending and waiting:  # the operator looks at the pictures and answers
+                self.sim_sleep(3.0)
+                for vid in pending:
+                    confirm(id=vid, accept=True)
+                    answered.add(vid)
             with self.lock:
                 self.assertNotEqual(self.state.mode, AutonomyState.STOPPED, "autonomy stopped: " + self.state.message)
             if self.now() >= next_report:
@@ -136,7 +146,8 @@ class Scenario(unittest.TestCase):
                               *self.position(), self.path_length, self.winners)
                 next_report += 30.0
             self.sim_sleep(1.0)
-        rospy.loginfo("arena: %.1f m driven; cycles won: %s", self.path_length, self.winners)
+        rospy.loginfo("arena: %.1f m driven; victims answered: %s; cycles won: %s", self.path_length,
+                      sorted(answered), self.winners)
         self.assertGreater(self.path_length, 15.0, "the robot explored, it did not stand about")
         self.assertGreater(self.winners.get("motion_planner", 0), 0)
         self.assertGreater(self.winners.get("obstacle_avoidance", 0), 0)

@@ -111,6 +111,32 @@ TEST(BehaviourSelector, InterruptionHaltsTheLoserAndNonInterruptibleKeepsRunning
   EXPECT_EQ(victim.halts, 1);
 }
 
+TEST(BehaviourSelector, ADecliningWinnerLeavesTheCycleToTheDefault) {
+  CountingBehaviour planner(1.0, Flag::kPlannerTimer, 1.0, 2), def(0.5, Flag::kObstacle, 1.0, 1);
+  planner.decline = true;
+  init(&planner, "planner");
+  init(&def, "default");
+  BehaviourSelector sel({0.5}, {&planner, &def}, &def);
+  Situation s = situationWith({{Flag::kPlannerTimer, 0.3}, {Flag::kObstacle, 0.5}});
+  BehaviourInput in;
+  in.situation = &s;
+  Selection first = sel.cycle(in);  // planner 0.3 beats default 0.25 and starts its 2 steps
+  EXPECT_EQ(first.winner, &planner);
+  EXPECT_DOUBLE_EQ(first.command.left, 1.0);
+  // Its second step ends the sequence without a command: the default drives this same cycle.
+  Selection second = sel.cycle(in);
+  EXPECT_EQ(second.winner, &def);
+  EXPECT_DOUBLE_EQ(second.command.left, 0.5);
+  EXPECT_EQ(planner.runs, 2);
+  EXPECT_EQ(def.starts, 1);
+  EXPECT_EQ(sel.last(), &def);
+  // A finishing (not declining) behaviour keeps its command: stateless ones always finish.
+  planner.decline = false;
+  EXPECT_EQ(sel.cycle(in).winner, &planner);
+  EXPECT_EQ(sel.cycle(in).winner, &planner);
+  EXPECT_EQ(sel.last(), &planner);
+}
+
 TEST(BehaviourSelector, DefaultMustBeListed) {
   CountingBehaviour a(0.5, Flag::kStuck, 1.0, 1), b(0.5, Flag::kStuck, 1.0, 1);
   EXPECT_THROW(BehaviourSelector({0.5}, {&a}, &b), std::invalid_argument);

@@ -85,7 +85,7 @@ TEST(LargestOpening, InfinityIsOpenErrorsCloseAndExclusionTrims) {
 TEST(LargestOpening, TurnsInPlaceUntilFacingTheOpeningThenFinishes) {
   LargestOpening lo;
   init(&lo);
-  const LaserScan s = scanOf([](double a) { return std::abs(a + 90 * kDeg) < 25 * kDeg ? 3.0f : 0.6f; });
+  const LaserScan s = scanOf([](double a) { return std::abs(a + 90 * kDeg) < 25 * kDeg ? 3.0f : 0.9f; });
   Situation sit;
   Pose2D pose{1.0, 2.0, 0.3};
   BehaviourInput in;
@@ -103,11 +103,36 @@ TEST(LargestOpening, TurnsInPlaceUntilFacingTheOpeningThenFinishes) {
     in.time += 0.1;
     st = lo.step(in, &c);
   }
-  EXPECT_EQ(st, Status::kFinished);
+  EXPECT_EQ(st, Status::kDeclined);
   EXPECT_LT(cycles, 40);
   EXPECT_NEAR(normalizeAngle(pose.yaw - (0.3 - 90 * kDeg)), 0.0, 0.1);
   EXPECT_NEAR(pose.x, 1.0, 1e-9);
   EXPECT_TRUE(lo.interruptible());
+}
+
+TEST(LargestOpening, DoesNotTurnInPlaceWhenACornerWouldHitSomething) {
+  LargestOpening lo;
+  init(&lo);
+  // The same opening, but a wall 0.45 m to the left, inside the 0.7 m circle the corners sweep.
+  const LaserScan s = scanOf([](double a) {
+    if (std::abs(a + 90 * kDeg) < 25 * kDeg) return 3.0f;
+    return std::abs(a - 90 * kDeg) < 10 * kDeg ? 0.45f : 0.9f;
+  });
+  Situation sit;
+  Pose2D pose;
+  BehaviourInput in;
+  in.situation = &sit;
+  in.front_scan = &s;
+  in.pose = &pose;
+  TrackCommand c{1, 1, 0};
+  EXPECT_EQ(lo.start(in, &c), Status::kDeclined);
+  EXPECT_EQ(c.left, 0.0);
+  EXPECT_EQ(c.right, 0.0);
+  // The laser 0.2 m ahead of base_link: a return 0.45 m ahead of the laser is 0.65 m from the centre.
+  const LaserScan ahead = scanOf([](double a) { return std::abs(a) < 1 * kDeg ? 0.45f : 3.0f; });
+  EXPECT_TRUE(turnInPlaceClear(ahead, Pose2D{}, 0.44));
+  EXPECT_FALSE(turnInPlaceClear(ahead, Pose2D{0.2, 0.0, 0.0}, 0.7));
+  EXPECT_TRUE(turnInPlaceClear(ahead, Pose2D{0.2, 0.0, 0.0}, 0.6));
 }
 
 namespace {
@@ -116,7 +141,7 @@ struct BackOffRig {
   Situation sit;
   Pose2D pose;
   Trail trail{0.05, 3.0};
-  LaserScan scan = scanOf([](double a) { return std::abs(a - 100 * kDeg) < 20 * kDeg ? 4.0f : 0.6f; });
+  LaserScan scan = scanOf([](double a) { return std::abs(a - 100 * kDeg) < 20 * kDeg ? 4.0f : 0.9f; });
   BehaviourInput in;
   BackOffRig(std::map<std::string, double> params = {}) {
     init(&b, std::move(params));
@@ -166,7 +191,7 @@ TEST(BackOff, ReversesItsDistanceAlongTheTrailThenTurnsToTheOpening) {
     r.in.time += 0.1;
     st = r.b.step(r.in, &c);
   }
-  EXPECT_EQ(st, Status::kFinished);
+  EXPECT_EQ(st, Status::kDeclined);
   EXPECT_NEAR(min_x, 0.6, 0.05) << "backed 0.4 m";
   EXPECT_LT(max_dev, 0.02) << "along the trail";
   // Then Largest Opening turned to the only opening, at +100 deg.
@@ -184,7 +209,7 @@ TEST(BackOff, ReversingIsBoundedInTimeWhenTheRobotDoesNotMove) {
     st = r.b.step(r.in, &c);
     ++cycles;
   }
-  EXPECT_EQ(st, Status::kFinished);
+  EXPECT_EQ(st, Status::kDeclined);
   EXPECT_LE(cycles, 32) << "2 s reversing + 1 s turning, at 10 Hz";
 }
 
@@ -236,11 +261,11 @@ TEST(VictimFound, StopsUntilTheFlagsClearOrTheTimeout) {
   s[Flag::kIrDetectedVictim].set = false;  // out of sight, still waiting
   EXPECT_EQ(v.step(in, &c), Status::kRunning);
   s[Flag::kDetectedVictimWaitingForUser].set = false;  // the operator answered
-  EXPECT_EQ(v.step(in, &c), Status::kFinished);
+  EXPECT_EQ(v.step(in, &c), Status::kDeclined);
   s[Flag::kDetectedVictimWaitingForUser].set = true;
   EXPECT_EQ(v.start(in, &c), Status::kRunning);
   in.time = 40.1;
-  EXPECT_EQ(v.step(in, &c), Status::kFinished) << "30 s without an answer";
+  EXPECT_EQ(v.step(in, &c), Status::kDeclined) << "30 s without an answer";
 }
 
 namespace {
@@ -275,7 +300,7 @@ TEST(MotionPlanner, TurnsOntoThePathFollowsItAndYieldsToCriticalFlags) {
     in.time += 0.1;
     st = mp.step(in, &c);
   }
-  EXPECT_EQ(st, Status::kFinished);
+  EXPECT_EQ(st, Status::kDeclined);
   EXPECT_NEAR(pose.y, 1.0, 0.1) << "followed for follow_distance";
   EXPECT_LT(std::abs(pose.x), 0.1);
 
@@ -284,12 +309,12 @@ TEST(MotionPlanner, TurnsOntoThePathFollowsItAndYieldsToCriticalFlags) {
   in.time = 0.0;
   ASSERT_EQ(mp.start(in, &c), Status::kRunning);
   s[Flag::kDitch].set = true;
-  EXPECT_EQ(mp.step(in, &c), Status::kFinished);
+  EXPECT_EQ(mp.step(in, &c), Status::kDeclined);
   EXPECT_EQ(c.left, 0.0);
   // And a plan older than max_plan_age is not used.
   s[Flag::kDitch].set = false;
   in.time = 10.0;
-  EXPECT_EQ(mp.start(in, &c), Status::kFinished);
+  EXPECT_EQ(mp.start(in, &c), Status::kDeclined);
 }
 
 TEST(MotionPlanner, AGoalWithoutProgressIsReportedAfterRepeatedRuns) {

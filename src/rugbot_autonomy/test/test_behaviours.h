@@ -13,6 +13,7 @@ class CountingBehaviour : public Behaviour {
   CountingBehaviour(double priority, rugbot_perception::Flag flag, double flag_priority, int steps,
                     bool interruptible = true)
       : p_(priority), flag_(flag), fp_(flag_priority), steps_(steps), interruptible_(interruptible) {}
+  bool decline = false;  ///< end sequences with Status::kDeclined instead of kFinished
   bool interruptible() const override { return interruptible_; }
   int starts = 0, runs = 0, halts = 0;
 
@@ -27,7 +28,8 @@ class CountingBehaviour : public Behaviour {
   Status onRunning(const BehaviourInput&, TrackCommand* cmd) override {
     ++runs;
     cmd->left = p_;
-    return --left_ > 0 ? Status::kRunning : Status::kFinished;
+    if (--left_ > 0) return Status::kRunning;
+    return decline ? Status::kDeclined : Status::kFinished;
   }
   void onHalted() override { ++halts; }
 

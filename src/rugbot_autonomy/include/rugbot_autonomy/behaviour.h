@@ -25,13 +25,18 @@ struct BehaviourInput {
   const rugbot_perception::LaserScan* front_scan = nullptr;  ///< may be null
   double time = 0.0;                                          ///< [s]
   const Pose2D* pose = nullptr;      ///< odometry pose; may be null
+  Pose2D laser_mount;                ///< the front laser in base_link (from tf)
   const Trail* trail = nullptr;      ///< the way the robot came (odometry frame); may be null
   const Plan* plan = nullptr;        ///< the motion planner's latest plan; may be null
   PlanFeedback* planner = nullptr;   ///< where failed goals go; may be null
 };
 
-/** @brief kRunning: the motion sequence is not finished (paper Remark 3.1). */
-enum class Status { kRunning, kFinished };
+/**
+ * @brief kRunning: the motion sequence is not finished (paper Remark 3.1); kFinished: this cycle's
+ * command completes it (a stateless behaviour always finishes); kDeclined: it has nothing to do
+ * now, its sequence is over without a command, and the default behaviour drives this cycle.
+ */
+enum class Status { kRunning, kFinished, kDeclined };
 
 /**
  * A behaviour of the paper's Sec. III-E: an overall priority B.p, the Situation flags it handles

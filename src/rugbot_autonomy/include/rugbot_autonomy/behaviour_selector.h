@@ -25,7 +25,8 @@ struct Selection {
  * Picks the most suitable behaviour every cycle (paper Fig. 8, Algorithm III.3) and runs it:
  * a non-interruptible behaviour with an unfinished sequence keeps running; otherwise the
  * highest suitability wins (the first listed on a tie), and the default behaviour runs when
- * no behaviour scores above zero. The selector does not own the behaviours.
+ * no behaviour scores above zero or the winner declines (Status::kDeclined: nothing to do now).
+ * The selector does not own the behaviours.
  */
 class BehaviourSelector {
  public:

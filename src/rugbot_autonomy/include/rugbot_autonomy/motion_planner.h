@@ -10,8 +10,10 @@ namespace rugbot_autonomy {
  * Motion Planner (paper Sec. III-E.5): runs when the PlannerTimer flag is set, on the motion
  * planner thread's latest plan to a frontier. It turns the robot onto the planned path, as the
  * paper does, and then follows it for up to `follow_distance` [m] at `speed` [m/s] slowed by the
- * front obstacle severity. It yields at once when a critical flag is set (Ditch, RollPitch, Stuck,
- * MotorsStalling, a victim flag) or the front obstacle severity reaches `yield_severity`.
+ * front obstacle severity, steered away from the sides by `avoid_rate` [m/s] times their
+ * severities (Eq. 2-3's turning term). It yields at once when a critical flag is set (Ditch,
+ * RollPitch, Stuck, MotorsStalling, a victim flag), an obstacle severity in front or at a side
+ * reaches `yield_severity`, or a turn in place would swing a corner into something.
  * A goal the robot does not get `min_progress` [m] closer to in `max_failures` runs in a row is
  * reported failed, so the planner never chooses it again. Interruptible.
  */
@@ -38,7 +40,7 @@ class MotionPlanner : public Behaviour {
 
   double speed_ = 0.35, follow_distance_ = 1.5, lookahead_ = 0.4, max_turn_rate_ = 0.8;
   double turn_tolerance_ = 0.25, goal_tolerance_ = 0.3, max_plan_age_ = 3.0, timeout_ = 12.0;
-  double yield_severity_ = 0.7, min_progress_ = 0.15;
+  double yield_severity_ = 0.6, min_progress_ = 0.15, avoid_rate_ = 0.3;
   int max_failures_ = 2;
   TrackGeometry geometry_;
 

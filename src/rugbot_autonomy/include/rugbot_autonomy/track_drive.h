@@ -10,7 +10,8 @@ namespace rugbot_autonomy {
 
 /** @brief Differential-drive kinematics of the tracks. */
 struct TrackGeometry {
-  double track_width = 0.5;  ///< [m] between the belts' centres
+  double track_width = 0.5;   ///< [m] between the belts' centres
+  double sweep_radius = 0.7;  ///< [m] the circle the body's corners sweep turning in place, with margin
   /** @brief Belt speeds for a body speed v [m/s] and turn rate w [rad/s] (counter-clockwise +). */
   TrackCommand command(double v, double w) const {
     TrackCommand c;
@@ -27,6 +28,13 @@ struct TrackGeometry {
  */
 bool turnTowards(const TrackGeometry& g, const Pose2D& pose, double target_yaw, double max_rate,
                  double min_rate, double tolerance, TrackCommand* cmd);
+
+/**
+ * @brief Whether the robot can turn in place: no beam of the front scan (laser at `mount` in
+ * base_link) ends within `radius` [m] of base_link's origin, where a corner of the body would
+ * swing into it. Error beams are ignored; -Inf (too close to measure) blocks.
+ */
+bool turnInPlaceClear(const rugbot_perception::LaserScan& scan, const Pose2D& mount, double radius);
 
 /**
  * Pure pursuit along a polyline, forwards or backwards: the carrot is the first point at least

@@ -100,10 +100,10 @@ Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   }
   if (phase_ == Phase::kTurning) {
     const Status s = turn_.step(in, opening_params_, cmd);
-    if (s == Status::kFinished) phase_ = Phase::kIdle;
+    if (s != Status::kRunning) phase_ = Phase::kIdle;
     return s;
   }
-  return Status::kFinished;
+  return Status::kDeclined;
 }
 
 }  // namespace rugbot_autonomy

@@ -15,6 +15,7 @@ void LargestOpeningParams::read(const ParameterSource& params, const std::string
   tolerance = params.get(prefix + "tolerance", tolerance);
   timeout = params.get(prefix + "timeout", timeout);
   geometry.track_width = params.get("track_width", geometry.track_width);
+  geometry.sweep_radius = params.get("sweep_radius", geometry.sweep_radius);
   if (!(open_range > 0.0 && min_width >= 0.0 && turn_rate > 0.0 && min_turn_rate >= 0.0 &&
         min_turn_rate <= turn_rate && tolerance > 0.0 && timeout > 0.0 && geometry.track_width > 0.0))
     throw std::invalid_argument(owner + ": " + prefix +
@@ -62,10 +63,14 @@ void OpeningTurn::begin(const BehaviourInput& in, const LargestOpeningParams& p,
 
 Status OpeningTurn::step(const BehaviourInput& in, const LargestOpeningParams& p, TrackCommand* cmd) {
   *cmd = TrackCommand{};
-  if (!have_target_ || !in.pose || in.time - started_ > p.timeout) return Status::kFinished;
-  return turnTowards(p.geometry, *in.pose, target_yaw_, p.turn_rate, p.min_turn_rate, p.tolerance, cmd)
-             ? Status::kFinished
-             : Status::kRunning;
+  if (!have_target_ || !in.pose || in.time - started_ > p.timeout) return Status::kDeclined;
+  if (turnTowards(p.geometry, *in.pose, target_yaw_, p.turn_rate, p.min_turn_rate, p.tolerance, cmd))
+    return Status::kDeclined;
+  if (in.front_scan && !turnInPlaceClear(*in.front_scan, in.laser_mount, p.geometry.sweep_radius)) {
+    *cmd = TrackCommand{};  // a corner would swing into something: leave it to the others
+    return Status::kDeclined;
+  }
+  return Status::kRunning;
 }
 
 Status LargestOpening::onStart(const BehaviourInput& in, TrackCommand* cmd) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rugbot_autonomy/motion_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,9 +32,12 @@ void MotionPlanner::onInitialize(const ParameterSource& params) {
   min_progress_ = params.get("min_progress", min_progress_);
   max_failures_ = static_cast<int>(params.get("max_failures", max_failures_));
   geometry_.track_width = params.get("track_width", geometry_.track_width);
+  geometry_.sweep_radius = params.get("sweep_radius", geometry_.sweep_radius);
+  avoid_rate_ = params.get("avoid_rate", avoid_rate_);
   if (!(speed_ > 0.0 && follow_distance_ >= 0.0 && lookahead_ > 0.0 && max_turn_rate_ > 0.0 &&
         turn_tolerance_ > 0.0 && goal_tolerance_ > 0.0 && max_plan_age_ > 0.0 && timeout_ > 0.0 &&
         yield_severity_ > 0.0 && yield_severity_ <= 1.0 && min_progress_ >= 0.0 && max_failures_ >= 1 &&
+        avoid_rate_ >= 0.0 && geometry_.sweep_radius > 0.0 &&
         geometry_.track_width > 0.0))
     throw std::invalid_argument(name() + ": speeds, distances, times must be > 0, yield_severity in (0, 1], "
                                          "max_failures >= 1");
@@ -44,7 +48,7 @@ Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   phase_ = Phase::kIdle;
   if (!in.pose || !in.plan || !in.plan->valid || in.plan->path.size() < 2 ||
       in.time - in.plan->stamp > max_plan_age_ || critical(*in.situation))
-    return Status::kFinished;  // nothing to go by: Obstacle Avoidance drives on
+    return Status::kDeclined;  // nothing to go by: Obstacle Avoidance drives on
   follower_.setPath(in.plan->path);
   goal_ = in.plan->goal;
   start_pose_ = *in.pose;
@@ -57,7 +61,7 @@ Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
 Status MotionPlanner::finish(const BehaviourInput& in, TrackCommand* cmd) {
   *cmd = TrackCommand{};
   finishRun(&in);
-  return Status::kFinished;
+  return Status::kDeclined;
 }
 
 void MotionPlanner::finishRun(const BehaviourInput* in) {
@@ -82,9 +86,14 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   if (phase_ == Phase::kIdle || !in.pose) return finish(in, cmd);
   const auto& obstacle = (*in.situation)[Flag::kObstacle];
   const double front = obstacle.set ? obstacle[Direction::kFront] : 0.0;
+  const double left = obstacle.set ? obstacle[Direction::kLeft] : 0.0;
+  const double right = obstacle.set ? obstacle[Direction::kRight] : 0.0;
   last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
   if (critical(*in.situation) || in.time - started_ > timeout_ || follower_.reached(*in.pose, goal_tolerance_))
     return finish(in, cmd);
+  // Close to something on any side the reactive Obstacle Avoidance knows better.
+  if (std::max({front, left, right}) >= yield_severity_) return finish(in, cmd);
+  const bool can_turn = !in.front_scan || turnInPlaceClear(*in.front_scan, in.laser_mount, geometry_.sweep_radius);
 
   double lx = 0.0, ly = 0.0;
   follower_.carrot(*in.pose, lookahead_, &lx, &ly);
@@ -94,12 +103,16 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
       phase_ = Phase::kFollowing;
       if (follow_distance_ <= 0.0) return finish(in, cmd);  // the paper's behaviour: turn only
     } else {
-      return Status::kRunning;
+      return can_turn ? Status::kRunning : finish(in, cmd);
     }
   }
   const double travelled = std::hypot(in.pose->x - start_pose_.x, in.pose->y - start_pose_.y);
-  if (front >= yield_severity_ || travelled >= follow_distance_) return finish(in, cmd);
+  if (travelled >= follow_distance_) return finish(in, cmd);
   *cmd = follower_.command(geometry_, *in.pose, lookahead_, speed_ * (1.0 - front), max_turn_rate_);
+  if (std::abs(cmd->left + cmd->right) < 1e-9 && !can_turn) return finish(in, cmd);  // an in-place turn
+  // Eq. (2)-(3)'s turning term on top of the path: away from the nearer side.
+  cmd->left -= avoid_rate_ * right;
+  cmd->right -= avoid_rate_ * left;
   return Status::kRunning;
 }
 

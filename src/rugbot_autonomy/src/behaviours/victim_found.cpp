@@ -29,7 +29,7 @@ Status VictimFound::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   const auto& s = *in.situation;
   const bool victim = s[Flag::kIrDetectedVictim].set || s[Flag::kMotionDetectorDetectedVictim].set ||
                       s[Flag::kDetectedVictimWaitingForUser].set;
-  return victim && in.time - started_ < timeout_ ? Status::kRunning : Status::kFinished;
+  return victim && in.time - started_ < timeout_ ? Status::kRunning : Status::kDeclined;
 }
 
 }  // namespace rugbot_autonomy

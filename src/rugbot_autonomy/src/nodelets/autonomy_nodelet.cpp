@@ -2,6 +2,7 @@
 // The paper's autonomy thread: on every Situation it scores the behaviours, runs the winner and
 // sends its track command; the operator starts and stops it, and teleop takes over at once. The
 // motion planner thread plans to frontiers on the occupancy grid beside it (paper Fig. 7).
+#include <atomic>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -120,6 +121,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   rugbot_perception::Situation situation_;
   rugbot_perception::LaserScan scan_;
   bool have_scan_ = false, have_pose_ = false;
+  std::atomic<bool> have_mount_{false};  // read outside mutex_ by the scan callback
+  Pose2D laser_mount_;
   double last_situation_ = -1e300, last_scan_ = -1e300, last_cycle_ = -1e300;
   double planner_due_ = 0.0;  ///< when the PlannerTimer flag is next raised [s]
   Pose2D pose_;
@@ -241,6 +244,17 @@ void AutonomyNodelet::situationCb(const rugbot_msgs::Situation::ConstPtr& msg) {
 }
 
 void AutonomyNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  if (!have_mount_) {
+    // The laser's mount, once, from the URDF through tf: turns in place check their sweep with it.
+    try {
+      const auto t = tf_buffer_->lookupTransform("base_link", msg->header.frame_id, ros::Time(0));
+      std::lock_guard<std::mutex> lock(mutex_);
+      laser_mount_ = Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
+      have_mount_ = true;
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(10.0, "autonomy: no tf base_link <- %s yet: %s", msg->header.frame_id.c_str(), e.what());
+    }
+  }
   std::lock_guard<std::mutex> lock(mutex_);
   scan_ = rugbot_perception::fromMsg(*msg);
   have_scan_ = true;
@@ -419,6 +433,7 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     in.front_scan = have_scan_ ? &scan_ : nullptr;
     in.time = now;
     in.pose = have_pose_ ? &pose_ : nullptr;
+    in.laser_mount = laser_mount_;
     in.trail = &trail_;
     in.plan = &plan_;
     in.planner = this;
