@@ -44,6 +44,8 @@ situation:                  # rugbot_perception/situation
   victims:                  # the victim flags, from rugbot_victims/victim_tracker's `victims`
     recent: 2.0             # [s] IrDetectedVictim / MotionDetectorDetectedVictim last this long
     wait_timeout: 60.0      # [s] DetectedVictimWaitingForUser: how long a pending victim waits
+    obstacle_radius: 0.4    # [m] found victims are discs this wide in the front scan: they lie below the
+                            # front laser, and the inclined laser meets them only at the flippers (0: off)
   priorities:               # static flag priorities S.f_i.p
     obstacle: 0.5
     ditch: 0.9
@@ -149,6 +151,16 @@ autonomy:                   # rugbot_autonomy/autonomy
     min_progress: 0.15      # [m] closer to the goal per run, or the run failed
     max_failures: 2         # failed runs in a row on one goal blacklist it
     track_width: 0.5
+  track_width: 0.5          # [m] between the belts
+  guard:                    # the collision guard under every behaviour (not teleop)
+    min_x: -0.30            # [m] the body's box in base_link, flippers included
+    max_x: 0.56
+    min_y: -0.32
+    max_y: 0.32
+    margin: 0.03            # [m]
+    horizon: 0.6            # [s] a command is checked this far along its arc
+    memory: 4.0             # [s] scans remembered (the laser does not see beside and behind)
+    stuck_after: 2.0        # [s] the guard letting nothing move this long raises Stuck
   planner:                  # the motion planner thread, on `map` (frontier exploration)
     period: 3.0             # [s] PlannerTimer is raised this long after the planner last ran
     occupied_threshold: 50  # [%]

@@ -25,6 +25,7 @@ add_library(${PROJECT_NAME}_core
   src/behaviour_selector.cpp
   src/supervisor.cpp
   src/track_drive.cpp
+  src/collision_guard.cpp
   src/frontier_planner.cpp
   src/behaviours/obstacle_avoidance.cpp
   src/behaviours/largest_opening.cpp
@@ -57,6 +58,7 @@ if(CATKIN_ENABLE_TESTING)
     test/supervisor_test.cpp
     test/behaviours_test.cpp
     test/frontier_planner_test.cpp
+    test/collision_guard_test.cpp
   )
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 

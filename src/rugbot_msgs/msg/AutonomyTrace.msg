@@ -6,6 +6,8 @@ float32[] suitability   # Algorithm III.3's score of each, this cycle (empty unl
 string winner           # the behaviour that ran, empty when none did
 bool unfinished         # its motion sequence is not finished (it asks to run again)
 string[] flags_set      # the Situation flags set this cycle
+bool guarded            # the collision guard changed the winner's command
+bool blocked            # the collision guard let nothing move (for guard/stuck_after: Stuck)
 float32 left            # the command sent [m/s]
 float32 right
 float32 flipper         # [rad]

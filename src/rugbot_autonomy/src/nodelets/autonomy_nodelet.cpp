@@ -28,6 +28,7 @@
 
 #include "rugbot_autonomy/behaviour.h"
 #include "rugbot_autonomy/behaviour_selector.h"
+#include "rugbot_autonomy/collision_guard.h"
 #include "rugbot_autonomy/frontier_planner.h"
 #include "rugbot_autonomy/supervisor.h"
 #include "rugbot_perception/conversions.h"
@@ -110,6 +111,9 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double rate_ = 10.0, stale_timeout_ = 0.5, planner_period_ = 3.0;
   std::string odom_frame_ = "odom";
   FrontierPlannerParams planner_params_;
+  CollisionGuardParams guard_params_;
+  TrackGeometry geometry_;
+  double guard_stuck_after_ = 2.0;  ///< [s] blocked by the guard this long raises Stuck
 
   // Processing state, guarded by mutex_ (the manager may run callbacks on several threads)
   std::mutex mutex_;
@@ -127,6 +131,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double planner_due_ = 0.0;  ///< when the PlannerTimer flag is next raised [s]
   Pose2D pose_;
   Trail trail_;
+  std::unique_ptr<CollisionGuard> guard_;
+  double blocked_since_ = -1.0;  ///< when the guard started to let nothing move; < 0: it does not
   Plan plan_;  ///< the planner thread's latest, copied in under planner_mutex_
   std::string help_;
 
@@ -155,6 +161,18 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("planner/min_frontier_cells", planner_params_.min_frontier_cells, planner_params_.min_frontier_cells);
   pnh.param("planner/min_goal_distance", planner_params_.min_goal_distance, planner_params_.min_goal_distance);
   pnh.param("planner/blacklist_radius", planner_params_.blacklist_radius, planner_params_.blacklist_radius);
+  pnh.param("guard/min_x", guard_params_.min_x, guard_params_.min_x);
+  pnh.param("guard/max_x", guard_params_.max_x, guard_params_.max_x);
+  pnh.param("guard/min_y", guard_params_.min_y, guard_params_.min_y);
+  pnh.param("guard/max_y", guard_params_.max_y, guard_params_.max_y);
+  pnh.param("guard/margin", guard_params_.margin, guard_params_.margin);
+  pnh.param("guard/horizon", guard_params_.horizon, guard_params_.horizon);
+  pnh.param("guard/memory", guard_params_.memory, guard_params_.memory);
+  pnh.param("guard/stuck_after", guard_stuck_after_, guard_stuck_after_);
+  pnh.param("track_width", geometry_.track_width, geometry_.track_width);
+  guard_params_.validate();
+  if (!(guard_stuck_after_ > 0.0)) throw std::invalid_argument("guard/stuck_after must be > 0 s");
+  if (!(geometry_.track_width > 0.0)) throw std::invalid_argument("track_width must be > 0 m");
   if (!(rate_ > 0.0 && rate_ <= 100.0)) throw std::invalid_argument("rate must be in (0, 100] Hz");
   if (!(planner_period_ > 0.0)) throw std::invalid_argument("planner/period must be > 0 s");
   planner_params_.validate();
@@ -202,6 +220,7 @@ void AutonomyNodelet::onInit() {
     readParameters(pnh, &default_name);
     supervisor_ = std::make_unique<Supervisor>(stale_timeout_);
     planner_ = std::make_unique<FrontierPlanner>(planner_params_);
+    guard_ = std::make_unique<CollisionGuard>(guard_params_, geometry_);
     loadBehaviours(pnh, default_name);
   } catch (const std::exception& e) {
     NODELET_FATAL("autonomy: bad configuration in %s: %s; autonomy is unavailable",
@@ -258,6 +277,12 @@ void AutonomyNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   scan_ = rugbot_perception::fromMsg(*msg);
   have_scan_ = true;
+  if (have_pose_ && have_mount_) {
+    const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
+    const Pose2D laser{pose_.x + c * laser_mount_.x - s * laser_mount_.y, pose_.y + s * laser_mount_.x + c * laser_mount_.y,
+                       normalizeAngle(pose_.yaw + laser_mount_.yaw)};
+    guard_->addScan(scan_, laser, msg->header.stamp.toSec());
+  }
   last_scan_ = ros::Time::now().toSec();
 }
 
@@ -365,6 +390,7 @@ bool AutonomyNodelet::startCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Re
   std::lock_guard<std::mutex> lock(mutex_);
   supervisor_->start();
   help_.clear();
+  blocked_since_ = -1.0;
   planner_due_ = ros::Time::now().toSec() + planner_period_;
   res.success = true;
   res.message = "autonomy running";
@@ -427,6 +453,14 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
   trace->flags_set = state->flags_set;
   TrackCommand command;
   bool drive = mode == Supervisor::Mode::kStale;  // zero speed on stale data
+  if (mode == Supervisor::Mode::kRunning && blocked_since_ >= 0.0 && now - blocked_since_ >= guard_stuck_after_) {
+    // The guard has let nothing move for a while: the robot is stuck even if it never pushed.
+    auto& stuck = situation_[rugbot_perception::Flag::kStuck];
+    stuck.set = true;
+    stuck.severity = stuck.directional[0] = 1.0;
+    state->flags_set.push_back(rugbot_perception::flagName(rugbot_perception::Flag::kStuck));
+    trace->flags_set = state->flags_set;
+  }
   if (mode == Supervisor::Mode::kRunning) {
     BehaviourInput in;
     in.situation = &situation_;
@@ -438,8 +472,13 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     in.plan = &plan_;
     in.planner = this;
     const Selection sel = selector_->cycle(in);
-    command = sel.command;
     drive = true;
+    bool blocked = false;
+    command = have_pose_ ? guard_->guard(sel.command, pose_, &blocked) : sel.command;
+    trace->guarded = command.left != sel.command.left || command.right != sel.command.right;
+    trace->blocked = blocked;
+    if (!blocked) blocked_since_ = -1.0;
+    else if (blocked_since_ < 0.0) blocked_since_ = now;
     if (timer_flag.set && sel.winner->handles(rugbot_perception::Flag::kPlannerTimer))
       planner_due_ = now + planner_period_;
     state->behaviour = trace->winner = sel.winner->name();

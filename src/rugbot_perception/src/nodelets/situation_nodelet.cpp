@@ -30,6 +30,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "rugbot_perception/conversions.h"
+#include "rugbot_perception/disc_obstacles.h"
 #include "rugbot_perception/front_laser_severity.h"
 #include "rugbot_perception/inclined_laser_hazards.h"
 #include "rugbot_perception/situation_builder.h"
@@ -52,6 +53,8 @@ class SituationNodelet : public nodelet::Nodelet {
 
   /** Looks up a sensor's pose in base_link once (the mounts are fixed joints of the URDF). */
   bool lookupMount(const std::string& frame, tf2::Transform* mount);
+  /** @brief Found victims as discs in the front scan (victims/obstacle_radius). */
+  void shadeVictims(const sensor_msgs::LaserScan& msg, LaserScan* scan);
   /** Warns (throttled, once per topic and problem) about a scan that does not fit the config. */
   void checkScan(const char* topic, const sensor_msgs::LaserScan& msg, int expected_beams, std::string* last);
   void loadCalibration();
@@ -91,6 +94,9 @@ class SituationNodelet : public nodelet::Nodelet {
   bool stall_left_ = false, stall_right_ = false, stall_flipper_ = false;
   InclinedHazards inclined_hazards_;
   std::vector<VictimSummary> victims_;  // from the tracker's latest `victims`
+  std::vector<tf2::Vector3> victim_positions_;  // of the same, in victims_frame_
+  std::string victims_frame_;
+  double victim_obstacle_radius_ = 0.4;  // [m] found victims are obstacles this wide (0: not)
   ros::Time inclined_stamp_;
   // Calibration in progress: the service waits for `calibration_wanted_` scans.
   std::condition_variable calibration_cv_;
@@ -207,6 +213,8 @@ void SituationNodelet::onInit() {
     pnh.param("inclined_laser/calibration_file", calibration_file_, std::string());
     pnh.param("victims/recent", victim_params_.recent, victim_params_.recent);
     pnh.param("victims/wait_timeout", victim_params_.wait_timeout, victim_params_.wait_timeout);
+    pnh.param("victims/obstacle_radius", victim_obstacle_radius_, victim_obstacle_radius_);
+    if (!(victim_obstacle_radius_ >= 0.0)) throw std::invalid_argument("victims/obstacle_radius must be >= 0");
     victim_params_.validate();
     if (calibration_scans_ < 1) throw std::invalid_argument("inclined_laser/calibration_scans must be >= 1");
     if (!(inclined_max_age_ > 0.0)) throw std::invalid_argument("inclined_laser/max_age must be > 0");
@@ -253,6 +261,35 @@ void SituationNodelet::loadCalibration() {
   pending_calibration_ = loader.calibration();
 }
 
+void SituationNodelet::shadeVictims(const sensor_msgs::LaserScan& msg, LaserScan* scan) {
+  std::vector<tf2::Vector3> positions;
+  std::string frame;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (victim_obstacle_radius_ <= 0.0 || victim_positions_.empty()) return;
+    positions = victim_positions_;
+    frame = victims_frame_;
+  }
+  // The victims where the laser is now; a victim lies below it, so the front laser never sees it.
+  geometry_msgs::TransformStamped t;
+  try {
+    t = tf_buffer_->lookupTransform(msg.header.frame_id, frame, ros::Time(0));
+  } catch (const tf2::TransformException& e) {
+    NODELET_WARN_THROTTLE(10.0, "situation: victims are not obstacles yet: %s", e.what());
+    return;
+  }
+  const auto& q = t.transform.rotation;
+  const tf2::Transform laser_from_victims(tf2::Quaternion(q.x, q.y, q.z, q.w),
+                                          tf2::Vector3(t.transform.translation.x, t.transform.translation.y,
+                                                       t.transform.translation.z));
+  std::vector<Disc> discs;
+  for (const tf2::Vector3& p : positions) {
+    const tf2::Vector3 v = laser_from_victims * p;
+    if (v.x() * v.x() + v.y() * v.y() < 25.0) discs.push_back(Disc{v.x(), v.y(), victim_obstacle_radius_});
+  }
+  shadeDiscs(discs, scan);
+}
+
 bool SituationNodelet::lookupMount(const std::string& frame, tf2::Transform* mount) {
   std::string error;
   if (!tf_buffer_->canTransform(base_frame_, frame, ros::Time(0), &error)) {
@@ -288,7 +325,9 @@ void SituationNodelet::trackCmdCb(const rugbot_msgs::TrackCommand::ConstPtr& msg
 
 void SituationNodelet::victimsCb(const rugbot_msgs::VictimArray::ConstPtr& msg) {
   std::vector<VictimSummary> v;
+  std::vector<tf2::Vector3> positions;
   for (const rugbot_msgs::Victim& m : msg->victims) {
+    positions.emplace_back(m.position.x, m.position.y, m.position.z);
     VictimSummary s;
     s.pending = m.state == rugbot_msgs::Victim::PENDING;
     s.thermal_evidence = m.thermal_evidence;
@@ -299,6 +338,8 @@ void SituationNodelet::victimsCb(const rugbot_msgs::VictimArray::ConstPtr& msg) 
   }
   std::lock_guard<std::mutex> lock(mutex_);
   victims_ = std::move(v);
+  victim_positions_ = std::move(positions);
+  victims_frame_ = msg->header.frame_id;
 }
 
 void SituationNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -421,7 +462,8 @@ void SituationNodelet::updateLayout(const sensor_msgs::LaserScan& front) {
 
 void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
   checkScan("scan_front", *msg, front_beams_, &front_problem_);
-  const LaserScan scan = fromMsg(*msg);
+  LaserScan scan = fromMsg(*msg);
+  shadeVictims(*msg, &scan);  // takes mutex_ itself
   // A scan that cannot be read is one without valid beams: every sector blocked.
   const FrontSeverities front = front_->compute(scanProblem(scan).empty() ? scan : LaserScan());
   if (front.error)

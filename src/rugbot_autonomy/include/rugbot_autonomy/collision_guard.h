@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <deque>
+#include <utility>
+#include <vector>
+
+#include "rugbot_autonomy/behaviour.h"
+#include "rugbot_autonomy/track_drive.h"
+
+namespace rugbot_autonomy {
+
+struct CollisionGuardParams {
+  double min_x = -0.30, max_x = 0.56;  ///< [m] the body's box in base_link (flippers included)
+  double min_y = -0.32, max_y = 0.32;
+  double margin = 0.03;      ///< [m] grown by this
+  double horizon = 0.6;      ///< [s] a command is checked this far ahead
+  double step = 0.1;         ///< [s] in steps of this
+  double memory = 4.0;       ///< [s] scans are remembered this long (the laser cannot see beside and behind)
+  double max_range = 1.5;    ///< [m] farther returns cannot be reached within the horizon
+  void validate() const;
+};
+
+/**
+ * A safety layer under every behaviour. The front laser sees 240 degrees ahead, but a long robot
+ * turning near a wall swings its rear corners into space the laser last saw seconds ago. The
+ * guard remembers recent scan points in the odometry frame and checks a command by moving the
+ * body's box along its arc for `horizon`; a command that would touch a point is replaced by the
+ * nearest safe one of a few: less turn, then less speed. Points already inside the box now are
+ * ignored (noise, or a touch that only moving away resolves).
+ */
+class CollisionGuard {
+ public:
+  explicit CollisionGuard(const CollisionGuardParams& params = {}, const TrackGeometry& geometry = {});
+
+  /** @brief Remembers a scan taken at `time` [s] with the laser at `laser_in_odom`. */
+  void addScan(const rugbot_perception::LaserScan& scan, const Pose2D& laser_in_odom, double time);
+  /** @brief Whether `cmd` keeps the body clear of every remembered point, from `pose` (odom). */
+  bool safe(const TrackCommand& cmd, const Pose2D& pose) const;
+  /**
+   * @brief `cmd`, or the nearest safe alternative; `blocked` (optional) is set when no alternative
+   * that moves is safe (the result then stands still).
+   */
+  TrackCommand guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked = nullptr) const;
+  std::size_t points() const;
+
+ private:
+  /** @brief Remembered points within reach of the body at `speed` [m/s], in base_link, outside it now. */
+  std::vector<std::pair<double, double>> nearby(const Pose2D& pose, double speed) const;
+  /** @brief Whether the arc (v [m/s], w [rad/s]) keeps the body off `pts` (base_link). */
+  bool clear(const std::vector<std::pair<double, double>>& pts, double v, double w) const;
+
+  struct Memory {
+    double time;
+    std::vector<double> x, y;  ///< odom frame
+  };
+  CollisionGuardParams params_;
+  TrackGeometry geometry_;
+  std::deque<Memory> scans_;
+};
+
+}  // namespace rugbot_autonomy

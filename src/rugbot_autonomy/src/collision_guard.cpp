@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "rugbot_autonomy/collision_guard.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rugbot_autonomy {
+
+void CollisionGuardParams::validate() const {
+  if (!(min_x < max_x && min_y < max_y && margin >= 0.0 && horizon > 0.0 && step > 0.0 && step <= horizon &&
+        memory > 0.0 && max_range > 0.0))
+    throw std::invalid_argument("guard: footprint min < max, margin >= 0, 0 < step <= horizon, memory and "
+                                "max_range > 0");
+}
+
+CollisionGuard::CollisionGuard(const CollisionGuardParams& params, const TrackGeometry& geometry)
+    : params_(params), geometry_(geometry) {
+  params_.validate();
+}
+
+void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pose2D& laser, double time) {
+  while (!scans_.empty() && (time - scans_.front().time > params_.memory || time < scans_.front().time))
+    scans_.pop_front();
+  Memory m;
+  m.time = time;
+  const double c = std::cos(laser.yaw), s = std::sin(laser.yaw);
+  for (std::size_t i = 0; i < scan.ranges.size(); i += 2) {  // every other beam: 0.7 deg is plenty
+    const float d = scan.distance(i);
+    if (!std::isfinite(d) || d > params_.max_range || d <= 0.0f) continue;
+    const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
+    const double lx = d * std::cos(a), ly = d * std::sin(a);
+    m.x.push_back(laser.x + c * lx - s * ly);
+    m.y.push_back(laser.y + s * lx + c * ly);
+  }
+  scans_.push_back(std::move(m));
+}
+
+std::size_t CollisionGuard::points() const {
+  std::size_t n = 0;
+  for (const Memory& m : scans_) n += m.x.size();
+  return n;
+}
+
+namespace {
+struct Arc {
+  double v, w;
+};
+}  // namespace
+
+std::vector<std::pair<double, double>> CollisionGuard::nearby(const Pose2D& pose, double speed) const {
+  const double m = params_.margin;
+  const double reach = std::hypot(std::max(-params_.min_x, params_.max_x), std::max(-params_.min_y, params_.max_y)) +
+                       m + speed * params_.horizon;
+  std::vector<std::pair<double, double>> pts;
+  for (const Memory& mem : scans_)
+    for (std::size_t k = 0; k < mem.x.size(); ++k) {
+      double lx, ly;
+      toLocal(pose, mem.x[k], mem.y[k], &lx, &ly);
+      if (lx * lx + ly * ly > reach * reach) continue;
+      const bool now_inside = lx > params_.min_x - m && lx < params_.max_x + m && ly > params_.min_y - m &&
+                              ly < params_.max_y + m;
+      if (!now_inside) pts.emplace_back(lx, ly);  // in base_link
+    }
+  return pts;
+}
+
+bool CollisionGuard::clear(const std::vector<std::pair<double, double>>& pts, double v, double w) const {
+  const double m = params_.margin;
+  for (double t = params_.step; t <= params_.horizon + 1e-9; t += params_.step) {
+    // The body's pose after t on the arc, relative to now.
+    const double yaw = w * t;
+    const double px = std::abs(w) < 1e-6 ? v * t : v / w * std::sin(yaw);
+    const double py = std::abs(w) < 1e-6 ? 0.0 : v / w * (1.0 - std::cos(yaw));
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    for (const auto& [x, y] : pts) {
+      const double dx = x - px, dy = y - py;
+      const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
+      if (lx > params_.min_x - m && lx < params_.max_x + m && ly > params_.min_y - m && ly < params_.max_y + m)
+        return false;
+    }
+  }
+  return true;
+}
+
+bool CollisionGuard::safe(const TrackCommand& cmd, const Pose2D& pose) const {
+  const double v = 0.5 * (cmd.left + cmd.right), w = (cmd.right - cmd.left) / geometry_.track_width;
+  return clear(nearby(pose, std::abs(v)), v, w);
+}
+
+TrackCommand CollisionGuard::guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked) const {
+  if (blocked) *blocked = false;
+  const double v = 0.5 * (cmd.left + cmd.right), w = (cmd.right - cmd.left) / geometry_.track_width;
+  const auto pts = nearby(pose, std::abs(v));
+  if (clear(pts, v, w)) return cmd;
+  // Less turn first (the turn swings the corners), then less speed, then the turn alone.
+  for (const Arc a : {Arc{v, 0.5 * w}, Arc{v, 0.0}, Arc{0.5 * v, 0.5 * w}, Arc{0.5 * v, 0.0}, Arc{0.0, w},
+                      Arc{0.0, 0.5 * w}}) {
+    if (std::abs(a.v) + std::abs(a.w) < 1e-6 || !clear(pts, a.v, a.w)) continue;
+    TrackCommand c = geometry_.command(a.v, a.w);
+    c.flipper = cmd.flipper;
+    return c;
+  }
+  if (blocked) *blocked = true;
+  TrackCommand stop;
+  stop.flipper = cmd.flipper;
+  return stop;
+}
+
+}  // namespace rugbot_autonomy

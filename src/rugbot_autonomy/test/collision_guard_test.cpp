@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The collision guard on remembered walls: what the laser saw seconds ago still stops a corner.
+#include "rugbot_autonomy/collision_guard.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+using namespace rugbot_autonomy;
+using rugbot_perception::LaserScan;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+/** A 240 deg scan of a wall along y = wall_y (odom), taken by a laser at `laser` (odom). */
+LaserScan wallScan(const Pose2D& laser, double wall_y) {
+  LaserScan s;
+  s.angle_min = static_cast<float>(-120 * kDeg);
+  s.angle_increment = static_cast<float>(240 * kDeg / 681);
+  s.range_min = 0.02f;
+  s.range_max = 5.6f;
+  for (int i = 0; i < 682; ++i) {
+    const double a = laser.yaw + s.angle_min + s.angle_increment * i;
+    const double sy = std::sin(a);
+    const double d = (sy > 1e-3) ? (wall_y - laser.y) / sy : INFINITY;
+    s.ranges.push_back(static_cast<float>(d > 0 && d < 5.6 ? d : INFINITY));
+  }
+  return s;
+}
+}  // namespace
+
+TEST(CollisionGuard, ARearCornerSwingingIntoAWallSeenEarlierIsStopped) {
+  CollisionGuard guard;  // body x -0.30..0.56, y +-0.32, 3 cm margin
+  // The robot drove along +x with a wall 0.42 m to its left (y = 0.42); the laser saw it ahead.
+  for (int k = 0; k < 20; ++k) {
+    const Pose2D base{-1.0 + 0.05 * k, 0.0, 0.0};
+    guard.addScan(wallScan(Pose2D{base.x + 0.2, 0.0, 0.0}, 0.42), Pose2D{base.x + 0.2, 0.0, 0.0}, 0.1 * k);
+  }
+  EXPECT_GT(guard.points(), 0u);
+  const Pose2D pose{0.0, 0.0, 0.0};
+  TrackGeometry g;
+  // Straight on is clear; turning right in place swings the rear-left corner into the wall.
+  EXPECT_TRUE(guard.safe(g.command(0.3, 0.0), pose));
+  const TrackCommand right_turn = g.command(0.0, -1.0);
+  EXPECT_FALSE(guard.safe(right_turn, pose));
+  bool blocked = true;
+  const TrackCommand out = guard.guard(g.command(0.1, -1.0), pose, &blocked);
+  EXPECT_FALSE(blocked);
+  EXPECT_TRUE(guard.safe(out, pose));
+  EXPECT_GT(out.left + out.right, 0.0) << "it keeps going forward";
+  // Turning left swings the front-left corner into it instead: 10 cm of room allow neither.
+  EXPECT_FALSE(guard.safe(g.command(0.0, 1.0), pose));
+  // Still beside the wall 0.5 m on, where the laser no longer sees the part next to the robot.
+  EXPECT_FALSE(guard.safe(g.command(0.0, 1.0), Pose2D{0.5, 0.0, 0.0}));
+}
+
+TEST(CollisionGuard, BoxedInEverythingThatMovesIsBlockedAndOldScansAreForgotten) {
+  CollisionGuard guard;
+  LaserScan close;  // returns all around at 0.62 m from base_link: nowhere to go
+  close.angle_min = static_cast<float>(-M_PI);
+  close.angle_increment = static_cast<float>(2 * M_PI / 360);
+  close.range_min = 0.02f;
+  close.range_max = 5.6f;
+  close.ranges.assign(360, 0.62f);
+  guard.addScan(close, Pose2D{}, 0.0);
+  bool blocked = false;
+  const TrackCommand out = guard.guard(TrackCommand{0.3, 0.3, 0.1}, Pose2D{}, &blocked);
+  EXPECT_TRUE(blocked);
+  EXPECT_EQ(out.left, 0.0);
+  EXPECT_DOUBLE_EQ(out.flipper, 0.1);
+  // 5 s later (memory 4 s) a new, empty scan replaces it.
+  LaserScan open = close;
+  open.ranges.assign(360, INFINITY);
+  guard.addScan(open, Pose2D{}, 5.0);
+  EXPECT_EQ(guard.points(), 0u);
+  EXPECT_TRUE(guard.safe(TrackCommand{0.3, 0.3, 0.0}, Pose2D{}));
+}
