@@ -4,7 +4,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS rugbot_driver rugbot_perception rugbot_victims roscpp nodelet sensor_msgs rugbot_msgs tf2_ros)
+find_package(catkin REQUIRED COMPONENTS rugbot_driver rugbot_perception rugbot_victims rugbot_autonomy nav_msgs std_srvs roscpp nodelet sensor_msgs rugbot_msgs tf2_ros)
 find_package(Eigen3 REQUIRED)
 catkin_package()
 
@@ -24,6 +24,11 @@ add_executable(situation_latency src/situation_latency.cpp)
 target_include_directories(situation_latency PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(situation_latency ${catkin_LIBRARIES})
 add_dependencies(situation_latency ${catkin_EXPORTED_TARGETS})
+
+add_executable(autonomy_latency src/autonomy_latency.cpp)
+target_include_directories(autonomy_latency PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(autonomy_latency ${catkin_LIBRARIES})
+add_dependencies(autonomy_latency ${catkin_EXPORTED_TARGETS})
 
 find_package(OpenCV REQUIRED COMPONENTS core imgproc video)
 add_executable(motion_bench src/motion_bench.cpp)

@@ -10,6 +10,9 @@
   <depend>rugbot_driver</depend>
   <depend>rugbot_perception</depend>
   <depend>rugbot_victims</depend>
+  <depend>rugbot_autonomy</depend>
+  <depend>nav_msgs</depend>
+  <depend>std_srvs</depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>
   <depend>sensor_msgs</depend>

@@ -124,6 +124,7 @@ autonomy:                   # rugbot_autonomy/autonomy
     priority: 0.8
     flags: {stuck: 1.0, ditch: 1.0, roll_pitch: 1.0, motors_stalling: 1.0}
     distance: 0.4           # [m] reversed
+    max_distance: 1.2       # [m] in all, reversing further while a turn would swing a corner into something
     speed: 0.25             # [m/s] reversing
     max_time: 6.0           # [s] reversing ends after this even if short of distance
     lookahead: 0.25         # [m] pure pursuit carrot on the trail
@@ -159,8 +160,8 @@ autonomy:                   # rugbot_autonomy/autonomy
     max_y: 0.32
     margin: 0.03            # [m]
     horizon: 0.6            # [s] a command is checked this far along its arc
-    memory: 4.0             # [s] scans remembered (the laser does not see beside and behind)
-    stuck_after: 2.0        # [s] the guard letting nothing move this long raises Stuck
+    memory: 10.0            # [s] scans remembered (the laser does not see beside and behind)
+    stuck_after: 2.0        # [s] the guard holding the robot (nothing, or under 2 cm/s) this long raises Stuck
   planner:                  # the motion planner thread, on `map` (frontier exploration)
     period: 3.0             # [s] PlannerTimer is raised this long after the planner last ran
     occupied_threshold: 50  # [%]

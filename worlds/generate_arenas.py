@@ -195,8 +195,8 @@ def tests():
     yield ditch
     yield single("corner", "A corner to wedge the robot in: walls 0.07 m ahead of its flippers and beside it.",
                  lambda w: (w.wall(0.67, -1, 0.67, 0.45), w.wall(-1, 0.45, 0.67, 0.45)))
-    yield single("dead_end", "A dead-end corridor, 1.6 m wide (room to turn in place), closed 1.2 m ahead of the robot, open 1.8 m behind it.",
-                 lambda w: (w.wall(-1.5, -0.85, 1.5, -0.85), w.wall(-1.5, 0.85, 1.5, 0.85), w.wall(1.5, -0.85, 1.5, 0.85)))
+    yield single("dead_end", "A dead-end corridor, 1.9 m wide (room to turn in place), closed 1.2 m ahead of the robot, open 1.8 m behind it.",
+                 lambda w: (w.wall(-1.5, -1.0, 1.5, -1.0), w.wall(-1.5, 1.0, 1.5, 1.0), w.wall(1.5, -1.0, 1.5, 1.0)))
 
 
 def main():

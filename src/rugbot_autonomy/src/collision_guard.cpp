@@ -23,6 +23,9 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
     scans_.pop_front();
   Memory m;
   m.time = time;
+  m.laser = laser;
+  m.angle_min = scan.angle_min;
+  m.angle_max = scan.angle_min + scan.angle_increment * static_cast<double>(scan.ranges.size() > 0 ? scan.ranges.size() - 1 : 0);
   const double c = std::cos(laser.yaw), s = std::sin(laser.yaw);
   for (std::size_t i = 0; i < scan.ranges.size(); i += 2) {  // every other beam: 0.7 deg is plenty
     const float d = scan.distance(i);
@@ -52,8 +55,15 @@ std::vector<std::pair<double, double>> CollisionGuard::nearby(const Pose2D& pose
   const double reach = std::hypot(std::max(-params_.min_x, params_.max_x), std::max(-params_.min_y, params_.max_y)) +
                        m + speed * params_.horizon;
   std::vector<std::pair<double, double>> pts;
+  const Memory* newest = scans_.empty() ? nullptr : &scans_.back();
   for (const Memory& mem : scans_)
     for (std::size_t k = 0; k < mem.x.size(); ++k) {
+      if (&mem != newest) {  // superseded where the newest scan looks
+        double sx, sy;
+        toLocal(newest->laser, mem.x[k], mem.y[k], &sx, &sy);
+        const double bearing = std::atan2(sy, sx);
+        if (bearing >= newest->angle_min && bearing <= newest->angle_max) continue;
+      }
       double lx, ly;
       toLocal(pose, mem.x[k], mem.y[k], &lx, &ly);
       if (lx * lx + ly * ly > reach * reach) continue;

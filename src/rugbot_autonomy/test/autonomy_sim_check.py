@@ -4,6 +4,7 @@
 The checker is the operator: it starts the autonomy, answers victims, stops it and teleoperates.
 Waits are on sim time with wall-clock deadlines; nothing sleeps for a result.
 """
+import collections
 import math
 import threading
 import time
@@ -28,6 +29,7 @@ class Scenario(unittest.TestCase):
         self.victims = []
         self.events = []
         self.winners = {}        # behaviour -> cycles it won
+        self.recent = collections.deque(maxlen=30)  # the last 3 s of cycles, for failure messages
         self.cmds = []           # (sim time of arrival, TrackCommand), the last few seconds
         self.path_length = 0.0
         self._last_xy = None
@@ -75,6 +77,13 @@ class Scenario(unittest.TestCase):
             self.trace = m
             if m.winner:
                 self.winners[m.winner] = self.winners.get(m.winner, 0) + 1
+            if self.truth is not None:
+                p = self.truth.pose.pose
+                q = p.orientation
+                yaw = math.degrees(math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z)))
+                self.recent.append("%.1f %s%s%s (%.2f, %.2f) at (%.2f, %.2f, %.0f deg) [%s]" % (
+                    m.header.stamp.to_sec(), m.winner, " guarded" if m.guarded else "", " blocked" if m.blocked else "",
+                    m.left, m.right, p.position.x, p.position.y, yaw, ",".join(m.flags_set)))
 
     def _on_cmd(self, m):
         with self.lock:
@@ -99,7 +108,8 @@ class Scenario(unittest.TestCase):
                 if now > sim_end:
                     break
             time.sleep(0.01)
-        self.fail("timed out waiting for " + what)
+        with self.lock:
+            self.fail("timed out waiting for " + what + "\nthe last cycles:\n" + "\n".join(self.recent))
 
     def sim_sleep(self, seconds):
         end = [None]
@@ -115,7 +125,8 @@ class Scenario(unittest.TestCase):
 
     def assert_safe(self):
         with self.lock:
-            self.assertEqual(self.events, [], "the simulator saw: " + "; ".join(self.events))
+            self.assertEqual(self.events, [], "the simulator saw: " + "; ".join(self.events) +
+                             "\nthe last cycles:\n" + "\n".join(self.recent))
 
     def run_autonomy(self):
         self.assertTrue(self.start().success)

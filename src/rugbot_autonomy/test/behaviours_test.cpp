@@ -355,3 +355,37 @@ TEST(TrackDrive, PathFollowerReversesAlongAPath) {
   EXPECT_TRUE(f.reached(pose, 0.1));
   EXPECT_LT(std::abs(normalizeAngle(pose.yaw)), 0.6) << "it reversed; it did not turn around";
 }
+
+TEST(BackOff, WithNoRoomToTurnItReversesFurtherAlongTheTrailUpToItsBound) {
+  // A corridor 1.3 m wide: the robot cannot turn anywhere in it (0.7 m sweep), so Back Off keeps
+  // reversing along the trail, 0.4 m at a time, up to max_distance 1.2 m, then gives up.
+  BackOffRig r;
+  for (int k = 0; k <= 60; ++k) r.trail.add(Pose2D{-2.0 + 0.05 * k, 0.0, 0.0});
+  r.pose = Pose2D{1.0, 0.0, 0.0};
+  r.scan = scanOf([](double a) {
+    const double s = std::abs(std::sin(a));
+    return s > 0.2 ? static_cast<float>(std::min(5.0, 0.65 / s)) : 5.0f;
+  });
+  TrackCommand c;
+  Status st = r.b.start(r.in, &c);
+  double min_x = r.pose.x;
+  for (int n = 0; st == Status::kRunning && n < 400; ++n) {
+    drive(c, 0.1, &r.pose);
+    r.trail.add(r.pose);  // as the nodelet does with every odometry message
+    min_x = std::min(min_x, r.pose.x);
+    r.in.time += 0.1;
+    st = r.b.step(r.in, &c);
+  }
+  EXPECT_EQ(st, Status::kDeclined);
+  EXPECT_NEAR(min_x, 1.0 - 1.2, 0.06) << "three reversals of 0.4 m";
+  EXPECT_NEAR(r.pose.y, 0.0, 0.02);
+}
+
+TEST(Trail, BackingAlongItRetracesIt) {
+  Trail t(0.05, 3.0);
+  for (int k = 0; k <= 20; ++k) t.add(Pose2D{0.06 * k, 0.0, 0.0});
+  EXPECT_EQ(t.points().size(), 21u);
+  for (int k = 19; k >= 10; --k) t.add(Pose2D{0.06 * k + 0.01, 0.0, 0.0});
+  EXPECT_EQ(t.points().size(), 11u);
+  EXPECT_NEAR(t.points().back().x, 0.6, 1e-9);
+}

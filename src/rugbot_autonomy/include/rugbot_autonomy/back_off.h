@@ -11,10 +11,11 @@ namespace rugbot_autonomy {
  * Back Off (paper Sec. III-E.3): handles Stuck, Ditch, RollPitch and MotorsStalling. It reverses
  * `distance` [m] along the trail, into space it has just driven through (straight back when it has
  * none), then runs Largest Opening with the direction of the trouble left out. Bounded: reversing
- * ends after `distance` or `max_time` [s], the turn after its own timeout; and the
+ * ends after `distance` or `max_time` [s], the turn after its own timeout; a turn that would swing a
+ * corner into something reverses another `distance`, up to `max_distance` in all; and the
  * start after 1 + retries starts within `retry_window` [s] stands still and asks the operator for help.
  * Interruptible at every cycle.
- * Parameters: distance, speed [m/s], max_time, lookahead [m], max_turn_rate [rad/s],
+ * Parameters: distance, max_distance, speed [m/s], max_time, lookahead [m], max_turn_rate [rad/s],
  * retries, retry_window, exclude_half [rad], track_width, opening/<LargestOpeningParams>.
  */
 class BackOff : public Behaviour {
@@ -35,7 +36,10 @@ class BackOff : public Behaviour {
   /** @brief Bearing [rad] of the worst handled trouble (front for undirected flags). */
   static double troubleBearing(const rugbot_perception::Situation& s);
   Status startTurn(const BehaviourInput& in, TrackCommand* cmd);
+  Status startReversing(const BehaviourInput& in, TrackCommand* cmd);
 
+  double max_distance_ = 1.2;  ///< [m] reversed in all, when turns keep being blocked
+  double reversed_ = 0.0;      ///< [m] asked for so far in this run
   double distance_ = 0.4, speed_ = 0.25, max_time_ = 6.0, lookahead_ = 0.25, max_turn_rate_ = 1.0;
   int retries_ = 3;
   double retry_window_ = 30.0, exclude_half_ = 0.6;

@@ -16,7 +16,7 @@ struct CollisionGuardParams {
   double margin = 0.03;      ///< [m] grown by this
   double horizon = 0.6;      ///< [s] a command is checked this far ahead
   double step = 0.1;         ///< [s] in steps of this
-  double memory = 4.0;       ///< [s] scans are remembered this long (the laser cannot see beside and behind)
+  double memory = 10.0;      ///< [s] scans are remembered this long (the laser cannot see beside and behind)
   double max_range = 1.5;    ///< [m] farther returns cannot be reached within the horizon
   void validate() const;
 };
@@ -27,7 +27,8 @@ struct CollisionGuardParams {
  * guard remembers recent scan points in the odometry frame and checks a command by moving the
  * body's box along its arc for `horizon`; a command that would touch a point is replaced by the
  * nearest safe one of a few: less turn, then less speed. Points already inside the box now are
- * ignored (noise, or a touch that only moving away resolves).
+ * ignored (noise, or a touch that only moving away resolves). Where the newest scan looks, only it
+ * counts: older points there are superseded, so odometry slip cannot leave phantoms in view.
  */
 class CollisionGuard {
  public:
@@ -43,6 +44,8 @@ class CollisionGuard {
    */
   TrackCommand guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked = nullptr) const;
   std::size_t points() const;
+  /** @brief Forgets every remembered scan (after slip the memory may hold the world shifted). */
+  void clear() { scans_.clear(); }
 
  private:
   /** @brief Remembered points within reach of the body at `speed` [m/s], in base_link, outside it now. */
@@ -52,6 +55,8 @@ class CollisionGuard {
 
   struct Memory {
     double time;
+    Pose2D laser;                     ///< where it was taken (odom)
+    double angle_min = 0.0, angle_max = 0.0;
     std::vector<double> x, y;  ///< odom frame
   };
   CollisionGuardParams params_;

@@ -48,12 +48,15 @@ class OpeningTurn {
              double exclude_half = 0.0);
   Status step(const BehaviourInput& in, const LargestOpeningParams& p, TrackCommand* cmd);
   const Opening& opening() const { return opening_; }
+  /** @brief Whether the last step declined because a corner would swing into something. */
+  bool blocked() const { return blocked_; }
 
  private:
   Opening opening_;
   double target_yaw_ = 0.0;
   double started_ = 0.0;
   bool have_target_ = false;
+  bool blocked_ = false;
 };
 
 /**

@@ -36,6 +36,12 @@ class Trail {
   explicit Trail(double spacing = 0.05, double length = 3.0) : spacing_(spacing), length_(length) {}
 
   void add(const Pose2D& p) {
+    // Backing along the trail retraces it: the way the robot came gets shorter.
+    const std::size_t n = points_.size();
+    if (n >= 2 && std::hypot(p.x - points_[n - 2].x, p.y - points_[n - 2].y) < spacing_) {
+      points_.pop_back();
+      return;
+    }
     if (!points_.empty() && std::hypot(p.x - points_.back().x, p.y - points_.back().y) < spacing_) return;
     points_.push_back(p);
     while (points_.size() > 1 && static_cast<double>(points_.size() - 1) * spacing_ > length_) points_.pop_front();

@@ -24,6 +24,7 @@ double BackOff::defaultFlagPriority(Flag f) const {
 
 void BackOff::onInitialize(const ParameterSource& params) {
   distance_ = params.get("distance", distance_);
+  max_distance_ = params.get("max_distance", max_distance_);
   speed_ = params.get("speed", speed_);
   max_time_ = params.get("max_time", max_time_);
   lookahead_ = params.get("lookahead", lookahead_);
@@ -31,9 +32,9 @@ void BackOff::onInitialize(const ParameterSource& params) {
   retries_ = static_cast<int>(params.get("retries", retries_));
   retry_window_ = params.get("retry_window", retry_window_);
   exclude_half_ = params.get("exclude_half", exclude_half_);
-  if (!(distance_ > 0.0 && speed_ > 0.0 && max_time_ > 0.0 && lookahead_ > 0.0 && max_turn_rate_ > 0.0 &&
+  if (!(distance_ > 0.0 && max_distance_ >= distance_ && speed_ > 0.0 && max_time_ > 0.0 && lookahead_ > 0.0 && max_turn_rate_ > 0.0 &&
         retries_ >= 0 && retry_window_ > 0.0 && exclude_half_ >= 0.0 && exclude_half_ < M_PI))
-    throw std::invalid_argument(name() + ": distance, speed, max_time, lookahead, max_turn_rate, retry_window "
+    throw std::invalid_argument(name() + ": max_distance >= distance, and distance, speed, max_time, lookahead, max_turn_rate, retry_window "
                                          "must be > 0, retries >= 0, exclude_half in [0, pi)");
   opening_params_.read(params, "opening/", name());
 }
@@ -60,6 +61,12 @@ Status BackOff::onStart(const BehaviourInput& in, TrackCommand* cmd) {
     return Status::kFinished;
   }
   trouble_bearing_ = troubleBearing(*in.situation);
+  reversed_ = 0.0;
+  return startReversing(in, cmd);
+}
+
+Status BackOff::startReversing(const BehaviourInput& in, TrackCommand* cmd) {
+  reversed_ += distance_;  // first: a blocked turn without odometry must not come back here for ever
   if (!in.pose) return startTurn(in, cmd);  // no odometry: nothing to measure the distance by
   start_pose_ = *in.pose;
   phase_start_ = in.time;
@@ -86,7 +93,7 @@ Status BackOff::onStart(const BehaviourInput& in, TrackCommand* cmd) {
 Status BackOff::startTurn(const BehaviourInput& in, TrackCommand* cmd) {
   phase_ = Phase::kTurning;
   turn_.begin(in, opening_params_, trouble_bearing_, exclude_half_);
-  return turn_.step(in, opening_params_, cmd);
+  return onRunning(in, cmd);
 }
 
 Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
@@ -100,6 +107,8 @@ Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   }
   if (phase_ == Phase::kTurning) {
     const Status s = turn_.step(in, opening_params_, cmd);
+    if (s == Status::kDeclined && turn_.blocked() && reversed_ + distance_ <= max_distance_ + 1e-9)
+      return startReversing(in, cmd);  // no room to turn here: further back along the trail
     if (s != Status::kRunning) phase_ = Phase::kIdle;
     return s;
   }

@@ -63,11 +63,13 @@ void OpeningTurn::begin(const BehaviourInput& in, const LargestOpeningParams& p,
 
 Status OpeningTurn::step(const BehaviourInput& in, const LargestOpeningParams& p, TrackCommand* cmd) {
   *cmd = TrackCommand{};
+  blocked_ = false;
   if (!have_target_ || !in.pose || in.time - started_ > p.timeout) return Status::kDeclined;
   if (turnTowards(p.geometry, *in.pose, target_yaw_, p.turn_rate, p.min_turn_rate, p.tolerance, cmd))
     return Status::kDeclined;
   if (in.front_scan && !turnInPlaceClear(*in.front_scan, in.laser_mount, p.geometry.sweep_radius)) {
     *cmd = TrackCommand{};  // a corner would swing into something: leave it to the others
+    blocked_ = true;
     return Status::kDeclined;
   }
   return Status::kRunning;

@@ -2,7 +2,9 @@
 // The paper's autonomy thread: on every Situation it scores the behaviours, runs the winner and
 // sends its track command; the operator starts and stops it, and teleop takes over at once. The
 // motion planner thread plans to frontiers on the occupancy grid beside it (paper Fig. 7).
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -477,8 +479,18 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     command = have_pose_ ? guard_->guard(sel.command, pose_, &blocked) : sel.command;
     trace->guarded = command.left != sel.command.left || command.right != sel.command.right;
     trace->blocked = blocked;
-    if (!blocked) blocked_since_ = -1.0;
+    // Held back: blocked, or let through only at a crawl that moves nothing (the dead end's
+    // balance of Eq. (2)-(3) against the guard).
+    const bool held = blocked || (trace->guarded && std::max(std::abs(command.left), std::abs(command.right)) < 0.02);
+    if (!held) blocked_since_ = -1.0;
     else if (blocked_since_ < 0.0) blocked_since_ = now;
+    else if (now - blocked_since_ > 3.0 * guard_stuck_after_ && guard_->points() > 0) {
+      // Held for long: what the guard remembers of the blind side may be the world shifted by
+      // slip (belts pushing a wall). Look again instead of freezing for good.
+      NODELET_WARN("autonomy: the collision guard held the robot %.1f s; forgetting its memory of the blind side",
+                   now - blocked_since_);
+      guard_->clear();
+    }
     if (timer_flag.set && sel.winner->handles(rugbot_perception::Flag::kPlannerTimer))
       planner_due_ = now + planner_period_;
     state->behaviour = trace->winner = sel.winner->name();
