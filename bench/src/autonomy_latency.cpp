@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Issue 8's target: Situation in to track command out under 1 ms at the 99th percentile. The
-// autonomy nodelet, with config/rugbot.yaml's five behaviours, is loaded in this process with
+// autonomy nodelet, with config/rugbot.yaml's behaviours, is loaded in this process with
 // nodelet::Loader and started; Situations go in one at a time at 100 Hz (each one cycle, ping-pong)
 // and are timed until their command arrives. They vary: obstacles of changing severity (Obstacle
 // Avoidance), every 10th a Ditch (Back Off), so selection, start/halt and the behaviours all run.
+// Every 10th also brings a 682-beam scan of a room, as the laser's 10 Hz would, so the collision
+// guard checks every command against its full 10 s memory.
 // The baseline in the same run is a relay doing no work over the same two hops.
 // Needs a ROS master with config/rugbot.yaml loaded (scripts/bench does both).
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include <rugbot_msgs/TrackCommand.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_srvs/Trigger.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 
 using Clock = std::chrono::steady_clock;
 
@@ -66,9 +69,28 @@ rugbot_msgs::Situation::Ptr situation(int i) {
   return s;
 }
 
-void run(ros::Publisher& out, Timing* t, int count) {
+sensor_msgs::LaserScan::Ptr roomScan() {
+  sensor_msgs::LaserScan::Ptr s(new sensor_msgs::LaserScan);
+  s->header.frame_id = "laser_front";
+  s->header.stamp = ros::Time::now();
+  s->angle_min = static_cast<float>(-2.0943951);
+  s->angle_max = static_cast<float>(2.0943951);
+  s->angle_increment = static_cast<float>(4.1887902 / 681);
+  s->range_min = 0.02f;
+  s->range_max = 5.6f;
+  for (int i = 0; i < 682; ++i) {  // a 2 m wide corridor, closed 1.5 m ahead
+    const double a = s->angle_min + i * static_cast<double>(s->angle_increment);
+    const double side = std::abs(std::sin(a)) > 1e-3 ? 1.0 / std::abs(std::sin(a)) : 1e9;
+    const double end = std::cos(a) > 1e-3 ? 1.5 / std::cos(a) : 1e9;
+    s->ranges.push_back(static_cast<float>(std::min({side, end, 5.5})));
+  }
+  return s;
+}
+
+void run(ros::Publisher& out, ros::Publisher* scans, Timing* t, int count) {
   ros::WallRate r(100.0);
   for (int i = 1; i <= count && ros::ok(); ++i) {
+    if (scans && i % 10 == 0) scans->publish(roomScan());
     auto s = situation(i);
     {
       std::lock_guard<std::mutex> lock(t->mutex);
@@ -101,6 +123,15 @@ int main(int argc, char** argv) {
   }
   ros::Publisher situation_pub = nh.advertise<rugbot_msgs::Situation>("situation", 10);
   ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("odom", 10);
+  ros::Publisher scan_pub = nh.advertise<sensor_msgs::LaserScan>("scan_front", 10);
+  tf2_ros::StaticTransformBroadcaster tf;  // the laser's mount of urdf/rugbot.urdf
+  geometry_msgs::TransformStamped mount;
+  mount.header.frame_id = "base_link";
+  mount.child_frame_id = "laser_front";
+  mount.transform.translation.x = 0.20;
+  mount.transform.translation.z = 0.40;
+  mount.transform.rotation.w = 1.0;
+  tf.sendTransform(mount);
   ros::Publisher relay_in_pub = nh.advertise<rugbot_msgs::Situation>("relay_situation", 10);
   ros::Publisher relay_out = nh.advertise<rugbot_msgs::TrackCommand>("relay_cmd", 10);
 
@@ -127,14 +158,18 @@ int main(int argc, char** argv) {
   }
 
   std::printf("autonomy_latency: %d Situations at 100 Hz through nodelet::Loader (zero-copy), %s\n", count,
-              "five behaviours, every 10th with a Ditch");
-  run(situation_pub, &timing, 100);  // warm-up
+              "every 10th with a Ditch and a scan");
+  for (int i = 0; i < 100; ++i) {  // 10 s of scans: the guard's memory full
+    scan_pub.publish(roomScan());
+    ros::WallDuration(0.002).sleep();
+  }
+  run(situation_pub, &scan_pub, &timing, 100);  // warm-up
   {
     std::lock_guard<std::mutex> lock(timing.mutex);
     timing.autonomy.clear();
   }
-  run(situation_pub, &timing, count);
-  run(relay_in_pub, &timing, count);
+  run(situation_pub, &scan_pub, &timing, count);
+  run(relay_in_pub, nullptr, &timing, count);
   std::vector<double> a, b;
   {
     std::lock_guard<std::mutex> lock(timing.mutex);

@@ -21,11 +21,25 @@ CollisionGuard::CollisionGuard(const CollisionGuardParams& params, const TrackGe
 void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pose2D& laser, double time) {
   while (!scans_.empty() && (time - scans_.front().time > params_.memory || time < scans_.front().time))
     scans_.pop_front();
+  // Older points where this scan looks are superseded by it: pruned once here, not every cycle.
+  const double fov_min = scan.angle_min,
+               fov_max = scan.angle_min + scan.angle_increment * static_cast<double>(scan.ranges.size());
+  for (Memory& old : scans_) {
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < old.x.size(); ++k) {
+      double sx, sy;
+      toLocal(laser, old.x[k], old.y[k], &sx, &sy);
+      const double bearing = std::atan2(sy, sx);
+      if (bearing >= fov_min && bearing <= fov_max) continue;
+      old.x[kept] = old.x[k];
+      old.y[kept] = old.y[k];
+      ++kept;
+    }
+    old.x.resize(kept);
+    old.y.resize(kept);
+  }
   Memory m;
   m.time = time;
-  m.laser = laser;
-  m.angle_min = scan.angle_min;
-  m.angle_max = scan.angle_min + scan.angle_increment * static_cast<double>(scan.ranges.size() > 0 ? scan.ranges.size() - 1 : 0);
   const double c = std::cos(laser.yaw), s = std::sin(laser.yaw);
   for (std::size_t i = 0; i < scan.ranges.size(); i += 2) {  // every other beam: 0.7 deg is plenty
     const float d = scan.distance(i);
@@ -55,15 +69,8 @@ std::vector<std::pair<double, double>> CollisionGuard::nearby(const Pose2D& pose
   const double reach = std::hypot(std::max(-params_.min_x, params_.max_x), std::max(-params_.min_y, params_.max_y)) +
                        m + speed * params_.horizon;
   std::vector<std::pair<double, double>> pts;
-  const Memory* newest = scans_.empty() ? nullptr : &scans_.back();
   for (const Memory& mem : scans_)
     for (std::size_t k = 0; k < mem.x.size(); ++k) {
-      if (&mem != newest) {  // superseded where the newest scan looks
-        double sx, sy;
-        toLocal(newest->laser, mem.x[k], mem.y[k], &sx, &sy);
-        const double bearing = std::atan2(sy, sx);
-        if (bearing >= newest->angle_min && bearing <= newest->angle_max) continue;
-      }
       double lx, ly;
       toLocal(pose, mem.x[k], mem.y[k], &lx, &ly);
       if (lx * lx + ly * ly > reach * reach) continue;

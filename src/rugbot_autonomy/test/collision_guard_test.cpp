@@ -76,25 +76,25 @@ TEST(CollisionGuard, BoxedInEverythingThatMovesIsBlockedAndOldScansAreForgotten)
   EXPECT_TRUE(guard.safe(TrackCommand{0.3, 0.3, 0.0}, Pose2D{}));
 }
 
-TEST(CollisionGuard, WhereTheNewestScanLooksOlderPointsDoNotCount) {
+TEST(CollisionGuard, WhereANewScanLooksOlderPointsAreDropped) {
   CollisionGuard guard;
-  // A return 0.7 m ahead, remembered; then the newest scan, from the same place, sees it gone.
   LaserScan s;
   s.angle_min = static_cast<float>(-120 * kDeg);
   s.angle_increment = static_cast<float>(240 * kDeg / 681);
   s.range_min = 0.02f;
   s.range_max = 5.6f;
   s.ranges.assign(682, INFINITY);
-  LaserScan with_box = s;
+  LaserScan with_box = s;  // a return 0.7 m ahead
   for (int i = 330; i < 352; ++i) with_box.ranges[i] = 0.7f;
   guard.addScan(with_box, Pose2D{}, 0.0);
   TrackGeometry g;
   EXPECT_FALSE(guard.safe(g.command(0.4, 0.0), Pose2D{})) << "the box 0.7 m ahead is in reach";
-  guard.addScan(s, Pose2D{}, 0.1);
-  EXPECT_TRUE(guard.safe(g.command(0.4, 0.0), Pose2D{})) << "seen gone: a phantom of slip, or it moved";
-  // Turned half round, the laser no longer looks there: the memory counts again.
-  guard.addScan(s, Pose2D{0.0, 0.0, M_PI}, 0.2);
+  // Turned half round, the laser looks away: the box behind is remembered, reversing into it is not safe.
+  guard.addScan(s, Pose2D{0.0, 0.0, M_PI}, 0.1);
   EXPECT_FALSE(guard.safe(g.command(-0.8, 0.0), Pose2D{0.0, 0.0, M_PI})) << "reversing into it";
+  // Looking there again and seeing nothing: dropped (it moved, or it was a phantom of slip).
+  guard.addScan(s, Pose2D{}, 0.2);
+  EXPECT_TRUE(guard.safe(g.command(0.4, 0.0), Pose2D{}));
   guard.clear();
   EXPECT_EQ(guard.points(), 0u);
 }

@@ -27,8 +27,9 @@ struct CollisionGuardParams {
  * guard remembers recent scan points in the odometry frame and checks a command by moving the
  * body's box along its arc for `horizon`; a command that would touch a point is replaced by the
  * nearest safe one of a few: less turn, then less speed. Points already inside the box now are
- * ignored (noise, or a touch that only moving away resolves). Where the newest scan looks, only it
- * counts: older points there are superseded, so odometry slip cannot leave phantoms in view.
+ * ignored (noise, or a touch that only moving away resolves). Where a new scan looks, older points
+ * are dropped: the newer view counts, so odometry slip cannot leave phantoms in view, and what is
+ * remembered is mostly the blind side.
  */
 class CollisionGuard {
  public:
@@ -55,8 +56,6 @@ class CollisionGuard {
 
   struct Memory {
     double time;
-    Pose2D laser;                     ///< where it was taken (odom)
-    double angle_min = 0.0, angle_max = 0.0;
     std::vector<double> x, y;  ///< odom frame
   };
   CollisionGuardParams params_;
