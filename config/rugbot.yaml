@@ -132,7 +132,7 @@ autonomy:                   # rugbot_autonomy/autonomy
     retries: 3              # a 5th start (1 + 3 retries) within retry_window stops autonomy, asks for help
     retry_window: 30.0      # [s]
     exclude_half: 0.6       # [rad] openings this near the trouble's direction are left out
-    track_width: 0.5        # [m]
+    track_width: 0.42       # [m] the belts' centre lines (urdf, rugbot_driver::TrackDriveParams)
     sweep_radius: 0.7       # [m] the turn to the opening stops when a corner would hit something
     opening: {open_range: 1.2, min_width: 0.7, turn_rate: 0.8, min_turn_rate: 0.3, tolerance: 0.1, timeout: 8.0}
   motion_planner:           # turns onto, then follows, the path to the best frontier
@@ -151,8 +151,8 @@ autonomy:                   # rugbot_autonomy/autonomy
     sweep_radius: 0.7       # [m] a turn in place needs this circle around base_link free
     min_progress: 0.15      # [m] closer to the goal per run, or the run failed
     max_failures: 2         # failed runs in a row on one goal blacklist it
-    track_width: 0.5
-  track_width: 0.5          # [m] between the belts
+    track_width: 0.42
+  track_width: 0.42         # [m] between the belts' centre lines (urdf, rugbot_driver::TrackDriveParams)
   guard:                    # the collision guard under every behaviour (not teleop)
     min_x: -0.30            # [m] the body's box in base_link, flippers included
     max_x: 0.56

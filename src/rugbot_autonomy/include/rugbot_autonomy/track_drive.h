@@ -10,7 +10,7 @@ namespace rugbot_autonomy {
 
 /** @brief Differential-drive kinematics of the tracks. */
 struct TrackGeometry {
-  double track_width = 0.5;   ///< [m] between the belts' centres
+  double track_width = 0.42;  ///< [m] between the belts' centre lines (rugbot_driver::TrackDriveParams)
   double sweep_radius = 0.7;  ///< [m] the circle the body's corners sweep turning in place, with margin
   /** @brief Belt speeds for a body speed v [m/s] and turn rate w [rad/s] (counter-clockwise +). */
   TrackCommand command(double v, double w) const {
