@@ -21,7 +21,8 @@ CollisionGuard::CollisionGuard(const CollisionGuardParams& params, const TrackGe
 void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pose2D& laser, double time) {
   while (!scans_.empty() && (time - scans_.front().time > params_.memory || time < scans_.front().time))
     scans_.pop_front();
-  // Older points where this scan looks are superseded by it: pruned once here, not every cycle.
+  // Older points where this scan looks (and keeps points) are superseded by it: pruned once here,
+  // not every cycle.
   const double fov_min = scan.angle_min,
                fov_max = scan.angle_min + scan.angle_increment * static_cast<double>(scan.ranges.size());
   for (Memory& old : scans_) {
@@ -29,8 +30,10 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
     for (std::size_t k = 0; k < old.x.size(); ++k) {
       double sx, sy;
       toLocal(laser, old.x[k], old.y[k], &sx, &sy);
+      // Only where this scan keeps what it sees (within max_range) does it have the say.
+      const bool seen = sx * sx + sy * sy <= params_.max_range * params_.max_range;
       const double bearing = std::atan2(sy, sx);
-      if (bearing >= fov_min && bearing <= fov_max) continue;
+      if (seen && bearing >= fov_min && bearing <= fov_max) continue;
       old.x[kept] = old.x[k];
       old.y[kept] = old.y[k];
       ++kept;

@@ -95,6 +95,11 @@ TEST(CollisionGuard, WhereANewScanLooksOlderPointsAreDropped) {
   // Looking there again and seeing nothing: dropped (it moved, or it was a phantom of slip).
   guard.addScan(s, Pose2D{}, 0.2);
   EXPECT_TRUE(guard.safe(g.command(0.4, 0.0), Pose2D{}));
+  // A point farther from the new laser than max_range (1.5 m) is not the new scan's to drop: the
+  // robot, 1 m behind where it saw the box, looks at it and keeps it.
+  guard.addScan(with_box, Pose2D{}, 0.3);
+  guard.addScan(s, Pose2D{-1.0, 0.0, 0.0}, 0.4);
+  EXPECT_FALSE(guard.safe(g.command(0.4, 0.0), Pose2D{0.0, 0.0, 0.0}));
   guard.clear();
   EXPECT_EQ(guard.points(), 0u);
 }
