@@ -25,6 +25,8 @@
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
+#include "latency_report.h"
+
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -42,12 +44,6 @@ struct Timing {
     latency->push_back(std::chrono::duration<double, std::micro>(now - sent).count());
   }
 };
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(p * (v.size() - 1))];
-}
 
 rugbot_msgs::Situation::Ptr situation(int i) {
   rugbot_msgs::Situation::Ptr s(new rugbot_msgs::Situation);
@@ -176,12 +172,7 @@ int main(int argc, char** argv) {
     a = timing.autonomy;
     b = timing.relay;
   }
-  const double a50 = percentile(a, 0.5), a99 = percentile(a, 0.99), b50 = percentile(b, 0.5), b99 = percentile(b, 0.99);
-  std::printf("  autonomy   %zu of %d back  median %7.1f us  p99 %7.1f us  (target p99 1000 us: %.1fx under)\n",
-              a.size(), count, a50, a99, 1000.0 / a99);
-  std::printf("  relay      %zu of %d back  median %7.1f us  p99 %7.1f us  (two hops, no work)\n", b.size(), count,
-              b50, b99);
-  std::printf("  ratio autonomy / relay: median %.2f  p99 %.2f\n", a50 / b50, a99 / b99);
+  const bool ok = rugbot_bench::reportAgainstRelay("autonomy", a, b, count, 1000.0);
   loader.clear();
-  return a99 < 1000.0 && a.size() >= static_cast<std::size_t>(0.99 * count) ? 0 : 1;
+  return ok ? 0 : 1;
 }

@@ -19,6 +19,8 @@
 #include "rugbot_perception/situation_builder.h"
 #include "rugbot_perception/stuck_detector.h"
 
+#include "latency_report.h"
+
 using namespace rugbot_perception;
 using Clock = std::chrono::steady_clock;
 
@@ -64,11 +66,6 @@ sensor_msgs::LaserScan inclinedScan(std::mt19937* rng) {
     s.ranges[i] = c > 0.05 ? static_cast<float>((0.40 - h) / c) + noise(*rng) : INFINITY;
   }
   return s;
-}
-
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(p * (v.size() - 1))];
 }
 
 }  // namespace
@@ -123,8 +120,8 @@ int main() {
     transport.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
   }
 
-  const double a50 = percentile(analysis, 0.5), a99 = percentile(analysis, 0.99);
-  const double t50 = percentile(transport, 0.5), t99 = percentile(transport, 0.99);
+  const double a50 = rugbot_bench::percentile(analysis, 0.5), a99 = rugbot_bench::percentile(analysis, 0.99);
+  const double t50 = rugbot_bench::percentile(transport, 0.5), t99 = rugbot_bench::percentile(transport, 0.99);
   std::printf("situation core, one front + one inclined scan (%d beams each), %d runs:\n", kBeams, kIterations);
   std::printf("  analysis   median %6.2f us  p99 %6.2f us  (target 20 us: median %.1fx under)\n", a50, a99, 20.0 / a50);
   std::printf("  baseline   median %6.2f us  p99 %6.2f us  (ros::serialization of the two scans)\n", t50, t99);

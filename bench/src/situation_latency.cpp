@@ -20,6 +20,8 @@
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
+#include "latency_report.h"
+
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -56,12 +58,6 @@ struct Timing {
     if (id < sent.size()) latency->push_back(std::chrono::duration<double, std::micro>(now - sent[id]).count());
   }
 };
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(p * (v.size() - 1))];
-}
 
 /** Sends `count` scan pairs at `rate` and waits for what comes back. */
 void run(ros::Publisher& front, ros::Publisher& down, Timing* t, int count, double rate) {
@@ -145,12 +141,7 @@ int main(int argc, char** argv) {
     s = timing.situation;
     b = timing.relay;
   }
-  const double s50 = percentile(s, 0.5), s99 = percentile(s, 0.99), b50 = percentile(b, 0.5), b99 = percentile(b, 0.99);
-  std::printf("  situation  %zu of %d back  median %7.1f us  p99 %7.1f us  (target p99 1000 us: %.1fx under)\n",
-              s.size(), count, s50, s99, 1000.0 / s99);
-  std::printf("  relay      %zu of %d back  median %7.1f us  p99 %7.1f us  (two hops, no work)\n", b.size(), count,
-              b50, b99);
-  std::printf("  ratio situation / relay: median %.2f  p99 %.2f\n", s50 / b50, s99 / b99);
+  const bool ok = rugbot_bench::reportAgainstRelay("situation", s, b, count, 1000.0);
   loader.clear();
-  return s99 < 1000.0 && s.size() >= static_cast<std::size_t>(0.99 * count) ? 0 : 1;
+  return ok ? 0 : 1;
 }
