@@ -127,6 +127,7 @@ class CubeDriver(unittest.TestCase):
             loader.terminate()
             loader.wait()
         self.wait_for(lambda: self.odom is not None, "odometry from the driver")
+        self.wait_for(lambda: self.cmd.get_num_connections() > 0, "the driver to subscribe to track_cmd")
         # Commanded speeds come back as odometry.
         self.drive(0.3, 1.0)
         with self.lock:

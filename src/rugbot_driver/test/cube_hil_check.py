@@ -64,6 +64,9 @@ class CubeHil(unittest.TestCase):
     def test_follows_commands(self):
         self.wait_for(lambda: self.truth is not None and self.odom is not None,
                       "ground truth and the Cube driver's odometry")
+        # rospy drops what a publisher sends before the subscriber has connected; on a loaded
+        # machine that took the first second of the drive (CI measured 0.25 m instead of 0.53 m).
+        self.wait_for(lambda: self.pub.get_num_connections() > 0, "the Cube driver to subscribe to track_cmd")
         x0, y0, yaw0, ox0, oyaw0 = self.snapshot()
         self.drive(0.3, 0.3, 2.0)
         x1, y1, yaw1, ox1, oyaw1 = self.snapshot()

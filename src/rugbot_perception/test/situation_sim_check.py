@@ -40,6 +40,8 @@ class Scenario(unittest.TestCase):
         ]
         self.cmd_pub = rospy.Publisher("track_cmd", TrackCommand, queue_size=1)
         self.wait_for(lambda: self.situation is not None and self.truth is not None, "a Situation and ground truth")
+        # Commands sent before the simulator has connected would be lost.
+        self.wait_for(lambda: self.cmd_pub.get_num_connections() > 0, "the simulator to subscribe to track_cmd")
         self.timer = rospy.Timer(rospy.Duration(0.05), self._command)
 
     def tearDown(self):
