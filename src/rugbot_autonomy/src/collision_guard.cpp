@@ -67,25 +67,39 @@ struct Arc {
 };
 }  // namespace
 
-std::vector<std::pair<double, double>> CollisionGuard::nearby(const Pose2D& pose, double speed) const {
-  const double m = params_.margin;
-  const double reach = std::hypot(std::max(-params_.min_x, params_.max_x), std::max(-params_.min_y, params_.max_y)) +
-                       m + speed * params_.horizon;
+std::vector<std::pair<double, double>> CollisionGuard::nearby(const Pose2D& pose, double speed, Box* box) const {
+  const CollisionGuardParams& p = params_;
+  const double m = p.margin;
+  const double reach =
+      std::hypot(std::max(-p.min_x, p.max_x), std::max(-p.min_y, p.max_y)) + m + speed * p.horizon;
+  // Each side's margin, shrunk to the gap of what is already nearer than it. A point beside a
+  // corner counts against the side with the larger gap: that side shrinks least.
+  double front = m, back = m, left = m, right = m;
   std::vector<std::pair<double, double>> pts;
   for (const Memory& mem : scans_)
     for (std::size_t k = 0; k < mem.x.size(); ++k) {
       double lx, ly;
       toLocal(pose, mem.x[k], mem.y[k], &lx, &ly);
       if (lx * lx + ly * ly > reach * reach) continue;
-      const bool now_inside = lx > params_.min_x - m && lx < params_.max_x + m && ly > params_.min_y - m &&
-                              ly < params_.max_y + m;
-      if (!now_inside) pts.emplace_back(lx, ly);  // in base_link
+      const double gx = std::max(lx - p.max_x, p.min_x - lx), gy = std::max(ly - p.max_y, p.min_y - ly);
+      if (gx <= 0.0 && gy <= 0.0) continue;  // inside the body now
+      pts.emplace_back(lx, ly);
+      if (gx >= m || gy >= m) continue;  // outside the grown box
+      if (gx > gy)
+        (lx > 0.0 ? front : back) = std::min(lx > 0.0 ? front : back, gx);
+      else
+        (ly > 0.0 ? left : right) = std::min(ly > 0.0 ? left : right, gy);
     }
+  // A hair less than the gap, so that the pose itself is clear and keeping the distance is too.
+  constexpr double kHair = 1e-3;
+  auto shrink = [](double g) { return std::max(0.0, g - kHair); };
+  *box = Box{p.min_x - (back < m ? shrink(back) : m), p.max_x + (front < m ? shrink(front) : m),
+             p.min_y - (right < m ? shrink(right) : m), p.max_y + (left < m ? shrink(left) : m)};
   return pts;
 }
 
-bool CollisionGuard::clear(const std::vector<std::pair<double, double>>& pts, double v, double w) const {
-  const double m = params_.margin;
+bool CollisionGuard::clear(const std::vector<std::pair<double, double>>& pts, const Box& box, double v,
+                           double w) const {
   for (double t = params_.step; t <= params_.horizon + 1e-9; t += params_.step) {
     // The body's pose after t on the arc, relative to now.
     const double yaw = w * t;
@@ -95,8 +109,7 @@ bool CollisionGuard::clear(const std::vector<std::pair<double, double>>& pts, do
     for (const auto& [x, y] : pts) {
       const double dx = x - px, dy = y - py;
       const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
-      if (lx > params_.min_x - m && lx < params_.max_x + m && ly > params_.min_y - m && ly < params_.max_y + m)
-        return false;
+      if (lx > box.min_x && lx < box.max_x && ly > box.min_y && ly < box.max_y) return false;
     }
   }
   return true;
@@ -104,18 +117,21 @@ bool CollisionGuard::clear(const std::vector<std::pair<double, double>>& pts, do
 
 bool CollisionGuard::safe(const TrackCommand& cmd, const Pose2D& pose) const {
   const double v = 0.5 * (cmd.left + cmd.right), w = (cmd.right - cmd.left) / geometry_.track_width;
-  return clear(nearby(pose, std::abs(v)), v, w);
+  Box box;
+  const auto pts = nearby(pose, std::abs(v), &box);
+  return clear(pts, box, v, w);
 }
 
 TrackCommand CollisionGuard::guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked) const {
   if (blocked) *blocked = false;
   const double v = 0.5 * (cmd.left + cmd.right), w = (cmd.right - cmd.left) / geometry_.track_width;
-  const auto pts = nearby(pose, std::abs(v));
-  if (clear(pts, v, w)) return cmd;
+  Box box;
+  const auto pts = nearby(pose, std::abs(v), &box);
+  if (clear(pts, box, v, w)) return cmd;
   // Less turn first (the turn swings the corners), then less speed, then the turn alone.
   for (const Arc a : {Arc{v, 0.5 * w}, Arc{v, 0.0}, Arc{0.5 * v, 0.5 * w}, Arc{0.5 * v, 0.0}, Arc{0.0, w},
                       Arc{0.0, 0.5 * w}}) {
-    if (std::abs(a.v) + std::abs(a.w) < 1e-6 || !clear(pts, a.v, a.w)) continue;
+    if (std::abs(a.v) + std::abs(a.w) < 1e-6 || !clear(pts, box, a.v, a.w)) continue;
     TrackCommand c = geometry_.command(a.v, a.w);
     c.flipper = cmd.flipper;
     return c;

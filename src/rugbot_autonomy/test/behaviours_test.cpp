@@ -381,6 +381,46 @@ TEST(BackOff, WithNoRoomToTurnItReversesFurtherAlongTheTrailUpToItsBound) {
   EXPECT_NEAR(r.pose.y, 0.0, 0.02);
 }
 
+TEST(BackOff, ATurnTheCollisionGuardRefusesSendsItFurtherBackLikeOneTheScanRefuses) {
+  // The scan is open all round, but the guard (which remembers the blind side) refuses every turn
+  // in place: Back Off reverses 0.4 m at a time up to max_distance 1.2 m, and never turns there.
+  BackOffRig r;
+  for (int k = 0; k <= 60; ++k) r.trail.add(Pose2D{-2.0 + 0.05 * k, 0.0, 0.0});
+  r.pose = Pose2D{1.0, 0.0, 0.0};
+  r.scan = scanOf([](double) { return 5.0f; });
+  int refused = 0;
+  r.in.safe = [&refused](const TrackCommand& c) {
+    const bool turn = std::abs(c.left - c.right) > 1e-9;
+    refused += turn;
+    return !turn;
+  };
+  TrackCommand c;
+  Status st = r.b.start(r.in, &c);
+  double min_x = r.pose.x;
+  for (int n = 0; st == Status::kRunning && n < 400; ++n) {
+    EXPECT_FALSE(std::abs(c.left - c.right) > 1e-9 && std::abs(c.left + c.right) < 1e-9) << "a turn in place was sent";
+    drive(c, 0.1, &r.pose);
+    r.trail.add(r.pose);
+    min_x = std::min(min_x, r.pose.x);
+    r.in.time += 0.1;
+    st = r.b.step(r.in, &c);
+  }
+  EXPECT_EQ(st, Status::kDeclined);
+  EXPECT_NEAR(min_x, 1.0 - 1.2, 0.06);
+  EXPECT_EQ(refused, 3) << "asked once after each reversal";
+  // Where the guard allows it, the same Back Off turns.
+  r.in.safe = [](const TrackCommand&) { return true; };
+  r.in.time += 40.0;  // out of the retry window
+  st = r.b.start(r.in, &c);
+  for (int n = 0; st == Status::kRunning && n < 400; ++n) {
+    drive(c, 0.1, &r.pose);
+    r.trail.add(r.pose);
+    r.in.time += 0.1;
+    st = r.b.step(r.in, &c);
+  }
+  EXPECT_GT(std::abs(normalizeAngle(r.pose.yaw)), 1.0) << "it turned round";
+}
+
 TEST(Trail, BackingAlongItRetracesIt) {
   Trail t(0.05, 3.0);
   for (int k = 0; k <= 20; ++k) t.add(Pose2D{0.06 * k, 0.0, 0.0});

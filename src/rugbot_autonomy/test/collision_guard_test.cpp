@@ -103,3 +103,30 @@ TEST(CollisionGuard, WhereANewScanLooksOlderPointsAreDropped) {
   guard.clear();
   EXPECT_EQ(guard.points(), 0u);
 }
+
+TEST(CollisionGuard, ScrapingPastAWallItMayKeepItsDistanceButNotCloseIt) {
+  CollisionGuard guard;  // 3 cm margin; the wall 2 cm off the left side (y = 0.34) is within it
+  const Pose2D laser{0.2, 0.0, 0.0};
+  guard.addScan(wallScan(laser, 0.34), laser, 0.0);
+  TrackGeometry g;
+  const Pose2D pose{};
+  // Along the wall, either way, keeps the 2 cm: allowed (a margin that forbade it would leave the
+  // robot stuck there).
+  EXPECT_TRUE(guard.safe(g.command(0.3, 0.0), pose));
+  EXPECT_TRUE(guard.safe(g.command(-0.25, 0.0), pose));
+  // Turning on the spot swings a left corner into it, either way; so does reversing while turning.
+  EXPECT_FALSE(guard.safe(g.command(0.0, 1.0), pose));
+  EXPECT_FALSE(guard.safe(g.command(0.0, -1.0), pose));
+  EXPECT_FALSE(guard.safe(g.command(-0.25, 0.8), pose));
+  // Guarding such a turn leaves the straight part.
+  bool blocked = true;
+  const TrackCommand out = guard.guard(g.command(-0.25, 0.8), pose, &blocked);
+  EXPECT_FALSE(blocked);
+  EXPECT_NEAR(out.left, out.right, 1e-9);
+  EXPECT_LT(out.left, 0.0);
+  // 5 cm off, outside the margin, the full margin applies again: drifting 3 cm closer is refused.
+  CollisionGuard far;
+  far.addScan(wallScan(laser, 0.37), laser, 0.0);
+  EXPECT_TRUE(far.safe(g.command(0.3, 0.0), pose));
+  EXPECT_FALSE(far.safe(g.command(0.3, 0.3), pose));
+}

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 
 #include "rugbot_autonomy/parameter_source.h"
@@ -29,6 +30,12 @@ struct BehaviourInput {
   const Trail* trail = nullptr;      ///< the way the robot came (odometry frame); may be null
   const Plan* plan = nullptr;        ///< the motion planner's latest plan; may be null
   PlanFeedback* planner = nullptr;   ///< where failed goals go; may be null
+  /**
+   * The collision guard's verdict on a command from the current pose (empty: no guard). A
+   * behaviour that commits to a motion, such as a turn in place, asks first: the guard remembers
+   * the blind side, the scan does not.
+   */
+  std::function<bool(const TrackCommand&)> safe;
 };
 
 /**

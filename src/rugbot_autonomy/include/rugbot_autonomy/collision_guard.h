@@ -26,10 +26,12 @@ struct CollisionGuardParams {
  * turning near a wall swings its rear corners into space the laser last saw seconds ago. The
  * guard remembers recent scan points in the odometry frame and checks a command by moving the
  * body's box along its arc for `horizon`; a command that would touch a point is replaced by the
- * nearest safe one of a few: less turn, then less speed. Points already inside the box now are
- * ignored (noise, or a touch that only moving away resolves). Where a new scan looks, older points
- * are dropped: the newer view counts, so odometry slip cannot leave phantoms in view, and what is
- * remembered is mostly the blind side.
+ * nearest safe one of a few: less turn, then less speed. A point already within the margin of a
+ * side shrinks that side's margin to its gap, so the robot may keep its distance from a wall it is
+ * scraping past (driving along it, or away) but not close it; only points inside the body itself
+ * are ignored (noise, or a touch that only moving away resolves). Where a new scan looks, older
+ * points are dropped: the newer view counts, so odometry slip cannot leave phantoms in view, and
+ * what is remembered is mostly the blind side.
  */
 class CollisionGuard {
  public:
@@ -49,10 +51,18 @@ class CollisionGuard {
   void clear() { scans_.clear(); }
 
  private:
-  /** @brief Remembered points within reach of the body at `speed` [m/s], in base_link, outside it now. */
-  std::vector<std::pair<double, double>> nearby(const Pose2D& pose, double speed) const;
-  /** @brief Whether the arc (v [m/s], w [rad/s]) keeps the body off `pts` (base_link). */
-  bool clear(const std::vector<std::pair<double, double>>& pts, double v, double w) const;
+  /** @brief The box checked along an arc: the body grown by each side's margin. */
+  struct Box {
+    double min_x, max_x, min_y, max_y;
+  };
+  /**
+   * @brief Remembered points within reach of the body at `speed` [m/s], in base_link, outside the
+   * body now; `box` gets the body grown by the margin, each side shrunk to the gap of the points
+   * already within its margin.
+   */
+  std::vector<std::pair<double, double>> nearby(const Pose2D& pose, double speed, Box* box) const;
+  /** @brief Whether the arc (v [m/s], w [rad/s]) keeps `box` off `pts` (base_link). */
+  bool clear(const std::vector<std::pair<double, double>>& pts, const Box& box, double v, double w) const;
 
   struct Memory {
     double time;

@@ -48,7 +48,7 @@ class OpeningTurn {
              double exclude_half = 0.0);
   Status step(const BehaviourInput& in, const LargestOpeningParams& p, TrackCommand* cmd);
   const Opening& opening() const { return opening_; }
-  /** @brief Whether the last step declined because a corner would swing into something. */
+  /** @brief Whether the last step declined because a corner would swing into something (the scan or the guard says so). */
   bool blocked() const { return blocked_; }
 
  private:

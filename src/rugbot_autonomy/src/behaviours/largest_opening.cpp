@@ -67,7 +67,8 @@ Status OpeningTurn::step(const BehaviourInput& in, const LargestOpeningParams& p
   if (!have_target_ || !in.pose || in.time - started_ > p.timeout) return Status::kDeclined;
   if (turnTowards(p.geometry, *in.pose, target_yaw_, p.turn_rate, p.min_turn_rate, p.tolerance, cmd))
     return Status::kDeclined;
-  if (in.front_scan && !turnInPlaceClear(*in.front_scan, in.laser_mount, p.geometry.sweep_radius)) {
+  if ((in.front_scan && !turnInPlaceClear(*in.front_scan, in.laser_mount, p.geometry.sweep_radius)) ||
+      (in.safe && !in.safe(*cmd))) {
     *cmd = TrackCommand{};  // a corner would swing into something: leave it to the others
     blocked_ = true;
     return Status::kDeclined;

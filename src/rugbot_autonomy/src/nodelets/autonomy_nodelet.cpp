@@ -473,6 +473,7 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     in.trail = &trail_;
     in.plan = &plan_;
     in.planner = this;
+    if (have_pose_) in.safe = [this](const TrackCommand& c) { return guard_->safe(c, pose_); };
     const Selection sel = selector_->cycle(in);
     drive = true;
     bool blocked = false;
