@@ -127,7 +127,7 @@ autonomy:                   # rugbot_autonomy/autonomy
     max_distance: 1.2       # [m] in all, reversing further while a turn would swing a corner into something
     speed: 0.25             # [m/s] reversing
     max_time: 6.0           # [s] reversing ends after this even if short of distance
-    lookahead: 0.25         # [m] pure pursuit carrot on the trail
+    lookahead: 0.25         # [m] of trail taken beyond distance, to steer by at its end
     max_turn_rate: 1.0      # [rad/s]
     retries: 3              # a 5th start (1 + 3 retries) within retry_window stops autonomy, asks for help
     retry_window: 30.0      # [s]

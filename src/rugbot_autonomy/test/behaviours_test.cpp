@@ -199,6 +199,61 @@ TEST(BackOff, ReversesItsDistanceAlongTheTrailThenTurnsToTheOpening) {
   EXPECT_TRUE(r.b.helpRequest().empty());
 }
 
+TEST(BackOff, ReversingRetracesTheTrailsPosesHeadingIncluded) {
+  // The robot came along a left-hand arc of radius 1 m, heading along it: backing out, the body
+  // must take the poses it had (position and heading), not cut the arc as pursuit would.
+  BackOffRig r;
+  const double radius = 1.0;
+  for (int k = 0; k <= 30; ++k) {
+    const double a = 0.05 * k / radius;  // 5 cm along the arc
+    r.trail.add(Pose2D{radius * std::sin(a), radius * (1.0 - std::cos(a)), a});
+  }
+  r.pose = r.trail.points().back();
+  const Pose2D end = r.pose;
+  TrackCommand c;
+  Status st = r.b.start(r.in, &c);
+  double worst_offset = 0.0, worst_heading = 0.0;
+  for (int n = 0; st == Status::kRunning && r.b.phase() == BackOff::Phase::kReversing && n < 100; ++n) {
+    drive(c, 0.1, &r.pose);
+    r.trail.add(r.pose);
+    // Off the arc, and off its heading there.
+    const double along = std::atan2(r.pose.x, radius - r.pose.y);
+    worst_offset = std::max(worst_offset, std::abs(std::hypot(r.pose.x, radius - r.pose.y) - radius));
+    worst_heading = std::max(worst_heading, std::abs(normalizeAngle(along - r.pose.yaw)));
+    r.in.time += 0.1;
+    st = r.b.step(r.in, &c);
+  }
+  EXPECT_LT(worst_offset, 0.03);
+  EXPECT_LT(worst_heading, 0.08);
+  EXPECT_NEAR(std::hypot(r.pose.x - end.x, r.pose.y - end.y), 0.4, 0.06) << "its distance";
+}
+
+TEST(BackOff, ReversingRetracesATurnOnTheSpotInsteadOfCuttingTheCorner) {
+  // The way in: along +x to the origin, a quarter turn on the spot to the left, 0.3 m along +y.
+  BackOffRig r;
+  for (int k = -12; k <= 0; ++k) r.trail.add(Pose2D{0.05 * k, 0.0, 0.0});
+  for (int k = 1; k <= 6; ++k) r.trail.add(Pose2D{0.0, 0.05 * k, M_PI / 2});
+  r.pose = Pose2D{0.0, 0.3, M_PI / 2};
+  auto segment = [](double px, double py, double ax, double ay, double bx, double by) {
+    const double t = std::clamp(((px - ax) * (bx - ax) + (py - ay) * (by - ay)) / ((bx - ax) * (bx - ax) + (by - ay) * (by - ay)), 0.0, 1.0);
+    return std::hypot(px - ax - t * (bx - ax), py - ay - t * (by - ay));
+  };
+  TrackCommand c;
+  Status st = r.b.start(r.in, &c);
+  double worst = 0.0;
+  for (int n = 0; st == Status::kRunning && r.b.phase() == BackOff::Phase::kReversing && n < 100; ++n) {
+    drive(c, 0.1, &r.pose);
+    r.trail.add(r.pose);
+    worst = std::max(worst, std::min(segment(r.pose.x, r.pose.y, -0.6, 0.0, 0.0, 0.0),
+                                     segment(r.pose.x, r.pose.y, 0.0, 0.0, 0.0, 0.3)));
+    r.in.time += 0.1;
+    st = r.b.step(r.in, &c);
+  }
+  EXPECT_LT(worst, 0.04) << "it cut the corner";
+  EXPECT_NEAR(normalizeAngle(r.pose.yaw), 0.0, 0.15) << "it turned back on the spot";
+  EXPECT_LT(r.pose.x, 0.0);
+}
+
 TEST(BackOff, ReversingIsBoundedInTimeWhenTheRobotDoesNotMove) {
   BackOffRig r({{"max_time", 2.0}, {"opening/timeout", 1.0}});
   TrackCommand c;

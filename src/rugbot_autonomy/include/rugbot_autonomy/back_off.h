@@ -9,14 +9,15 @@ namespace rugbot_autonomy {
 
 /**
  * Back Off (paper Sec. III-E.3): handles Stuck, Ditch, RollPitch and MotorsStalling. It reverses
- * `distance` [m] along the trail, into space it has just driven through (straight back when it has
- * none), then runs Largest Opening with the direction of the trouble left out. Bounded: reversing
+ * `distance` [m] along the trail, into space it has just driven through, matching the heading it
+ * had at each point so that the body sweeps the same ground (straight back when it has no trail,
+ * or when the guard refuses the trail), then runs Largest Opening with the direction of the trouble left out. Bounded: reversing
  * ends after `distance` or `max_time` [s], the turn after its own timeout; a turn that would swing a
  * corner into something reverses another `distance`, up to `max_distance` in all; and the
  * start after 1 + retries starts within `retry_window` [s] stands still and asks the operator for help.
  * Interruptible at every cycle.
- * Parameters: distance, max_distance, speed [m/s], max_time, lookahead [m], max_turn_rate [rad/s],
- * retries, retry_window, exclude_half [rad], track_width, opening/<LargestOpeningParams>.
+ * Parameters: distance, max_distance, speed [m/s], max_time, lookahead [m of trail beyond distance],
+ * max_turn_rate [rad/s], retries, retry_window, exclude_half [rad], track_width, opening/<LargestOpeningParams>.
  */
 class BackOff : public Behaviour {
  public:

@@ -55,8 +55,17 @@ class PathFollower {
   /** @brief Pursuit command; the turn rate is clamped to `max_rate` [rad/s]. */
   TrackCommand command(const TrackGeometry& g, const Pose2D& pose, double lookahead, double speed,
                        double max_rate);
+  /**
+   * @brief Reverses through the path's poses, heading included, at `speed` [m/s] (> 0): the
+   * body then sweeps again the space it swept driving forwards, which pursuit of the positions
+   * alone does not (it cuts corners and swings the body out). The turn rate is clamped to
+   * `max_rate` [rad/s].
+   */
+  TrackCommand retrace(const TrackGeometry& g, const Pose2D& pose, double speed, double max_rate);
 
  private:
+  /** @brief Advances index_ to the point nearest `pose` within a short window. */
+  void advance(const Pose2D& pose);
   std::vector<Pose2D> path_;
   std::size_t index_ = 0;  ///< progress: the nearest point never moves backwards along the path
 };

@@ -84,7 +84,7 @@ Status BackOff::startReversing(const BehaviourInput& in, TrackCommand* cmd) {
   if (length < 0.5 * distance_) {  // no trail worth the name: straight back
     path.clear();
     for (double s = 0.0; s <= distance_ + lookahead_; s += 0.05)
-      path.push_back(Pose2D{in.pose->x - s * std::cos(in.pose->yaw), in.pose->y - s * std::sin(in.pose->yaw), 0.0});
+      path.push_back(Pose2D{in.pose->x - s * std::cos(in.pose->yaw), in.pose->y - s * std::sin(in.pose->yaw), in.pose->yaw});
   }
   follower_.setPath(std::move(path));
   return onRunning(in, cmd);
@@ -102,7 +102,13 @@ Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
     const bool far_enough =
         !in.pose || std::hypot(in.pose->x - start_pose_.x, in.pose->y - start_pose_.y) >= distance_;
     if (far_enough || in.time - phase_start_ > max_time_) return startTurn(in, cmd);
-    *cmd = follower_.command(opening_params_.geometry, *in.pose, lookahead_, -speed_, max_turn_rate_);
+    *cmd = follower_.retrace(opening_params_.geometry, *in.pose, speed_, max_turn_rate_);
+    if (in.safe && !in.safe(*cmd)) {
+      // The trail's poses are odometry's; where slip shifted them into a wall, straight back may
+      // still be free.
+      const TrackCommand straight = opening_params_.geometry.command(-speed_, 0.0);
+      if (in.safe(straight)) *cmd = straight;
+    }
     return Status::kRunning;
   }
   if (phase_ == Phase::kTurning) {
