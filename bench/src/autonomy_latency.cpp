@@ -5,7 +5,7 @@
 // and are timed until their command arrives. They vary: obstacles of changing severity (Obstacle
 // Avoidance), every 10th a Ditch (Back Off), so selection, start/halt and the behaviours all run.
 // Every 10th also brings a 682-beam scan of a room, as the laser's 10 Hz would, so the collision
-// guard checks every command against its full 10 s memory.
+// guard checks every command against what it remembers of them.
 // The baseline in the same run is a relay doing no work over the same two hops.
 // Needs a ROS master with config/rugbot.yaml loaded (scripts/bench does both).
 #include <algorithm>

@@ -8,9 +8,9 @@ namespace rugbot_autonomy {
 
 void CollisionGuardParams::validate() const {
   if (!(min_x < max_x && min_y < max_y && margin >= 0.0 && horizon > 0.0 && step > 0.0 && step <= horizon &&
-        memory > 0.0 && max_range > 0.0))
-    throw std::invalid_argument("guard: footprint min < max, margin >= 0, 0 < step <= horizon, memory and "
-                                "max_range > 0");
+        memory > 0.0 && memory_distance > 0.0 && max_range > 0.0))
+    throw std::invalid_argument("guard: footprint min < max, margin >= 0, 0 < step <= horizon, memory, "
+                                "memory_distance and max_range > 0");
 }
 
 CollisionGuard::CollisionGuard(const CollisionGuardParams& params, const TrackGeometry& geometry)
@@ -19,7 +19,13 @@ CollisionGuard::CollisionGuard(const CollisionGuardParams& params, const TrackGe
 }
 
 void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pose2D& laser, double time) {
-  while (!scans_.empty() && (time - scans_.front().time > params_.memory || time < scans_.front().time))
+  if (have_laser_) odometer_ += std::hypot(laser.x - last_laser_.x, laser.y - last_laser_.y);
+  last_laser_ = laser;
+  have_laser_ = true;
+  // A robot held still (blocked, waiting for the operator) keeps what it saw: expiry is by travel,
+  // with a time bound.
+  while (!scans_.empty() && (time - scans_.front().time > params_.memory || time < scans_.front().time ||
+                             odometer_ - scans_.front().odometer > params_.memory_distance))
     scans_.pop_front();
   // Older points where this scan looks (and keeps points) are superseded by it: pruned once here,
   // not every cycle.
@@ -43,6 +49,7 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
   }
   Memory m;
   m.time = time;
+  m.odometer = odometer_;
   const double c = std::cos(laser.yaw), s = std::sin(laser.yaw);
   for (std::size_t i = 0; i < scan.ranges.size(); i += 2) {  // every other beam: 0.7 deg is plenty
     const float d = scan.distance(i);

@@ -55,7 +55,9 @@ TEST(CollisionGuard, ARearCornerSwingingIntoAWallSeenEarlierIsStopped) {
 }
 
 TEST(CollisionGuard, BoxedInEverythingThatMovesIsBlockedAndOldScansAreForgotten) {
-  CollisionGuard guard;
+  CollisionGuardParams p;
+  p.memory = 10.0;
+  CollisionGuard guard(p);
   LaserScan close;  // returns all around at 0.62 m from base_link: nowhere to go
   close.angle_min = static_cast<float>(-M_PI);
   close.angle_increment = static_cast<float>(2 * M_PI / 360);
@@ -129,4 +131,25 @@ TEST(CollisionGuard, ScrapingPastAWallItMayKeepItsDistanceButNotCloseIt) {
   far.addScan(wallScan(laser, 0.37), laser, 0.0);
   EXPECT_TRUE(far.safe(g.command(0.3, 0.0), pose));
   EXPECT_FALSE(far.safe(g.command(0.3, 0.3), pose));
+}
+
+TEST(CollisionGuard, WhatItSawIsKeptWhileTheRobotStandsAndForgottenAfterItTravels) {
+  CollisionGuard guard;  // memory 60 s, memory_distance 3 m
+  LaserScan s;
+  s.angle_min = static_cast<float>(-120 * kDeg);
+  s.angle_increment = static_cast<float>(240 * kDeg / 681);
+  s.range_min = 0.02f;
+  s.range_max = 5.6f;
+  s.ranges.assign(682, INFINITY);
+  LaserScan with_box = s;  // a return 0.7 m ahead
+  for (int i = 330; i < 352; ++i) with_box.ranges[i] = 0.7f;
+  guard.addScan(with_box, Pose2D{}, 0.0);
+  // Turned round, it stands 30 s (held, or waiting for the operator): the box behind is kept.
+  const Pose2D turned{0.0, 0.0, M_PI};
+  for (int k = 1; k <= 300; ++k) guard.addScan(s, turned, 0.1 * k);
+  TrackGeometry g;
+  EXPECT_FALSE(guard.safe(g.command(-0.8, 0.0), turned)) << "reversing into the box seen 30 s ago";
+  // Driving 3 m away (looking away from it all the while) forgets it.
+  for (int k = 1; k <= 31; ++k) guard.addScan(s, Pose2D{-0.1 * k, 0.0, M_PI}, 30.0 + 0.1 * k);
+  EXPECT_EQ(guard.points(), 0u);
 }

@@ -16,7 +16,8 @@ struct CollisionGuardParams {
   double margin = 0.03;      ///< [m] grown by this
   double horizon = 0.6;      ///< [s] a command is checked this far ahead
   double step = 0.1;         ///< [s] in steps of this
-  double memory = 10.0;      ///< [s] scans are remembered this long (the laser cannot see beside and behind)
+  double memory = 60.0;      ///< [s] scans are remembered at most this long (the laser cannot see beside and behind)
+  double memory_distance = 3.0;  ///< [m] and until the laser has travelled this far since: drift grows with travel, not time
   double max_range = 1.5;    ///< [m] farther returns cannot be reached within the horizon
   void validate() const;
 };
@@ -66,8 +67,12 @@ class CollisionGuard {
 
   struct Memory {
     double time;
+    double odometer;           ///< [m] the laser's travel when the scan was taken
     std::vector<double> x, y;  ///< odom frame
   };
+  double odometer_ = 0.0;      ///< [m] the laser's travel so far
+  bool have_laser_ = false;
+  Pose2D last_laser_;
   CollisionGuardParams params_;
   TrackGeometry geometry_;
   std::deque<Memory> scans_;
