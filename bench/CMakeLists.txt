@@ -4,7 +4,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS rugbot_driver rugbot_perception rugbot_victims rugbot_autonomy nav_msgs std_srvs roscpp nodelet sensor_msgs rugbot_msgs tf2_ros)
+find_package(catkin REQUIRED COMPONENTS rugbot_driver rugbot_perception rugbot_victims rugbot_autonomy nav_msgs std_srvs roscpp nodelet sensor_msgs rugbot_msgs tf2_ros rugbot_mapping rosbag)
 find_package(Eigen3 REQUIRED)
 catkin_package()
 
@@ -42,3 +42,9 @@ target_link_libraries(octomap_bench ${catkin_LIBRARIES} ${PCL_LIBRARIES})
 target_compile_definitions(octomap_bench PRIVATE
   RUGBOT_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../worlds"
   RUGBOT_URDF="${CMAKE_CURRENT_SOURCE_DIR}/../urdf/rugbot.urdf")
+
+# The SLAM on the Intel log against MRPT's ICP-SLAM (libmrpt-slam-dev) in the same run.
+find_package(mrpt-slam REQUIRED)
+add_executable(slam_bench src/slam_bench.cpp)
+target_include_directories(slam_bench PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(slam_bench ${catkin_LIBRARIES} mrpt::slam)

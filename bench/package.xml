@@ -18,4 +18,6 @@
   <depend>sensor_msgs</depend>
   <depend>rugbot_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>rugbot_mapping</depend>
+  <depend>rosbag</depend>
 </package>
