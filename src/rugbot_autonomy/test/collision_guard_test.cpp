@@ -27,6 +27,23 @@ LaserScan wallScan(const Pose2D& laser, double wall_y) {
   }
   return s;
 }
+/** A 240 deg scan that sees nothing. */
+LaserScan emptyScan() {
+  LaserScan s;
+  s.angle_min = static_cast<float>(-120 * kDeg);
+  s.angle_increment = static_cast<float>(240 * kDeg / 681);
+  s.range_min = 0.02f;
+  s.range_max = 5.6f;
+  s.ranges.assign(682, INFINITY);
+  return s;
+}
+
+/** The same with a box 0.7 m straight ahead. */
+LaserScan boxAheadScan() {
+  LaserScan s = emptyScan();
+  for (int i = 330; i < 352; ++i) s.ranges[i] = 0.7f;
+  return s;
+}
 }  // namespace
 
 TEST(CollisionGuard, ARearCornerSwingingIntoAWallSeenEarlierIsStopped) {
@@ -80,14 +97,7 @@ TEST(CollisionGuard, BoxedInEverythingThatMovesIsBlockedAndOldScansAreForgotten)
 
 TEST(CollisionGuard, WhereANewScanLooksOlderPointsAreDropped) {
   CollisionGuard guard;
-  LaserScan s;
-  s.angle_min = static_cast<float>(-120 * kDeg);
-  s.angle_increment = static_cast<float>(240 * kDeg / 681);
-  s.range_min = 0.02f;
-  s.range_max = 5.6f;
-  s.ranges.assign(682, INFINITY);
-  LaserScan with_box = s;  // a return 0.7 m ahead
-  for (int i = 330; i < 352; ++i) with_box.ranges[i] = 0.7f;
+  const LaserScan s = emptyScan(), with_box = boxAheadScan();
   guard.addScan(with_box, Pose2D{}, 0.0);
   TrackGeometry g;
   EXPECT_FALSE(guard.safe(g.command(0.4, 0.0), Pose2D{})) << "the box 0.7 m ahead is in reach";
@@ -135,14 +145,7 @@ TEST(CollisionGuard, ScrapingPastAWallItMayKeepItsDistanceButNotCloseIt) {
 
 TEST(CollisionGuard, WhatItSawIsKeptWhileTheRobotStandsAndForgottenAfterItTravels) {
   CollisionGuard guard;  // memory 60 s, memory_distance 3 m
-  LaserScan s;
-  s.angle_min = static_cast<float>(-120 * kDeg);
-  s.angle_increment = static_cast<float>(240 * kDeg / 681);
-  s.range_min = 0.02f;
-  s.range_max = 5.6f;
-  s.ranges.assign(682, INFINITY);
-  LaserScan with_box = s;  // a return 0.7 m ahead
-  for (int i = 330; i < 352; ++i) with_box.ranges[i] = 0.7f;
+  const LaserScan s = emptyScan(), with_box = boxAheadScan();
   guard.addScan(with_box, Pose2D{}, 0.0);
   // Turned round, it stands 30 s (held, or waiting for the operator): the box behind is kept.
   const Pose2D turned{0.0, 0.0, M_PI};
