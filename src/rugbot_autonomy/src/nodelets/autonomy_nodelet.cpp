@@ -482,11 +482,16 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     trace->guarded = command.left != sel.command.left || command.right != sel.command.right;
     trace->blocked = blocked;
     // Held back: blocked, or let through only at a crawl that moves nothing (the dead end's
-    // balance of Eq. (2)-(3) against the guard).
-    const bool held = blocked || (trace->guarded && std::max(std::abs(command.left), std::abs(command.right)) < 0.02);
+    // balance of Eq. (2)-(3) against the guard). Or standing still where nothing asked for it:
+    // Eq. (2)-(3) with an obstacle straight ahead and both sides free command zero for ever, and
+    // the Situation's Stuck is for a robot that does not move when driven. Victim Found's wait
+    // (not interruptible) is a deliberate stop.
+    const bool crawl = std::max(std::abs(command.left), std::abs(command.right)) < 0.02;
+    const bool guard_held = blocked || (trace->guarded && crawl);
+    const bool held = guard_held || (crawl && sel.winner->interruptible());
     if (!held) blocked_since_ = -1.0;
     else if (blocked_since_ < 0.0) blocked_since_ = now;
-    else if (now - blocked_since_ > 3.0 * guard_stuck_after_ && guard_->points() > 0) {
+    else if (guard_held && now - blocked_since_ > 3.0 * guard_stuck_after_ && guard_->points() > 0) {
       // Held for long: what the guard remembers of the blind side may be the world shifted by
       // slip (belts pushing a wall). Look again instead of freezing for good.
       NODELET_WARN("autonomy: the collision guard held the robot %.1f s; forgetting its memory of the blind side",
