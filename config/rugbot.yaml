@@ -162,6 +162,8 @@ autonomy:                   # rugbot_autonomy/autonomy
     horizon: 0.6            # [s] a command is checked this far along its arc
     memory: 60.0            # [s] scans remembered at most (the laser does not see beside and behind)
     memory_distance: 3.0    # [m] and until the robot has travelled this far: drift grows with travel
+    drift: 0.08             # [m a metre travelled] added to a remembered point's margin (measured in the
+                            # arena's corners: 6-10 cm of odometry drift in about 1.2 m of reversing and turning)
     stuck_after: 2.0        # [s] the guard holding the robot (nothing, or under 2 cm/s), or an interruptible
                             # behaviour standing still, this long raises Stuck
   planner:                  # the motion planner thread, on `map` (frontier exploration)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rugbot_autonomy/collision_guard.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,9 +9,9 @@ namespace rugbot_autonomy {
 
 void CollisionGuardParams::validate() const {
   if (!(min_x < max_x && min_y < max_y && margin >= 0.0 && horizon > 0.0 && step > 0.0 && step <= horizon &&
-        memory > 0.0 && memory_distance > 0.0 && max_range > 0.0))
-    throw std::invalid_argument("guard: footprint min < max, margin >= 0, 0 < step <= horizon, memory, "
-                                "memory_distance and max_range > 0");
+        memory > 0.0 && memory_distance > 0.0 && max_range > 0.0 && drift >= 0.0))
+    throw std::invalid_argument("guard: footprint min < max, margin >= 0, drift >= 0, 0 < step <= horizon, "
+                                "memory, memory_distance and max_range > 0");
 }
 
 CollisionGuard::CollisionGuard(const CollisionGuardParams& params, const TrackGeometry& geometry)
@@ -74,49 +75,58 @@ struct Arc {
 };
 }  // namespace
 
-std::vector<std::pair<double, double>> CollisionGuard::nearby(const Pose2D& pose, double speed, Box* box) const {
+std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, double speed, Box* box) const {
   const CollisionGuardParams& p = params_;
   const double m = p.margin;
   const double reach =
-      std::hypot(std::max(-p.min_x, p.max_x), std::max(-p.min_y, p.max_y)) + m + speed * p.horizon;
+      std::hypot(std::max(-p.min_x, p.max_x), std::max(-p.min_y, p.max_y)) + m + speed * p.horizon +
+      p.drift * p.memory_distance;
   // Each side's margin, shrunk to the gap of what is already nearer than it. A point beside a
   // corner counts against the side with the larger gap: that side shrinks least.
   double front = m, back = m, left = m, right = m;
-  std::vector<std::pair<double, double>> pts;
-  for (const Memory& mem : scans_)
+  std::vector<Near> pts;
+  for (const Memory& mem : scans_) {
+    const double drift = p.drift * (odometer_ - mem.odometer);
     for (std::size_t k = 0; k < mem.x.size(); ++k) {
       double lx, ly;
       toLocal(pose, mem.x[k], mem.y[k], &lx, &ly);
       if (lx * lx + ly * ly > reach * reach) continue;
       const double gx = std::max(lx - p.max_x, p.min_x - lx), gy = std::max(ly - p.max_y, p.min_y - ly);
       if (gx <= 0.0 && gy <= 0.0) continue;  // inside the body now
-      pts.emplace_back(lx, ly);
+      pts.push_back(Near{lx, ly, drift});
       if (gx >= m || gy >= m) continue;  // outside the grown box
       if (gx > gy)
         (lx > 0.0 ? front : back) = std::min(lx > 0.0 ? front : back, gx);
       else
         (ly > 0.0 ? left : right) = std::min(ly > 0.0 ? left : right, gy);
     }
+  }
   // A hair less than the gap, so that the pose itself is clear and keeping the distance is too.
   constexpr double kHair = 1e-3;
   auto shrink = [](double g) { return std::max(0.0, g - kHair); };
   *box = Box{p.min_x - (back < m ? shrink(back) : m), p.max_x + (front < m ? shrink(front) : m),
              p.min_y - (right < m ? shrink(right) : m), p.max_y + (left < m ? shrink(left) : m)};
+  // The drift margin, like the margin, may keep a gap but not close it.
+  for (Near& n : pts) {
+    const double gap = std::max({n.x - box->max_x, box->min_x - n.x, n.y - box->max_y, box->min_y - n.y});
+    n.extra = std::clamp(std::min(n.extra, gap - kHair), 0.0, n.extra);
+  }
   return pts;
 }
 
-bool CollisionGuard::clear(const std::vector<std::pair<double, double>>& pts, const Box& box, double v,
-                           double w) const {
+bool CollisionGuard::clear(const std::vector<Near>& pts, const Box& box, double v, double w) const {
   for (double t = params_.step; t <= params_.horizon + 1e-9; t += params_.step) {
     // The body's pose after t on the arc, relative to now.
     const double yaw = w * t;
     const double px = std::abs(w) < 1e-6 ? v * t : v / w * std::sin(yaw);
     const double py = std::abs(w) < 1e-6 ? 0.0 : v / w * (1.0 - std::cos(yaw));
     const double c = std::cos(yaw), s = std::sin(yaw);
-    for (const auto& [x, y] : pts) {
-      const double dx = x - px, dy = y - py;
+    for (const Near& n : pts) {
+      const double dx = n.x - px, dy = n.y - py;
       const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
-      if (lx > box.min_x && lx < box.max_x && ly > box.min_y && ly < box.max_y) return false;
+      if (lx > box.min_x - n.extra && lx < box.max_x + n.extra && ly > box.min_y - n.extra &&
+          ly < box.max_y + n.extra)
+        return false;
     }
   }
   return true;

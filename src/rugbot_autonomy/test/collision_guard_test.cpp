@@ -156,3 +156,20 @@ TEST(CollisionGuard, WhatItSawIsKeptWhileTheRobotStandsAndForgottenAfterItTravel
   for (int k = 1; k <= 31; ++k) guard.addScan(s, Pose2D{-0.1 * k, 0.0, M_PI}, 30.0 + 0.1 * k);
   EXPECT_EQ(guard.points(), 0u);
 }
+
+TEST(CollisionGuard, APointSeenLongerAgoIsGivenMoreRoomForTheOdometrysDrift) {
+  // A box seen 0.7 m ahead; the robot turns round and drives 1 m away from it, looking away, then
+  // reverses towards it. With 8 cm a metre of drift the box needs 3 + 8 cm of room, not 3.
+  auto run = [](double drift) {
+    CollisionGuardParams p;
+    p.drift = drift;
+    CollisionGuard guard(p);
+    guard.addScan(boxAheadScan(), Pose2D{}, 0.0);
+    for (int k = 0; k <= 10; ++k) guard.addScan(emptyScan(), Pose2D{-0.1 * k, 0.0, M_PI}, 0.1 * (k + 1));
+    // Facing away with the rear (0.30 m behind base_link) 0.21 m from the box: reversing at 0.25 m/s
+    // for the 0.6 s horizon leaves 6 cm, outside the 3 cm margin, inside margin and drift.
+    return guard.safe(TrackGeometry{}.command(-0.25, 0.0), Pose2D{0.19, 0.0, M_PI});
+  };
+  EXPECT_TRUE(run(0.0));
+  EXPECT_FALSE(run(0.08));
+}

@@ -18,6 +18,7 @@ struct CollisionGuardParams {
   double step = 0.1;         ///< [s] in steps of this
   double memory = 60.0;      ///< [s] scans are remembered at most this long (the laser cannot see beside and behind)
   double memory_distance = 3.0;  ///< [m] and until the laser has travelled this far since: drift grows with travel, not time
+  double drift = 0.08;       ///< [m per m travelled since a point was seen] grown onto its margin: odometry's drift
   double max_range = 1.5;    ///< [m] farther returns cannot be reached within the horizon
   void validate() const;
 };
@@ -27,7 +28,9 @@ struct CollisionGuardParams {
  * turning near a wall swings its rear corners into space the laser last saw seconds ago. The
  * guard remembers recent scan points in the odometry frame and checks a command by moving the
  * body's box along its arc for `horizon`; a command that would touch a point is replaced by the
- * nearest safe one of a few: less turn, then less speed. A point already within the margin of a
+ * nearest safe one of a few: less turn, then less speed. The memory is in the odometry frame,
+ * which drifts as the belts slip, so a point's margin grows with the travel since it was seen
+ * (`drift`). A point already within the margin of a
  * side shrinks that side's margin to its gap, so the robot may keep its distance from a wall it is
  * scraping past (driving along it, or away) but not close it; only points inside the body itself
  * are ignored (noise, or a touch that only moving away resolves). Where a new scan looks, older
@@ -56,14 +59,18 @@ class CollisionGuard {
   struct Box {
     double min_x, max_x, min_y, max_y;
   };
+  /** @brief A remembered point in base_link, and how much farther than `box` it must stay. */
+  struct Near {
+    double x, y, extra;
+  };
   /**
    * @brief Remembered points within reach of the body at `speed` [m/s], in base_link, outside the
    * body now; `box` gets the body grown by the margin, each side shrunk to the gap of the points
-   * already within its margin.
+   * already within its margin. A point's extra is its drift, at most its gap outside `box` now.
    */
-  std::vector<std::pair<double, double>> nearby(const Pose2D& pose, double speed, Box* box) const;
-  /** @brief Whether the arc (v [m/s], w [rad/s]) keeps `box` off `pts` (base_link). */
-  bool clear(const std::vector<std::pair<double, double>>& pts, const Box& box, double v, double w) const;
+  std::vector<Near> nearby(const Pose2D& pose, double speed, Box* box) const;
+  /** @brief Whether the arc (v [m/s], w [rad/s]) keeps `box`, grown by each point's extra, off it. */
+  bool clear(const std::vector<Near>& pts, const Box& box, double v, double w) const;
 
   struct Memory {
     double time;

@@ -171,6 +171,7 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("guard/horizon", guard_params_.horizon, guard_params_.horizon);
   pnh.param("guard/memory", guard_params_.memory, guard_params_.memory);
   pnh.param("guard/memory_distance", guard_params_.memory_distance, guard_params_.memory_distance);
+  pnh.param("guard/drift", guard_params_.drift, guard_params_.drift);
   pnh.param("guard/stuck_after", guard_stuck_after_, guard_stuck_after_);
   pnh.param("track_width", geometry_.track_width, geometry_.track_width);
   guard_params_.validate();
