@@ -62,9 +62,8 @@ if(CATKIN_ENABLE_TESTING)
   )
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
-  # The behaviours on the full simulated stack (Bullet, sim time). autonomy_sim_arena.test (5
-  # sim-minutes without a collision) is run by hand until it passes every time: see README.md.
-  foreach(scenario dead_end ditch victim)
+  # The behaviours on the full simulated stack (Bullet, sim time); the arena is 5 sim-minutes.
+  foreach(scenario dead_end ditch victim arena)
     add_rostest(test/autonomy_sim_${scenario}.test)
   endforeach()
   add_rostest_gtest(${PROJECT_NAME}_autonomy_rostest test/autonomy.test test/autonomy_rostest.cpp)
