@@ -67,12 +67,26 @@ class CubeHil(unittest.TestCase):
         # rospy drops what a publisher sends before the subscriber has connected; on a loaded
         # machine that took the first second of the drive (CI measured 0.25 m instead of 0.53 m).
         self.wait_for(lambda: self.pub.get_num_connections() > 0, "the Cube driver to subscribe to track_cmd")
+        # Up to speed first: how long that takes from a cold start depends on the machine (CI once
+        # measured 0.25-0.31 m in the first 2 s where this machine gives 0.53 m), so it gets a
+        # bound of its own, and the distance is measured at speed.
+        t_start = rospy.Time.now().to_sec()
+        end = t_start + 5.0
+        while rospy.Time.now().to_sec() < end and not rospy.is_shutdown():
+            self.pub.publish(TrackCommand(left=0.3, right=0.3))
+            with self.lock:
+                speed = math.hypot(self.truth.twist.twist.linear.x, self.truth.twist.twist.linear.y)
+            if speed > 0.25:
+                break
+            time.sleep(0.05)
+        rospy.loginfo("hil: up to 0.25 m/s after %.2f s (sim)", rospy.Time.now().to_sec() - t_start)
+        self.assertGreater(speed, 0.25, "the robot did not follow track_cmd within 5 s (sim)")
         x0, y0, yaw0, ox0, oyaw0 = self.snapshot()
         self.drive(0.3, 0.3, 2.0)
         x1, y1, yaw1, ox1, oyaw1 = self.snapshot()
         travelled = math.hypot(x1 - x0, y1 - y0)
         rospy.loginfo("hil: forward 0.3 m/s for 2 s: ground truth %.3f m, driver odometry %.3f m", travelled, ox1 - ox0)
-        self.assertGreater(travelled, 0.45)   # 0.6 m less the acceleration and the lag of the line
+        self.assertGreater(travelled, 0.5)   # 0.6 m at speed, less the lag of the line
         self.assertLess(travelled, 0.7)
         self.assertAlmostEqual(ox1 - ox0, travelled, delta=0.05)
         self.drive(-0.25, 0.25, 2.0)
