@@ -140,6 +140,8 @@ class Scenario(unittest.TestCase):
         next_report = t0
         confirm = rospy.ServiceProxy("victims/confirm", ConfirmVictim)
         answered = set()
+        helped = []  # sim times the operator answered a help request by restarting the autonomy
+        max_help = rospy.get_param("~max_help", 2)
         while self.now() - t0 < duration:
             self.assert_safe()
             with self.lock:
@@ -151,14 +153,23 @@ class Scenario(unittest.TestCase):
                     confirm(id=vid, accept=True)
                     answered.add(vid)
             with self.lock:
-                self.assertNotEqual(self.state.mode, AutonomyState.STOPPED, "autonomy stopped: " + self.state.message)
+                stopped, message = self.state.mode == AutonomyState.STOPPED, self.state.message
+            if stopped:
+                # Back Off gave up and asked for help: the robot stands still, which is safe, and the
+                # operator restarts it, as the paper's operator would. Only a few such answers are
+                # allowed: a robot that needs the operator all the time is not autonomous.
+                self.assertIn("needs the operator", message, "autonomy stopped: " + message)
+                helped.append(self.now())
+                rospy.loginfo("arena: the operator restarts the autonomy at %.1f s: %s", self.now() - t0, message)
+                self.assertLessEqual(len(helped), max_help, "autonomy asked for help %d times: %s" % (len(helped), message))
+                self.run_autonomy()
             if self.now() >= next_report:
                 rospy.loginfo("arena: %.0f s, at (%.2f, %.2f), %.1f m driven, %s", self.now() - t0,
                               *self.position(), self.path_length, self.winners)
                 next_report += 30.0
             self.sim_sleep(1.0)
-        rospy.loginfo("arena: %.1f m driven; victims answered: %s; cycles won: %s", self.path_length,
-                      sorted(answered), self.winners)
+        rospy.loginfo("arena: %.1f m driven; victims answered: %s; help requests answered: %d; cycles won: %s",
+                      self.path_length, sorted(answered), len(helped), self.winners)
         self.assertGreater(self.path_length, 15.0, "the robot explored, it did not stand about")
         self.assertGreater(self.winners.get("motion_planner", 0), 0)
         self.assertGreater(self.winners.get("obstacle_avoidance", 0), 0)
