@@ -178,10 +178,8 @@ autonomy:                   # rugbot_autonomy/autonomy
     blacklist_radius: 0.5   # [m]
 
 slam:                       # rugbot_mapping/slam
-  # The matcher is off (the map is built on odometry) until it beats odometry in the simulator:
-  # see src/rugbot_mapping/README.md.
-  matcher_levels: 0
-  loop_candidates: 0
+  matching: true            # false: the map on odometry alone (src/rugbot_mapping/README.md)
+  loop_candidates: 3        # tried per search (0: no loop closure)
   map_rate: 1.0             # [Hz]
 
 victim_tracker:             # rugbot_victims/victim_tracker

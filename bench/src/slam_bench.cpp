@@ -160,8 +160,10 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     const Result mrpt = runMrpt(log);
     report("MRPT ICP-SLAM", mrpt, seconds, relations);
-    std::printf("slam_bench: GraphSlam %.1fx real time (target 75x), %.2fx MRPT ICP-SLAM's speed\n", seconds / ours.wall,
-                mrpt.wall / ours.wall);
+    const RelationErrors e = relationErrors(ours.trajectory, relations);
+    std::printf("slam_bench: GraphSlam %.1fx real time (target 75x), %.2fx MRPT ICP-SLAM's speed; translation %.4f m "
+                "(goal: below Cartographer's 0.0229 m)\n",
+                seconds / ours.wall, mrpt.wall / ours.wall, e.translation_mean);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "slam_bench: %s\n", e.what());
     return 1;

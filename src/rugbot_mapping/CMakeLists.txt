@@ -21,6 +21,7 @@ add_library(${PROJECT_NAME}_core
   src/relation_metric.cpp
   src/pose_graph.cpp
   src/graph_slam.cpp
+  src/icp_matcher.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
 
@@ -38,6 +39,9 @@ add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_core_test test/mapping_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
+  # One lap of the yellow arena in the simulator: walls and pose against the world.
+  find_package(rostest REQUIRED)
+  add_rostest(test/slam_sim_lap.test)
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets slam_offline

@@ -20,6 +20,9 @@
   <depend>tf2_ros</depend>
   <build_depend>pluginlib</build_depend>
   <exec_depend>pluginlib</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>rugbot_driver</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

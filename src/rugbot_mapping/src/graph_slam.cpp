@@ -9,6 +9,16 @@ namespace rugbot_mapping {
 
 void GraphSlamParams::validate() const {
   front.validate();
+  icp.validate();
+  if (icp_keyframes < 1) throw std::invalid_argument("slam: icp_keyframes must be >= 1");
+  if (!(doubt_jump > 0.0 && doubt_turn > 0.0)) throw std::invalid_argument("slam: doubt_jump and doubt_turn must be > 0");
+  if (doubt_max_run < 0 || !(doubt_below >= 0.0 && doubt_below <= recover_below && recover_window > 0.0 && recover_angle_window > 0.0))
+    throw std::invalid_argument("slam: doubt_below in [0, recover_below], doubt_max_run >= 0, recovery windows > 0");
+  if (!(loop_window_growth >= 0.0 && loop_max_window >= loop_window))
+    throw std::invalid_argument("slam: loop_window_growth >= 0 and loop_max_window >= loop_window");
+  if (!(loop_sigma > 0.0)) throw std::invalid_argument("slam: loop_sigma must be > 0");
+  if (!(loop_max_chi2 > 0.0)) throw std::invalid_argument("slam: loop_max_chi2 must be > 0");
+  if (!(loop_min_inliers >= 0.0 && loop_min_inliers < 1.0)) throw std::invalid_argument("slam: loop_min_inliers must be in [0, 1)");
   if (!(keyframe_distance > 0.0 && keyframe_angle > 0.0)) throw std::invalid_argument("slam: keyframe thresholds must be > 0");
   if (local_keyframes < 1 || loop_min_separation < 1 || loop_candidates < 0 || loop_every < 1)
     throw std::invalid_argument("slam: local_keyframes, loop_min_separation >= 1, loop_candidates >= 0");
@@ -17,7 +27,7 @@ void GraphSlamParams::validate() const {
 }
 
 GraphSlam::GraphSlam(const GraphSlamParams& params)
-    : params_(params), matcher_(params.front.matcher), local_(params.front.grid) {
+    : params_(params), matcher_(params.front.matcher), icp_(params.icp), local_(params.front.grid) {
   params_.validate();
 }
 
@@ -27,6 +37,13 @@ OccupancyGrid GraphSlam::submap(int first, int last, double resolution) const {
   OccupancyGrid m(g);
   for (int k = std::max(0, first); k <= last && k < static_cast<int>(scans_.size()); ++k) m.insert(scans_[k], graph_.poses()[k]);
   return m;
+}
+
+LineCloud GraphSlam::lines(int first, int last) const {
+  LineCloud cloud;
+  for (int k = std::max(0, first); k <= last && k < static_cast<int>(scans_.size()); ++k) cloud.add(scans_[k], graph_.poses()[k]);
+  cloud.index();
+  return cloud;
 }
 
 void GraphSlam::rebuildLocalMap() {
@@ -49,17 +66,30 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
     graph_.addNode(Pose2D{});
     scans_.push_back(pts);
     local_.insert(pts, Pose2D{});
+    recent_ = lines(0, 0);
     records_.push_back({time, 0, Pose2D{}});
     last_pose_ = Pose2D{};
     last_odometry_ = odometry;
     return true;
   }
   const Pose2D prior = last_pose_ * last_odometry_.between(odometry);
-  const Pose2D pose = matcher_.match(local_, pts, prior);
-  last_pose_ = pose;
-  last_odometry_ = odometry;
+  double inliers = 1.0;
+  const Pose2D pose = params_.matching ? matchFrontEnd(pts, prior, &inliers) : prior;
   const int kf = static_cast<int>(scans_.size()) - 1;
   const Pose2D from_kf = graph_.poses()[kf].between(pose);
+  const Pose2D correction = prior.between(pose);
+  const bool jumped = std::hypot(correction.x, correction.y) > params_.doubt_jump || std::abs(correction.theta) > params_.doubt_turn;
+  if ((inliers < params_.doubt_below || jumped) && ++doubtful_run_ <= params_.doubt_max_run) {
+    // A scan that fits nothing, or fits only far from where odometry puts it (the Intel log
+    // repeats stale scans with fresh odometry): it gets a pose but neither the map nor the next
+    // prior, which starts again from the last good scan.
+    ++doubtful_;
+    records_.push_back({time, kf, from_kf});
+    return true;
+  }
+  doubtful_run_ = 0;
+  last_pose_ = pose;
+  last_odometry_ = odometry;
   if (std::hypot(from_kf.x, from_kf.y) < params_.keyframe_distance && std::abs(from_kf.theta) < params_.keyframe_angle) {
     records_.push_back({time, kf, from_kf});
     local_.insert(pts, pose);
@@ -75,8 +105,9 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
   graph_.addEdge(e);
   scans_.push_back(std::move(pts));
   records_.push_back({time, id, Pose2D{}});
+  travel_ += std::hypot(from_kf.x, from_kf.y);
   const std::size_t before = loops_;
-  if (id % params_.loop_every == 0) closeLoops(id);
+  if (params_.matching && id % params_.loop_every == 0) closeLoops(id);
   if (loops_ != before) {
     last_pose_ = graph_.poses()[id];  // the graph moved the robot
     rebuildLocalMap();
@@ -85,15 +116,34 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
   } else {
     local_.insert(scans_.back(), pose);
   }
+  recent_ = lines(id - params_.icp_keyframes + 1, id);
   return true;
 }
 
-bool GraphSlam::correlativeSearch(const OccupancyGrid& coarse, const ScanPoints& scan, const Pose2D& guess, Pose2D* best) const {
+Pose2D GraphSlam::matchFrontEnd(const ScanPoints& scan, const Pose2D& prior, double* inliers) {
+  IcpResult fit;
+  const Pose2D pose = icp_.match(recent_, scan, prior, &fit);
+  *inliers = fit.inliers;
+  if (fit.inliers >= params_.recover_below) return pose;
+  // Gauss-Newton found a poor local optimum (odometry is worst in a fast turn): search the window
+  // around the prior exhaustively and keep what fits better.
+  Pose2D found;
+  if (!correlativeSearch(local_, scan, prior, params_.recover_window, params_.recover_angle_window, &found)) return pose;
+  IcpResult again;
+  const Pose2D other = icp_.match(recent_, scan, matcher_.match(local_, scan, found), &again);
+  if (again.inliers <= fit.inliers) return pose;
+  ++recoveries_;
+  *inliers = again.inliers;
+  return other;
+}
+
+bool GraphSlam::correlativeSearch(const OccupancyGrid& coarse, const ScanPoints& scan, const Pose2D& guess, double window,
+                                  double angle_window, Pose2D* best) const {
   // Brute force over the window at the coarse map's cell size, 0.02 rad in angle: how many hit
   // endpoints land on occupied cells. The occupied cells are copied once into a byte grid with a
   // margin of the window, so the inner loop is one load per endpoint and offset.
   const double res = coarse.resolution();
-  const int steps = static_cast<int>(params_.loop_window / res);
+  const int steps = static_cast<int>(window / res);
   const int w = coarse.width() + 2 * steps, h = coarse.height() + 2 * steps;
   std::vector<uint8_t> occupied(static_cast<std::size_t>(w) * h, 0);
   for (int j = 0; j < coarse.height(); ++j)
@@ -101,7 +151,7 @@ bool GraphSlam::correlativeSearch(const OccupancyGrid& coarse, const ScanPoints&
       occupied[static_cast<std::size_t>(j + steps) * w + i + steps] = coarse.logOdds(i, j) > 0.0f;
   double best_score = -1.0;
   std::vector<int> cells;
-  for (double da = -params_.loop_angle_window; da <= params_.loop_angle_window + 1e-9; da += 0.02) {
+  for (double da = -angle_window; da <= angle_window + 1e-9; da += 0.02) {
     const double th = guess.theta + da, c = std::cos(th), s = std::sin(th);
     cells.clear();
     for (std::size_t k = 0; k < scan.x.size(); ++k) {
@@ -127,10 +177,13 @@ bool GraphSlam::correlativeSearch(const OccupancyGrid& coarse, const ScanPoints&
 
 void GraphSlam::closeLoops(int current) {
   const Pose2D here = graph_.poses()[current];
+  // Drift grows with the distance since the last closure, and so does the search.
+  const double window = std::min(params_.loop_max_window, params_.loop_window + params_.loop_window_growth * travel_);
+  const double radius = params_.loop_radius + window - params_.loop_window;
   std::vector<std::pair<double, int>> near;
   for (int j = 0; j + params_.loop_min_separation < current; ++j) {
     const double d = std::hypot(graph_.poses()[j].x - here.x, graph_.poses()[j].y - here.y);
-    if (d < params_.loop_radius) near.push_back({d, j});
+    if (d < radius) near.push_back({d, j});
   }
   std::sort(near.begin(), near.end());
   // Candidates far apart along the trajectory: the nearest, then the nearest not beside it.
@@ -141,20 +194,32 @@ void GraphSlam::closeLoops(int current) {
     tried.push_back(j);
     const OccupancyGrid coarse = submap(j - 8, j + 8, 0.1), fine = submap(j - 8, j + 8, params_.front.grid.resolution);
     Pose2D found;
-    if (!correlativeSearch(coarse, scans_[current], here, &found)) continue;
+    if (!correlativeSearch(coarse, scans_[current], here, window, params_.loop_angle_window, &found)) continue;
     double score = 0.0;
     found = matcher_.match(fine, scans_[current], found, &score);
     if (score < params_.loop_min_score) continue;
+    IcpResult icp;
+    found = icp_.match(lines(j - 8, j + 8), scans_[current], found, &icp);
+    if (!icp.converged || icp.inliers < params_.loop_min_inliers) continue;
     PoseEdge e;
     e.from = j;
     e.to = current;
     e.measurement = graph_.poses()[j].between(found);
-    e.information = Eigen::Vector3d(1 / (0.05 * 0.05), 1 / (0.05 * 0.05), 1 / (0.02 * 0.02)).asDiagonal();
+    // The match's own shape: a corridor pins the closure across, not along.
+    e.information = icp.hessian * (2.0 / (params_.loop_sigma * params_.loop_sigma));
     e.robust = true;
     graph_.addEdge(e);
     ++loops_;
+    travel_ = 0.0;
   }
-  if (!tried.empty() && graph_.edges().back().to == current && graph_.edges().back().from != current - 1) graph_.optimize(10);
+  if (!tried.empty() && graph_.edges().back().to == current && graph_.edges().back().from != current - 1) {
+    graph_.optimize(10);
+    const int wrong = graph_.removeOutliers(params_.loop_max_chi2);
+    if (wrong > 0) {
+      rejected_ += wrong;
+      graph_.optimize(10);
+    }
+  }
 }
 
 std::vector<StampedPose> GraphSlam::trajectory() const {

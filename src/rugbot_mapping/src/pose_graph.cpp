@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rugbot_mapping/pose_graph.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Sparse>
@@ -11,6 +12,21 @@ namespace rugbot_mapping {
 int PoseGraph::addNode(const Pose2D& initial) {
   poses_.push_back(initial);
   return static_cast<int>(poses_.size()) - 1;
+}
+
+namespace {
+double chi2(const PoseEdge& e, const std::vector<Pose2D>& poses) {
+  const Pose2D err = e.measurement.between(poses[e.from].between(poses[e.to]));
+  const Eigen::Vector3d r(err.x, err.y, err.theta);
+  return r.dot(e.information * r);
+}
+}  // namespace
+
+int PoseGraph::removeOutliers(double max_chi2) {
+  const std::size_t before = edges_.size();
+  edges_.erase(std::remove_if(edges_.begin(), edges_.end(), [&](const PoseEdge& e) { return e.robust && chi2(e, poses_) > max_chi2; }),
+               edges_.end());
+  return static_cast<int>(before - edges_.size());
 }
 
 double PoseGraph::optimize(int iterations) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 namespace rugbot_mapping {
@@ -18,10 +19,12 @@ std::vector<Relation> readRelations(const std::string& path) {
 
 RelationErrors relationErrors(const std::vector<StampedPose>& trajectory, const std::vector<Relation>& relations,
                               double tolerance) {
+  // The nearest pose in time, not the first within tolerance: the Intel log has bursts of scans
+  // a millisecond apart, each 5 cm from the last.
   auto find = [&](double t, Pose2D* pose) {
-    auto it = std::lower_bound(trajectory.begin(), trajectory.end(), t - tolerance,
-                               [](const StampedPose& s, double v) { return s.time < v; });
-    if (it == trajectory.end() || it->time > t + tolerance) return false;
+    auto it = std::lower_bound(trajectory.begin(), trajectory.end(), t, [](const StampedPose& s, double v) { return s.time < v; });
+    if (it != trajectory.begin() && (it == trajectory.end() || t - std::prev(it)->time < it->time - t)) --it;
+    if (it == trajectory.end() || std::abs(it->time - t) > tolerance) return false;
     *pose = it->pose;
     return true;
   };

@@ -47,8 +47,7 @@ int main(int argc, char** argv) {
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--odometry-only") {  // the baseline: the map built on odometry alone
-      params.front.matcher.levels = 0;
-      params.loop_candidates = 0;
+      params.matching = false;
       continue;
     }
     if (i + 1 >= argc) return usage();
@@ -104,10 +103,11 @@ int main(int argc, char** argv) {
     const std::vector<StampedPose> trajectory = slam.trajectory();
     writeTum(trajectory, out + "/trajectory.tum");
     slam.map().save(out + "/map");
-    std::printf("slam_offline: %zu scans (%zu skipped, %zu keyframes, %zu loop closures) of %.0f s in %.1f s: %.1fx real time; "
+    std::printf("slam_offline: %zu scans (%zu skipped, %zu kept out of the map, %zu searched again), %zu keyframes, "
+                "%zu loop closures (%zu dropped as outliers), %.0f s of log in %.1f s: %.1fx real time; "
                 "wrote %s/{trajectory.tum,map.pgm,map.yaml}\n",
-                trajectory.size(), slam.skipped(), slam.keyframes(), slam.loopClosures(), last_stamp - first_stamp, wall,
-                (last_stamp - first_stamp) / wall, out.c_str());
+                trajectory.size(), slam.skipped(), slam.doubtful(), slam.recoveries(), slam.keyframes(), slam.loopClosures(),
+                slam.rejectedClosures(), last_stamp - first_stamp, wall, (last_stamp - first_stamp) / wall, out.c_str());
     if (!relations.empty()) {
       const RelationErrors e = relationErrors(trajectory, readRelations(relations));
       std::printf("relation errors (%zu relations, %zu without poses): translation %.4f +- %.4f m, rotation %.3f +- %.3f deg\n",

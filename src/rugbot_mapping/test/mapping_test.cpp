@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The grid marks free and occupied cells; maps survive a save; the matcher recovers known
-// offsets on synthetic scans of a room; bad scans are skipped with a count; the relation metric
+// The grid marks free and occupied cells; maps survive a save; the grid matcher and ICP recover
+// known offsets on synthetic scans of a room; bad scans are skipped with a count; the relation metric
 // on hand-made trajectories.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
+#include "rugbot_mapping/icp_matcher.h"
 #include "rugbot_mapping/occupancy_grid.h"
 #include "rugbot_mapping/relation_metric.h"
 #include "rugbot_mapping/scan_matcher.h"
@@ -102,6 +103,47 @@ TEST(ScanMatcher, RecoversKnownOffsetsInARoom) {
   }
 }
 
+TEST(IcpMatcher, RecoversKnownOffsetsInARoomToAMillimetre) {
+  std::mt19937 rng(5);
+  LineCloud reference;
+  reference.add(ScanSlam::points(roomScan(Pose2D{}, 360, 2 * M_PI, &rng), 20.0, 20.0), Pose2D{});
+  reference.index();
+  ASSERT_GT(reference.size(), 300u) << "walls are lines";
+  const IcpMatcher icp{IcpParams()};
+  const Pose2D truth{0.3, -0.2, 0.15};
+  for (const Pose2D& error : {Pose2D{0.10, 0.0, 0.0}, Pose2D{-0.08, 0.12, 0.0}, Pose2D{0.0, 0.0, 0.08}, Pose2D{0.12, -0.1, -0.06}}) {
+    const Pose2D start{truth.x + error.x, truth.y + error.y, truth.theta + error.theta};
+    IcpResult r;
+    const Pose2D got = icp.match(reference, ScanSlam::points(roomScan(truth, 360, 2 * M_PI, &rng), 20.0, 20.0), start, &r);
+    EXPECT_TRUE(r.converged);
+    EXPECT_NEAR(got.x, truth.x, 0.003) << "offset " << error.x << ", " << error.y << ", " << error.theta;
+    EXPECT_NEAR(got.y, truth.y, 0.003);
+    EXPECT_NEAR(got.theta, truth.theta, 0.002);
+    EXPECT_GT(r.inliers, 0.9);
+    EXPECT_GT(r.conditioning, 0.2) << "a room pins both directions";
+  }
+}
+
+TEST(IcpMatcher, ACorridorPinsTheMatchAcrossButNotAlong) {
+  // Two parallel walls 2 m apart along x, 40 m long: nothing says where along them the scan is.
+  ScanPoints wall;
+  for (int k = -100; k <= 100; ++k)
+    for (double y : {-1.0, 1.0}) {
+      wall.x.push_back(0.05 * k);
+      wall.y.push_back(y);
+      wall.hit.push_back(true);
+    }
+  LineCloud reference;
+  reference.add(wall, Pose2D{});
+  reference.index();
+  IcpResult r;
+  const Pose2D got = IcpMatcher{IcpParams()}.match(reference, wall, Pose2D{0.03, 0.05, 0.02}, &r);
+  EXPECT_NEAR(got.y, 0.0, 0.002);
+  EXPECT_NEAR(got.theta, 0.0, 0.002);
+  EXPECT_LT(r.conditioning, 0.01);
+  EXPECT_GT(r.hessian(1, 1), 100 * r.hessian(0, 0)) << "across the corridor, not along it";
+}
+
 TEST(ScanSlam, AnyBeamCountAndBadScansAreSkippedWithACount) {
   SlamParams p;
   ScanSlam slam(p);
@@ -133,6 +175,16 @@ TEST(RelationMetric, ErrorsOfHandMadeTrajectories) {
   ASSERT_EQ(back.size(), 3u);
   EXPECT_NEAR(back[2].pose.theta, M_PI / 2, 1e-6);
   EXPECT_NEAR(back[1].time, 2.0, 1e-6);
+}
+
+TEST(RelationMetric, PicksTheNearestPoseInABurstOfScans) {
+  // Scans 0.5 ms apart, each 5 cm on (as in the Intel log): the one at the relation's time
+  // counts, not the first within the 1 ms tolerance.
+  std::vector<StampedPose> t;
+  for (int k = 0; k < 6; ++k) t.push_back({10.0 + 0.0005 * k, {0.05 * k, 0, 0}});
+  const RelationErrors e = relationErrors(t, {{10.0, 10.0015, {0.15, 0, 0}}, {10.0005, 10.0025, {0.2, 0, 0}}});
+  EXPECT_EQ(e.scored, 2u);
+  EXPECT_NEAR(e.translation_mean, 0.0, 1e-9);
 }
 
 }  // namespace
@@ -171,6 +223,46 @@ TEST(PoseGraph, ALoopClosureRemovesTheDriftOfASquareAndOutvotesAFalseOne) {
   EXPECT_NEAR(g.poses()[16].y, 0.0, 0.05);
   EXPECT_NEAR(g.poses()[8].x, 4.0, 0.3) << "the false closure pulled the far corner";
   EXPECT_NEAR(g.poses()[8].y, 4.0, 0.3);
+}
+
+TEST(PoseGraph, RemovesAClosureThatDisagreesWithTheRest) {
+  // A straight chain of 10 1-m steps, two closures that agree with it and one that does not.
+  PoseGraph g;
+  const Eigen::Matrix3d info = Eigen::Vector3d(2500, 2500, 10000).asDiagonal();
+  const Eigen::Matrix3d loop = Eigen::Vector3d(400, 400, 2500).asDiagonal();
+  g.addNode(Pose2D{});
+  for (int k = 1; k <= 10; ++k) {
+    g.addNode(Pose2D{1.0 * k, 0, 0});
+    g.addEdge({k - 1, k, Pose2D{1.0, 0, 0}, info});
+  }
+  for (const PoseEdge& e : {PoseEdge{0, 5, Pose2D{5.0, 0, 0}, loop, true}, PoseEdge{2, 9, Pose2D{7.0, 0, 0}, loop, true},
+                            PoseEdge{1, 8, Pose2D{5.0, 1.0, 0.3}, loop, true}})
+    g.addEdge(e);
+  g.optimize(20);
+  EXPECT_EQ(g.removeOutliers(25.0), 1);
+  EXPECT_EQ(g.edges().size(), 12u);
+  EXPECT_EQ(g.edges().back().from, 2) << "the false one went, the others stayed";
+  g.optimize(20);
+  EXPECT_NEAR(g.poses()[8].x, 8.0, 1e-3);
+  EXPECT_NEAR(g.poses()[8].y, 0.0, 1e-3);
+}
+
+TEST(GraphSlam, LeavesAStaleScanOutOfTheMap) {
+  // The Intel log repeats old scans with fresh odometry: such a scan fits only far from its prior.
+  std::mt19937 rng(4);
+  GraphSlam slam{GraphSlamParams{}};
+  for (int i = 0; i < 10; ++i) {
+    const Pose2D truth{0.05 * i, 0.0, 0.0};
+    ASSERT_TRUE(slam.add(roomScan(truth, 360, 2 * M_PI, &rng), truth, 0.1 * i));
+  }
+  const Pose2D now{0.5, 0.0, 0.6};  // a turn of 0.6 rad ...
+  ASSERT_TRUE(slam.add(roomScan(Pose2D{0.45, 0.0, 0.0}, 360, 2 * M_PI, &rng), now, 1.0));  // ... with the old scan
+  EXPECT_EQ(slam.doubtful(), 1u);
+  ASSERT_TRUE(slam.add(roomScan(now, 360, 2 * M_PI, &rng), now, 1.1));
+  EXPECT_EQ(slam.doubtful(), 1u);
+  const Pose2D got = slam.trajectory().back().pose;
+  EXPECT_NEAR(got.x, 0.5, 0.01);
+  EXPECT_NEAR(got.theta, 0.6, 0.01) << "the prior bridged the stale scan";
 }
 
 TEST(GraphSlam, ClosesALoopInARoomAndKeepsEveryScansPose) {

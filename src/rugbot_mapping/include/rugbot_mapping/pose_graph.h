@@ -29,6 +29,12 @@ class PoseGraph {
   void addEdge(const PoseEdge& edge) { edges_.push_back(edge); }
   /** @brief Gauss-Newton until the step is tiny or `iterations` are spent; returns the final chi^2. */
   double optimize(int iterations = 10);
+  /**
+   * @brief Removes the robust edges whose chi^2 at the current poses exceeds `max_chi2`: after an
+   * optimisation the right closures agree with the chain and each other, a false one stands out.
+   * @return how many were removed.
+   */
+  int removeOutliers(double max_chi2);
 
   const std::vector<Pose2D>& poses() const { return poses_; }
   Pose2D& pose(int i) { return poses_[i]; }

@@ -92,6 +92,7 @@ void SlamNodelet::onInit() {
   pnh.param("loop_candidates", p.loop_candidates, p.loop_candidates);
   pnh.param("loop_min_score", p.loop_min_score, p.loop_min_score);
   pnh.param("map_rate", map_rate, map_rate);
+  pnh.param("matching", p.matching, p.matching);
   pnh.param("matcher_levels", p.front.matcher.levels, p.front.matcher.levels);
   pnh.param("save_on_shutdown", save_on_shutdown_, save_on_shutdown_);
   try {

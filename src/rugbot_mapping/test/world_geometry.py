@@ -1,0 +1,59 @@
+"""The boxes of an SDF world that cut a horizontal plane, as 2D rectangles, for checks of maps
+against the world (models' and includes' collision boxes; includes resolve model:// under the
+world's models/ folder)."""
+import math
+import os
+import xml.etree.ElementTree as ET
+
+
+def _pose(text):
+    v = [float(x) for x in (text or "0 0 0 0 0 0").split()]
+    return v + [0.0] * (6 - len(v))
+
+
+def _compose(a, b):
+    """a * b for poses (x, y, z, yaw) (roll and pitch are zero in these worlds)."""
+    c, s = math.cos(a[3]), math.sin(a[3])
+    return (a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2], a[3] + b[3])
+
+
+def _boxes_of(model, pose):
+    for link in model.findall("link"):
+        lp = _pose(link.findtext("pose"))
+        link_pose = _compose(pose, (lp[0], lp[1], lp[2], lp[5]))
+        for col in link.findall("collision"):
+            size = col.find("geometry/box/size")
+            if size is None:
+                continue
+            cp = _pose(col.findtext("pose"))
+            yield _compose(link_pose, (cp[0], cp[1], cp[2], cp[5])), [float(x) for x in size.text.split()]
+
+
+def rectangles(world_file, height):
+    """[(cx, cy, yaw, half_x, half_y)] of the boxes whose vertical extent contains `height`."""
+    root = ET.parse(world_file).getroot().find("world")
+    models_dir = os.path.join(os.path.dirname(world_file), "models")
+    found = []
+    for model in root.findall("model"):
+        p = _pose(model.findtext("pose"))
+        found += list(_boxes_of(model, (p[0], p[1], p[2], p[5])))
+    for inc in root.findall("include"):
+        uri = inc.findtext("uri", "")
+        path = os.path.join(models_dir, uri.replace("model://", ""), "model.sdf")
+        if not os.path.exists(path):
+            continue
+        p = _pose(inc.findtext("pose"))
+        for model in ET.parse(path).getroot().findall("model"):
+            found += list(_boxes_of(model, (p[0], p[1], p[2], p[5])))
+    return [(c[0], c[1], c[3], s[0] / 2, s[1] / 2) for c, s in found
+            if c[2] - s[2] / 2 <= height <= c[2] + s[2] / 2]
+
+
+def distance(rects, x, y):
+    """Distance [m] from (x, y) to the nearest rectangle (0 inside one)."""
+    best = float("inf")
+    for cx, cy, yaw, hx, hy in rects:
+        c, s = math.cos(yaw), math.sin(yaw)
+        lx, ly = c * (x - cx) + s * (y - cy), -s * (x - cx) + c * (y - cy)
+        best = min(best, math.hypot(max(abs(lx) - hx, 0.0), max(abs(ly) - hy, 0.0)))
+    return best
