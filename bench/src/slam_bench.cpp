@@ -25,6 +25,7 @@
 
 #include "rugbot_mapping/graph_slam.h"
 #include "rugbot_mapping/relation_metric.h"
+#include "rugbot_mapping/ros_conversions.h"
 
 using namespace rugbot_mapping;
 
@@ -35,12 +36,6 @@ struct Input {
   Pose2D odometry;
   double time = 0.0;
 };
-
-Pose2D planar(const nav_msgs::Odometry& o) {
-  const auto& q = o.pose.pose.orientation;
-  return {o.pose.pose.position.x, o.pose.pose.position.y,
-          std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))};
-}
 
 /** Every scan that has odometry before it, with the latest odometry, in the bag's order. */
 std::vector<Input> readLog(const std::string& path, std::size_t limit) {
@@ -56,11 +51,7 @@ std::vector<Input> readLog(const std::string& path, std::size_t limit) {
     } else if (auto s = m.instantiate<sensor_msgs::LaserScan>()) {
       if (!have_odom) continue;
       Input in;
-      in.scan.ranges = s->ranges;
-      in.scan.angle_min = s->angle_min;
-      in.scan.angle_increment = s->angle_increment;
-      in.scan.range_min = s->range_min;
-      in.scan.range_max = s->range_max;
+      in.scan = planarScan(*s);
       in.odometry = odom;
       in.time = s->header.stamp.toSec();
       log.push_back(std::move(in));

@@ -150,6 +150,7 @@ bool GraphSlam::correlativeSearch(const OccupancyGrid& coarse, const ScanPoints&
     for (int i = 0; i < coarse.width(); ++i)
       occupied[static_cast<std::size_t>(j + steps) * w + i + steps] = coarse.logOdds(i, j) > 0.0f;
   double best_score = -1.0;
+  int best_spread = 0;
   std::vector<int> cells;
   for (double da = -angle_window; da <= angle_window + 1e-9; da += 0.02) {
     const double th = guess.theta + da, c = std::cos(th), s = std::sin(th);
@@ -166,8 +167,12 @@ bool GraphSlam::correlativeSearch(const OccupancyGrid& coarse, const ScanPoints&
         const int offset = dy * w + dx;
         int score = 0;
         for (int cell : cells) score += occupied[cell + offset];
-        if (score > best_score) {
+        // Ties go to the offset nearest the guess: along a corridor every offset scores the
+        // same, and the first one found would drag the pose to the window's edge.
+        const int spread = dx * dx + dy * dy;
+        if (score > best_score || (score == best_score && spread < best_spread)) {
           best_score = score;
+          best_spread = spread;
           *best = Pose2D{guess.x + dx * res, guess.y + dy * res, th};
         }
       }
@@ -201,6 +206,8 @@ void GraphSlam::closeLoops(int current) {
     IcpResult icp;
     found = icp_.match(lines(j - 8, j + 8), scans_[current], found, &icp);
     if (!icp.converged || icp.inliers < params_.loop_min_inliers) continue;
+    // Refinement that slid out of the searched window went along something featureless.
+    if (std::abs(found.x - here.x) > window || std::abs(found.y - here.y) > window) continue;
     PoseEdge e;
     e.from = j;
     e.to = current;

@@ -16,6 +16,7 @@
 
 #include "rugbot_mapping/graph_slam.h"
 #include "rugbot_mapping/relation_metric.h"
+#include "rugbot_mapping/ros_conversions.h"
 #include "rugbot_mapping/scan_slam.h"
 
 using namespace rugbot_mapping;
@@ -26,17 +27,6 @@ int usage() {
   return 2;
 }
 
-Pose2D planar(const nav_msgs::Odometry& o) {
-  const auto& q = o.pose.pose.orientation;
-  return {o.pose.pose.position.x, o.pose.pose.position.y, std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))};
-}
-
-double tiltOf(const nav_msgs::Odometry& o) {
-  const auto& q = o.pose.pose.orientation;
-  const double roll = std::atan2(2.0 * (q.w * q.x + q.y * q.z), 1.0 - 2.0 * (q.x * q.x + q.y * q.y));
-  const double pitch = std::asin(std::clamp(2.0 * (q.w * q.y - q.z * q.x), -1.0, 1.0));
-  return std::max(std::abs(roll), std::abs(pitch));
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,16 +72,11 @@ int main(int argc, char** argv) {
       if (!s) continue;
       ++done;
       if (!have_odom) continue;  // no prior yet
-      PlanarScan scan;
-      scan.ranges = s->ranges;
-      scan.angle_min = s->angle_min;
-      scan.angle_increment = s->angle_increment;
-      scan.range_min = s->range_min;
-      scan.range_max = s->range_max;
+      const PlanarScan scan = planarScan(*s);
       const double t = s->header.stamp.toSec();
       if (first_stamp < 0) first_stamp = t;
       last_stamp = t;
-      slam.add(scan, planar(odom), t, tiltOf(odom));
+      slam.add(scan, planar(odom), t, tiltOf(odom.pose.pose.orientation));
       if (done >= next_report) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::fprintf(stderr, "slam_offline: %3.0f%%  %zu of %zu scans  %.1f s of log in %.1f s (%.0fx real time)\n",

@@ -18,13 +18,12 @@
 #include <rugbot_msgs/SaveMap.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
-#include <tf2/LinearMath/Matrix3x3.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
 #include "rugbot_mapping/graph_slam.h"
+#include "rugbot_mapping/ros_conversions.h"
 
 namespace rugbot_mapping {
 
@@ -55,11 +54,6 @@ class SlamNodelet : public nodelet::Nodelet {
 };
 
 namespace {
-Pose2D planar(const geometry_msgs::Transform& t) {
-  double r, p, y;
-  tf2::Matrix3x3(tf2::Quaternion(t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w)).getRPY(r, p, y);
-  return {t.translation.x, t.translation.y, y};
-}
 /** $ROS_HOME (else ~/.ros)/rugbot/slam, as the other nodelets keep their files. */
 std::string defaultFolder() {
   const char* ros_home = std::getenv("ROS_HOME");
@@ -67,12 +61,6 @@ std::string defaultFolder() {
   return (ros_home ? std::string(ros_home) : std::string(home ? home : ".") + "/.ros") + "/rugbot/slam";
 }
 
-geometry_msgs::Quaternion yawQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
 }  // namespace
 
 void SlamNodelet::onInit() {
@@ -107,10 +95,8 @@ void SlamNodelet::onInit() {
   map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("slam/pose", 5);
   imu_sub_ = nh.subscribe<sensor_msgs::Imu>("imu/data", 10, [this](const sensor_msgs::Imu::ConstPtr& m) {
-    double r, pitch, y;
-    tf2::Matrix3x3(tf2::Quaternion(m->orientation.x, m->orientation.y, m->orientation.z, m->orientation.w)).getRPY(r, pitch, y);
     std::lock_guard<std::mutex> lock(mutex_);
-    tilt_ = std::max(std::abs(r), std::abs(pitch));
+    tilt_ = tiltOf(m->orientation);
   });
   scan_sub_ = nh.subscribe("scan_front", 5, &SlamNodelet::scanCb, this);
   save_srv_ = nh.advertiseService<rugbot_msgs::SaveMap::Request, rugbot_msgs::SaveMap::Response>(
@@ -130,12 +116,7 @@ void SlamNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
     const auto base = tf_buffer_->lookupTransform(odom_frame_, base_frame_, msg->header.stamp, ros::Duration(0.1));
     const auto mount = tf_buffer_->lookupTransform(base_frame_, msg->header.frame_id, ros::Time(0));
     const Pose2D laser = planar(base.transform) * planar(mount.transform);
-    PlanarScan scan;
-    scan.ranges = msg->ranges;
-    scan.angle_min = msg->angle_min;
-    scan.angle_increment = msg->angle_increment;
-    scan.range_min = msg->range_min;
-    scan.range_max = msg->range_max;
+    const PlanarScan scan = planarScan(*msg);
     double tilt;
     {
       std::lock_guard<std::mutex> lock(mutex_);
