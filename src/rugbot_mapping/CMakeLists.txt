@@ -30,6 +30,10 @@ add_executable(slam_offline src/slam_offline_main.cpp)
 target_include_directories(slam_offline PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(slam_offline ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
+# Scores any trajectory against a relation file (scripts/relation-errors).
+add_executable(relation_errors src/relation_errors_main.cpp)
+target_link_libraries(relation_errors ${PROJECT_NAME}_core)
+
 # Live SLAM as a nodelet.
 add_library(${PROJECT_NAME}_nodelets src/nodelets/slam_nodelet.cpp)
 target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
@@ -44,7 +48,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/slam_sim_lap.test)
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets slam_offline
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelets slam_offline relation_errors
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
