@@ -178,7 +178,11 @@ autonomy:                   # rugbot_autonomy/autonomy
     blacklist_radius: 0.5   # [m]
 
 slam:                       # rugbot_mapping/slam
-  matching: true            # false: the map on odometry alone (src/rugbot_mapping/README.md)
+  # The stack maps on odometry alone for now: with matching on, the arena scenario
+  # (autonomy_sim_arena) failed 2 runs of 5, each time by Back Off reversing blind after the
+  # collision guard forgot its memory; see docs/design-decisions.md. The SLAM itself is tested
+  # with matching on (rugbot_mapping/test/slam_sim_lap.test); set true to use it.
+  matching: false
   loop_candidates: 3        # tried per search (0: no loop closure)
   map_rate: 1.0             # [Hz]
 
