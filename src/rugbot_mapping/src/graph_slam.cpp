@@ -66,7 +66,7 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
     graph_.addNode(Pose2D{});
     scans_.push_back(pts);
     local_.insert(pts, Pose2D{});
-    recent_ = lines(0, 0);
+    if (params_.matching) recent_ = lines(0, 0);
     records_.push_back({time, 0, Pose2D{}});
     last_pose_ = Pose2D{};
     last_odometry_ = odometry;
@@ -116,7 +116,7 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
   } else {
     local_.insert(scans_.back(), pose);
   }
-  recent_ = lines(id - params_.icp_keyframes + 1, id);
+  if (params_.matching) recent_ = lines(id - params_.icp_keyframes + 1, id);  // the front end's reference
   return true;
 }
 

@@ -9,16 +9,6 @@
 
 namespace rugbot_mapping {
 
-void LineCloud::clear() {
-  x_.clear();
-  y_.clear();
-  nx_.clear();
-  ny_.clear();
-  start_.clear();
-  order_.clear();
-  width_ = height_ = 0;
-}
-
 void LineCloud::add(const ScanPoints& scan, const Pose2D& pose) {
   constexpr int kHalf = 2;            // neighbours each side along the scan
   constexpr double kReach = 0.25;     // [m] a neighbour further away is across a gap
@@ -114,6 +104,11 @@ void IcpParams::validate() const {
     throw std::invalid_argument("icp: distances must be > 0 and max_distance >= min_distance");
 }
 
+double IcpResult::conditioning() const {
+  const double a = hessian(0, 0), b = hessian(0, 1), d = hessian(1, 1);
+  return (a + d) / 2 - std::sqrt((a - d) * (a - d) / 4 + b * b);
+}
+
 IcpMatcher::IcpMatcher(const IcpParams& params) : params_(params) { params_.validate(); }
 
 Pose2D IcpMatcher::match(const LineCloud& reference, const ScanPoints& scan, const Pose2D& start, IcpResult* result) const {
@@ -133,7 +128,7 @@ Pose2D IcpMatcher::match(const LineCloud& reference, const ScanPoints& scan, con
       const int q = reference.nearest(wx, wy, gate);
       if (q < 0) continue;
       const double nx = reference.nx(q), ny = reference.ny(q);
-      const double res = nx * (wx - reference.x(q)) + ny * (wy - reference.y(q));
+      const double res = reference.lineDistance(q, wx, wy);
       const Eigen::Vector3d j(nx, ny, nx * (-s * px - c * py) + ny * (c * px - s * py));
       const double w = std::abs(res) < params_.huber ? 1.0 : params_.huber / std::abs(res);
       h += w * j * j.transpose();
@@ -142,8 +137,6 @@ Pose2D IcpMatcher::match(const LineCloud& reference, const ScanPoints& scan, con
     }
     r.correspondences = pairs;
     if (pairs < 10) break;
-    const double a = h(0, 0), b = h(0, 1), d = h(1, 1);
-    r.conditioning = ((a + d) / 2 - std::sqrt((a - d) * (a - d) / 4 + b * b)) / pairs;
     r.hessian = h / pairs;
     // A little damping: along a corridor nothing pulls, and the step there stays zero.
     h.diagonal().array() += 1e-6 * h.trace();
@@ -169,8 +162,7 @@ Pose2D IcpMatcher::match(const LineCloud& reference, const ScanPoints& scan, con
     ++hits;
     const double wx = pose.x + c * scan.x[k] - s * scan.y[k], wy = pose.y + s * scan.x[k] + c * scan.y[k];
     const int q = reference.nearest(wx, wy, params_.min_distance);
-    if (q >= 0 && std::abs(reference.nx(q) * (wx - reference.x(q)) + reference.ny(q) * (wy - reference.y(q))) < params_.huber * 2)
-      ++on;
+    if (q >= 0 && std::abs(reference.lineDistance(q, wx, wy)) < params_.huber * 2) ++on;
   }
   r.inliers = hits ? static_cast<double>(on) / hits : 0.0;
   if (result) *result = r;

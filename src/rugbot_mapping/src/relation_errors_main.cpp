@@ -27,8 +27,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "relation_errors: no relation has poses in %s (%zu without)\n", argv[1], e.missing);
       return 1;
     }
-    std::printf("relation errors (%zu relations, %zu without poses): translation %.4f +- %.4f m, rotation %.3f +- %.3f deg\n",
-                e.scored, e.missing, e.translation_mean, e.translation_std, e.rotation_mean, e.rotation_std);
+    std::printf("%s\n", describe(e).c_str());
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "relation_errors: %s\n", ex.what());
     return 1;

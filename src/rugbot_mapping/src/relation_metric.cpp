@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <stdexcept>
 
@@ -51,6 +52,13 @@ RelationErrors relationErrors(const std::vector<StampedPose>& trajectory, const 
   stats(dt, &e.translation_mean, &e.translation_std);
   stats(dr, &e.rotation_mean, &e.rotation_std);
   return e;
+}
+
+std::string describe(const RelationErrors& e) {
+  char line[200];
+  std::snprintf(line, sizeof line, "relation errors (%zu relations, %zu without poses): translation %.4f +- %.4f m, rotation %.3f +- %.3f deg",
+                e.scored, e.missing, e.translation_mean, e.translation_std, e.rotation_mean, e.rotation_std);
+  return line;
 }
 
 }  // namespace rugbot_mapping

@@ -95,8 +95,7 @@ int main(int argc, char** argv) {
                 slam.rejectedClosures(), last_stamp - first_stamp, wall, (last_stamp - first_stamp) / wall, out.c_str());
     if (!relations.empty()) {
       const RelationErrors e = relationErrors(trajectory, readRelations(relations));
-      std::printf("relation errors (%zu relations, %zu without poses): translation %.4f +- %.4f m, rotation %.3f +- %.3f deg\n",
-                  e.scored, e.missing, e.translation_mean, e.translation_std, e.rotation_mean, e.rotation_std);
+      std::printf("%s\n", describe(e).c_str());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "slam_offline: %s\n", e.what());

@@ -120,7 +120,7 @@ TEST(IcpMatcher, RecoversKnownOffsetsInARoomToAMillimetre) {
     EXPECT_NEAR(got.y, truth.y, 0.003);
     EXPECT_NEAR(got.theta, truth.theta, 0.002);
     EXPECT_GT(r.inliers, 0.9);
-    EXPECT_GT(r.conditioning, 0.2) << "a room pins both directions";
+    EXPECT_GT(r.conditioning(), 0.2) << "a room pins both directions";
   }
 }
 
@@ -140,7 +140,7 @@ TEST(IcpMatcher, ACorridorPinsTheMatchAcrossButNotAlong) {
   const Pose2D got = IcpMatcher{IcpParams()}.match(reference, wall, Pose2D{0.03, 0.05, 0.02}, &r);
   EXPECT_NEAR(got.y, 0.0, 0.002);
   EXPECT_NEAR(got.theta, 0.0, 0.002);
-  EXPECT_LT(r.conditioning, 0.01);
+  EXPECT_LT(r.conditioning(), 0.01);
   EXPECT_GT(r.hessian(1, 1), 100 * r.hessian(0, 0)) << "across the corridor, not along it";
 }
 

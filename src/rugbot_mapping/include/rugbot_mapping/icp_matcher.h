@@ -23,7 +23,6 @@ class LineCloud {
   /** @brief Adds a scan's lines at `pose`; call index() before the next lookup. */
   void add(const ScanPoints& scan, const Pose2D& pose);
   void index();
-  void clear();
 
   /** @brief The point nearest (x, y) within `radius` (<= the cell size), or -1. */
   int nearest(double x, double y, double radius) const;
@@ -32,6 +31,8 @@ class LineCloud {
   double y(int k) const { return y_[k]; }
   double nx(int k) const { return nx_[k]; }
   double ny(int k) const { return ny_[k]; }
+  /** @brief Signed distance of (x, y) from the line through point k. */
+  double lineDistance(int k, double x, double y) const { return nx_[k] * (x - x_[k]) + ny_[k] * (y - y_[k]); }
 
  private:
   double cell_;
@@ -55,12 +56,12 @@ struct IcpResult {
   bool converged = false;
   double inliers = 0.0;  ///< share of the scan's hits within min_distance of a line at the result
   int correspondences = 0;
-  /// The weakest direction's share of the constraint: the smallest eigenvalue of the translation
-  /// block of the normal equations over the pairs, 0 in a featureless corridor, 0.5 in a square room.
-  double conditioning = 0.0;
   /// The normal equations over the pairs (J^T W J / pairs, x y theta): how well the scan pins each
   /// direction, the shape of the match's information.
   Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
+  /// The weakest direction's share of the constraint: the smallest eigenvalue of the hessian's
+  /// translation block, 0 in a featureless corridor, 0.5 in a square room.
+  double conditioning() const;
 };
 
 /**

@@ -28,9 +28,12 @@ struct RelationErrors {
 /**
  * The relation metric of Kuemmerle et al. 2009: for each relation, the error of the estimated
  * relative pose against the true one, (est(t1)^-1 est(t2)) (-) delta; a pose is the trajectory's
- * pose within `tolerance` [s] of the relation's time.
+ * pose nearest the relation's time, if within `tolerance` [s]. The trajectory is sorted by time.
  */
 RelationErrors relationErrors(const std::vector<StampedPose>& trajectory, const std::vector<Relation>& relations,
                               double tolerance = 0.001);
+
+/** @brief "relation errors (N relations, M without poses): translation ... m, rotation ... deg". */
+std::string describe(const RelationErrors& e);
 
 }  // namespace rugbot_mapping
