@@ -9,9 +9,10 @@ namespace rugbot_autonomy {
 
 void CollisionGuardParams::validate() const {
   if (!(min_x < max_x && min_y < max_y && margin >= 0.0 && horizon > 0.0 && step > 0.0 && step <= horizon &&
-        memory > 0.0 && memory_distance > 0.0 && max_range > 0.0 && drift >= 0.0))
+        memory > 0.0 && memory_distance > 0.0 && max_range > 0.0 && drift >= 0.0 && relearn_distance >= 0.0 &&
+        relearn_radius > 0.0))
     throw std::invalid_argument("guard: footprint min < max, margin >= 0, drift >= 0, 0 < step <= horizon, "
-                                "memory, memory_distance and max_range > 0");
+                                "relearn_distance >= 0, memory, memory_distance, max_range and relearn_radius > 0");
 }
 
 CollisionGuard::CollisionGuard(const CollisionGuardParams& params, const TrackGeometry& geometry)
@@ -20,7 +21,11 @@ CollisionGuard::CollisionGuard(const CollisionGuardParams& params, const TrackGe
 }
 
 void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pose2D& laser, double time) {
-  if (have_laser_) odometer_ += std::hypot(laser.x - last_laser_.x, laser.y - last_laser_.y);
+  if (have_laser_) {
+    const double dx = laser.x - last_laser_.x, dy = laser.y - last_laser_.y;
+    odometer_ += std::hypot(dx, dy);
+    forward_ += std::max(0.0, dx * std::cos(laser.yaw) + dy * std::sin(laser.yaw));
+  }
   last_laser_ = laser;
   have_laser_ = true;
   // A robot held still (blocked, waiting for the operator) keeps what it saw: expiry is by travel,
@@ -61,6 +66,11 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
     m.y.push_back(laser.y + s * lx + c * ly);
   }
   scans_.push_back(std::move(m));
+}
+
+void CollisionGuard::forget() {
+  scans_.clear();
+  relearn_until_ = forward_ + params_.relearn_distance;
 }
 
 std::size_t CollisionGuard::points() const {
@@ -115,6 +125,7 @@ std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, dou
 }
 
 bool CollisionGuard::clear(const std::vector<Near>& pts, const Box& box, double v, double w) const {
+  if (relearning() && !(v > 0.0 && std::abs(w) * params_.relearn_radius <= v)) return false;
   for (double t = params_.step; t <= params_.horizon + 1e-9; t += params_.step) {
     // The body's pose after t on the arc, relative to now.
     const double yaw = w * t;

@@ -219,11 +219,24 @@ class Scenario(unittest.TestCase):
 
     def scenario_dead_end(self):
         self.run_autonomy()
-        # Out of the corridor's open end (x = -1.5), facing away from the closed one.
-        self.wait_for(lambda: self.position()[0] < -1.7 or self.events, "the robot out of the dead end", 150)
+        # Out of the corridor's open end (x = -1.5), facing away from the closed one. Eq. (2)-(3)
+        # facing the end wall with both sides free command zero; sensor noise sometimes tips them
+        # into a turn that gets the robot out alone, and otherwise the robot stands, Stuck is
+        # raised, and Back Off must take over. Either way out, but never stuck without Back Off.
+        stuck = [None]
+
+        def out():
+            if stuck[0] is None and self.trace is not None and "stuck" in self.trace.flags_set:
+                stuck[0] = self.now()
+            return self.position()[0] < -1.7 or bool(self.events)
+        self.wait_for(out, "the robot out of the dead end", 150)
         self.assert_safe()
-        rospy.loginfo("dead end: out after %.1f m; cycles won: %s", self.path_length, self.winners)
-        self.assertGreater(self.winners.get("back_off", 0), 0, "Back Off got it out, not luck")
+        rospy.loginfo("dead end: out after %.1f m; Stuck raised %s; cycles won: %s", self.path_length,
+                      "at %.1f s" % stuck[0] if stuck[0] is not None else "never", self.winners)
+        if stuck[0] is not None:
+            self.assertGreater(self.winners.get("back_off", 0), 0, "Stuck was raised and Back Off never won")
+        else:
+            self.assertGreater(self.winners.get("obstacle_avoidance", 0), 0)
 
     def scenario_ditch(self):
         self.run_autonomy()

@@ -112,7 +112,7 @@ TEST(CollisionGuard, WhereANewScanLooksOlderPointsAreDropped) {
   guard.addScan(with_box, Pose2D{}, 0.3);
   guard.addScan(s, Pose2D{-1.0, 0.0, 0.0}, 0.4);
   EXPECT_FALSE(guard.safe(g.command(0.4, 0.0), Pose2D{0.0, 0.0, 0.0}));
-  guard.clear();
+  guard.forget();
   EXPECT_EQ(guard.points(), 0u);
 }
 
@@ -172,4 +172,49 @@ TEST(CollisionGuard, APointSeenLongerAgoIsGivenMoreRoomForTheOdometrysDrift) {
   };
   EXPECT_TRUE(run(0.0));
   EXPECT_FALSE(run(0.08));
+}
+
+TEST(CollisionGuard, AfterForgettingOnlyForwardArcsAreSafeUntilTheLaserHasDrivenOnAhead) {
+  CollisionGuardParams p;
+  p.relearn_distance = 0.3;
+  p.relearn_radius = 1.0;
+  CollisionGuard guard(p);
+  TrackGeometry g;
+  Pose2D laser{0.2, 0.0, 0.0};
+  guard.addScan(emptyScan(), laser, 0.0);
+  EXPECT_TRUE(guard.safe(g.command(-0.25, 0.0), Pose2D{}));
+  guard.forget();
+  EXPECT_EQ(guard.points(), 0u);
+  EXPECT_TRUE(guard.relearning());
+  // Nothing remembered, yet the blind side is not vouched for: no reversing, no turn on the spot,
+  // no tight arc; straight on and gentle arcs are fine.
+  EXPECT_FALSE(guard.safe(g.command(-0.25, 0.0), Pose2D{}));
+  EXPECT_FALSE(guard.safe(g.command(0.0, 0.5), Pose2D{}));
+  EXPECT_FALSE(guard.safe(g.command(0.1, 0.5), Pose2D{}));
+  EXPECT_TRUE(guard.safe(g.command(0.25, 0.0), Pose2D{}));
+  EXPECT_TRUE(guard.safe(g.command(0.25, 0.2), Pose2D{}));
+  bool blocked = false;
+  const TrackCommand reverse = guard.guard(g.command(-0.25, 0.0), Pose2D{}, &blocked);
+  EXPECT_TRUE(blocked);
+  EXPECT_EQ(reverse.left, 0.0);
+  // Reversing and turning on the spot do not count.
+  for (int k = 1; k <= 10; ++k) guard.addScan(emptyScan(), Pose2D{0.2 - 0.05 * k, 0.0, 0.0}, 0.1 * k);
+  guard.addScan(emptyScan(), Pose2D{-0.3, 0.0, 1.5}, 1.1);
+  guard.addScan(emptyScan(), Pose2D{-0.3, 0.0, 0.0}, 1.2);
+  EXPECT_TRUE(guard.relearning());
+  // Driving 0.25 m forward is not enough, 0.35 m is; then the guard trusts its new memory again.
+  for (int k = 1; k <= 5; ++k) guard.addScan(emptyScan(), Pose2D{-0.3 + 0.05 * k, 0.0, 0.0}, 1.2 + 0.1 * k);
+  EXPECT_TRUE(guard.relearning());
+  for (int k = 6; k <= 7; ++k) guard.addScan(emptyScan(), Pose2D{-0.3 + 0.05 * k, 0.0, 0.0}, 1.2 + 0.1 * k);
+  EXPECT_FALSE(guard.relearning());
+  EXPECT_TRUE(guard.safe(g.command(-0.25, 0.0), Pose2D{-0.15, 0.0, 0.0}));
+}
+
+TEST(CollisionGuard, RejectsBadRelearnParameters) {
+  CollisionGuardParams p;
+  p.relearn_radius = 0.0;
+  EXPECT_THROW(CollisionGuard{p}, std::invalid_argument);
+  p = CollisionGuardParams{};
+  p.relearn_distance = -0.1;
+  EXPECT_THROW(CollisionGuard{p}, std::invalid_argument);
 }

@@ -20,6 +20,8 @@ struct CollisionGuardParams {
   double memory_distance = 3.0;  ///< [m] and until the laser has travelled this far since: drift grows with travel, not time
   double drift = 0.08;       ///< [m per m travelled since a point was seen] grown onto its margin: odometry's drift
   double max_range = 1.5;    ///< [m] farther returns cannot be reached within the horizon
+  double relearn_distance = 0.3;  ///< [m] after forget(), only forward until the laser has driven this far ahead
+  double relearn_radius = 1.0;    ///< [m] and on arcs no tighter than this: the tail swings out little
   void validate() const;
 };
 
@@ -51,8 +53,15 @@ class CollisionGuard {
    */
   TrackCommand guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked = nullptr) const;
   std::size_t points() const;
-  /** @brief Forgets every remembered scan (after slip the memory may hold the world shifted). */
-  void clear() { scans_.clear(); }
+  /**
+   * @brief Forgets every remembered scan (after slip the memory may hold the world shifted). Until
+   * the laser has driven `relearn_distance` forward, only forward arcs count as safe: reversing or
+   * turning on the spot would swing the body into space nothing vouches for, and the forgotten
+   * wall may well be real.
+   */
+  void forget();
+  /** @brief Whether the guard forgot its memory and has not driven far enough forward since. */
+  bool relearning() const { return forward_ < relearn_until_; }
 
  private:
   /** @brief The box checked along an arc: the body grown by each side's margin. */
@@ -78,6 +87,8 @@ class CollisionGuard {
     std::vector<double> x, y;  ///< odom frame
   };
   double odometer_ = 0.0;      ///< [m] the laser's travel so far
+  double forward_ = 0.0;       ///< [m] the laser's travel so far along its heading, forward only
+  double relearn_until_ = 0.0; ///< [m] forward_ at which relearning ends
   bool have_laser_ = false;
   Pose2D last_laser_;
   CollisionGuardParams params_;

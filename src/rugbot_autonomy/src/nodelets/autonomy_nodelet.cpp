@@ -172,6 +172,8 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("guard/memory", guard_params_.memory, guard_params_.memory);
   pnh.param("guard/memory_distance", guard_params_.memory_distance, guard_params_.memory_distance);
   pnh.param("guard/drift", guard_params_.drift, guard_params_.drift);
+  pnh.param("guard/relearn_distance", guard_params_.relearn_distance, guard_params_.relearn_distance);
+  pnh.param("guard/relearn_radius", guard_params_.relearn_radius, guard_params_.relearn_radius);
   pnh.param("guard/stuck_after", guard_stuck_after_, guard_stuck_after_);
   pnh.param("track_width", geometry_.track_width, geometry_.track_width);
   guard_params_.validate();
@@ -494,10 +496,12 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     else if (blocked_since_ < 0.0) blocked_since_ = now;
     else if (guard_held && now - blocked_since_ > 3.0 * guard_stuck_after_ && guard_->points() > 0) {
       // Held for long: what the guard remembers of the blind side may be the world shifted by
-      // slip (belts pushing a wall). Look again instead of freezing for good.
+      // slip (belts pushing a wall). Look again instead of freezing for good; until the robot has
+      // driven forward a little, the guard lets nothing reverse or turn on the spot into the blind
+      // side, so Back Off asks the operator rather than reverse into a wall that was real.
       NODELET_WARN("autonomy: the collision guard held the robot %.1f s; forgetting its memory of the blind side",
                    now - blocked_since_);
-      guard_->clear();
+      guard_->forget();
     }
     if (timer_flag.set && sel.winner->handles(rugbot_perception::Flag::kPlannerTimer))
       planner_due_ = now + planner_period_;
