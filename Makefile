@@ -1,9 +1,12 @@
 # The two commands of the README. Both install what is missing (Debian packages), then build.
-#   make run    a mission (today: robot model, nodelet manager and an off-screen rviz screenshot)
+#   make run    a timed autonomous mission and its scorecard:
+#               make run [WORLD=file.world] [OUT=dir] [MINUTES=10] [START="x y yaw"] [SPEED=2]
 #   make test   every gtest, package rostest and top-level test/*.test; ends `N passed, N failed`
 .PHONY: all deps build test run bench fuzz clean
 
-OUT ?= out/run
+OUT ?= out/mission
+WORLD ?= worlds/yellow_arena.world
+MINUTES ?= 10
 
 all: build
 
@@ -17,7 +20,7 @@ test: build
 	@scripts/run-tests
 
 run: build
-	@scripts/run-main "$(OUT)"
+	@WORLD="$(WORLD)" OUT="$(OUT)" MINUTES="$(MINUTES)" START="$(START)" SPEED="$(SPEED)" scripts/run-main
 
 # Benchmarks (not tests): each prints its ratio against a baseline measured in the same run.
 bench: build

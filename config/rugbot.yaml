@@ -148,6 +148,7 @@ autonomy:                   # rugbot_autonomy/autonomy
     timeout: 12.0           # [s] per run
     yield_severity: 0.6     # obstacle severity (front, left or right) that hands over to Obstacle Avoidance
     avoid_rate: 0.3         # [m/s] Eq. (2)-(3)'s turning term added to the path's command
+    min_run_time: 2.0       # [s] a run that yields sooner was not a try at its goal
     sweep_radius: 0.7       # [m] a turn in place needs this circle around base_link free
     min_progress: 0.15      # [m] closer to the goal per run, or the run failed
     max_failures: 2         # failed runs in a row on one goal blacklist it
@@ -178,18 +179,15 @@ autonomy:                   # rugbot_autonomy/autonomy
     min_frontier_cells: 6
     min_goal_distance: 0.5  # [m]
     blacklist_radius: 0.5   # [m]
+    blacklist_time: 120.0   # [s] a failed goal is left out this long (0: for ever)
 
 slam:                       # rugbot_mapping/slam
-  # The stack maps on odometry alone for now: with matching on, the arena scenario
-  # (autonomy_sim_arena) failed 2 runs of 5, each time by Back Off reversing blind after the
-  # collision guard forgot its memory; see docs/design-decisions.md. The SLAM itself is tested
-  # with matching on (rugbot_mapping/test/slam_sim_lap.test); set true to use it.
-  matching: false
+  matching: true            # scan matching and loop closure (false: odometry alone, the baseline)
   loop_candidates: 3        # tried per search (0: no loop closure)
   map_rate: 1.0             # [Hz]
 
 victim_tracker:             # rugbot_victims/victim_tracker
-  map_frame: odom           # 'map' once SLAM publishes map -> odom
+  map_frame: map            # victims on the SLAM's map: odometry's drift would move them
   merge_distance: 0.5       # [m]
   co2_radius: 1.5           # [m] CO2 at the robot supports victims this close to it
   report_directory: ""      # "" = $ROS_HOME/rugbot/victims/<start time>/ (victims.md and images)

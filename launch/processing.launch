@@ -2,6 +2,8 @@
   <!-- The processing nodelets, loaded into an existing manager (image_proc.launch style). -->
   <arg name="manager"/>
   <arg name="bond" default="--no-bond"/>
+  <!-- autonomy:=false leaves the behaviours out (replay: nothing to drive). -->
+  <arg name="autonomy" default="true"/>
   <node pkg="nodelet" type="nodelet" name="situation"
         args="load rugbot_perception/situation $(arg manager) $(arg bond)"/>
   <!-- 3D: each depth sensor's filter chain, then the OctoMap of both. -->
@@ -20,7 +22,7 @@
   <!-- 2D: the occupancy grid `map` and tf map -> odom from the front laser. -->
   <node pkg="nodelet" type="nodelet" name="slam"
         args="load rugbot_mapping/slam $(arg manager) $(arg bond)"/>
-  <node pkg="nodelet" type="nodelet" name="autonomy"
+  <node if="$(arg autonomy)" pkg="nodelet" type="nodelet" name="autonomy"
         args="load rugbot_autonomy/autonomy $(arg manager) $(arg bond)"/>
   <node pkg="nodelet" type="nodelet" name="motion_detector"
         args="load rugbot_victims/motion_detector $(arg manager) $(arg bond)"/>

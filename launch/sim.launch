@@ -11,7 +11,9 @@
        seed:=1            every noise source of the simulator derives from it
        start_x:= start_y:= start_yaw:=  the robot's start pose [m, rad] (default: the world's)
        profile:=arena     a speed profile from config/profiles/ over Table I's values (default: none)
-       rviz:=true         an rviz window (needs a display; use the screenshot tool off-screen). -->
+       rviz:=true         an rviz window (needs a display; use the screenshot tool off-screen)
+       record:=FILE.bag   record the sensor topics (lz4) for replay.launch (default: no bag)
+       victims_report:=DIR  the victims report's folder (default: $ROS_HOME/rugbot/victims/<time>) -->
   <arg name="world" default="$(dirname)/../worlds/orange_arena.world"/>
   <arg name="driver" default="bullet"/>
   <arg name="real_time_factor" default="1.0"/>
@@ -22,6 +24,8 @@
   <arg name="start_x" default=""/>
   <arg name="start_y" default=""/>
   <arg name="start_yaw" default=""/>
+  <arg name="record" default=""/>
+  <arg name="victims_report" default=""/>
   <arg name="manager" default="rugbot_manager"/>
   <arg name="cube_port" default="/tmp/rugbot_$(anon cube_pty)"/>
 
@@ -58,6 +62,11 @@
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <include file="$(dirname)/processing.launch">
     <arg name="manager" value="$(arg manager)"/>
+  </include>
+
+  <param if="$(eval victims_report != '')" name="/victim_tracker/report_directory" value="$(arg victims_report)"/>
+  <include if="$(eval record != '')" file="$(dirname)/record.launch">
+    <arg name="bag" value="$(arg record)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

@@ -103,11 +103,13 @@ def yellow():
     w = World("yellow_arena", "Yellow arena: a maze of walls, victims in voids, a heater decoy (8 x 6 m).",
               (0.85, 0.75, 0.20), (-3.3, -2.3, 0, 0, 0, 0))
     w.outer(4, 3)
+    # NIST's arenas are built on a 1.2 m grid: every gap between walls is 1.2 m clear, so the
+    # 0.64 m wide robot has 28 cm each side (walls are 10 cm thick; wall() adds 5 cm at each end).
     w.wall(-2, -3, -2, 1)
-    w.wall(-2, 1, -1, 1)
+    w.wall(-2, 1, -1.3, 1)
     w.wall(0, -1, 0, 3)
-    w.wall(0, -1, 1, -1)
-    w.wall(2, -3, 2, 0.5)
+    w.wall(0, -1, 0.7, -1)
+    w.wall(2, -3, 2, 0.2)
     w.wall(2, 1.5, 4, 1.5)
     w.wall(-4, 1.8, -3, 1.8)
     w.wall(-3, 1.8, -3, 2.3)

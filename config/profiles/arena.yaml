@@ -9,6 +9,15 @@ autonomy:
     v_rot: 0.40             # V_Rot [m/s]
   motion_planner:
     speed: 0.30
+    # In 1-2 m corridors the body-measured side severities pass 0.6 whenever the robot is off the
+    # centre line, so the planner yielded within a metre and Obstacle Avoidance wandered: 9 % of
+    # the cycles planned, and the robot never left the arena's left half. The collision guard
+    # under every behaviour keeps the body off the walls; the planner yields only close to one.
+    yield_severity: 0.85
+    follow_distance: 3.0    # [m] per run
+    timeout: 20.0           # [s] per run
+  planner:
+    period: 1.5             # [s] PlannerTimer again this soon after a run
 
 # Distances: Table I's are measured from the laser and fit the paper's robot. This model's front
 # laser sits 0.36 m behind the flipper tips and 0.32 m from either side (urdf/rugbot.urdf), so

@@ -23,6 +23,7 @@
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rugbot_driver</test_depend>
+  <test_depend>rugbot_mission</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

@@ -14,7 +14,7 @@ namespace rugbot_autonomy {
 void FrontierPlannerParams::validate() const {
   if (!(occupied_threshold > 0 && occupied_threshold <= 100 && inscribed_radius >= 0.0 &&
         inflation_radius >= inscribed_radius && inflation_cost >= 0.0 && escape_radius >= 0.0 &&
-        min_frontier_cells >= 1 && min_goal_distance >= 0.0 && blacklist_radius >= 0.0))
+        min_frontier_cells >= 1 && min_goal_distance >= 0.0 && blacklist_radius >= 0.0 && blacklist_time >= 0.0))
     throw std::invalid_argument(
         "planner: occupied_threshold in (0, 100], inflation_radius >= inscribed_radius >= 0, "
         "min_frontier_cells >= 1, the other values >= 0");
@@ -22,9 +22,15 @@ void FrontierPlannerParams::validate() const {
 
 FrontierPlanner::FrontierPlanner(const FrontierPlannerParams& params) : params_(params) { params_.validate(); }
 
-bool FrontierPlanner::isBlacklisted(double x, double y) const {
-  for (const Pose2D& b : blacklist_)
-    if (std::hypot(b.x - x, b.y - y) < params_.blacklist_radius) return true;
+std::size_t FrontierPlanner::blacklisted(double time) const {
+  std::size_t n = 0;
+  for (const Failed& f : blacklist_) n += expired(f, time) ? 0 : 1;
+  return n;
+}
+
+bool FrontierPlanner::isBlacklisted(double x, double y, double time) const {
+  for (const Failed& f : blacklist_)
+    if (!expired(f, time) && std::hypot(f.goal.x - x, f.goal.y - y) < params_.blacklist_radius) return true;
   return false;
 }
 
@@ -56,7 +62,7 @@ constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
 
-FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robot_y) const {
+FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robot_y, double time) const {
   FrontierPlan result;
   if (g.width <= 0 || g.height <= 0 || g.cells.size() != static_cast<std::size_t>(g.width) * g.height ||
       !(g.resolution > 0.0))
@@ -151,7 +157,7 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
       g.centreOf(goal % g.width, goal / g.width, &gx, &gy);
       if (std::hypot(gx - robot_x, gy - robot_y) < params_.min_goal_distance) continue;
       ++result.frontiers;
-      if (isBlacklisted(gx, gy)) {
+      if (isBlacklisted(gx, gy, time)) {
         ++result.blacklisted;
         continue;
       }

@@ -374,7 +374,7 @@ TEST(MotionPlanner, TurnsOntoThePathFollowsItAndYieldsToCriticalFlags) {
 
 TEST(MotionPlanner, AGoalWithoutProgressIsReportedAfterRepeatedRuns) {
   MotionPlanner mp;
-  init(&mp, {{"max_failures", 2}, {"timeout", 1.0}});
+  init(&mp, {{"max_failures", 2}, {"timeout", 1.0}, {"min_run_time", 0.5}});
   Situation s;
   Plan plan;
   plan.valid = true;
@@ -399,6 +399,45 @@ TEST(MotionPlanner, AGoalWithoutProgressIsReportedAfterRepeatedRuns) {
   }
   ASSERT_EQ(failures.goals.size(), 1u);
   EXPECT_DOUBLE_EQ(failures.goals[0].x, 2.0);
+}
+
+TEST(MotionPlanner, RunsCutShortByAYieldAreNotCountedAsFailures) {
+  MotionPlanner mp;
+  init(&mp, {{"max_failures", 1}, {"min_run_time", 2.0}, {"yield_severity", 0.6}});
+  Situation s;
+  Plan plan;
+  plan.valid = true;
+  plan.path = {Pose2D{0, 0, 0}, Pose2D{1, 0, 0}, Pose2D{2, 0, 0}};
+  plan.goal = plan.path.back();
+  Pose2D pose;
+  Failures failures;
+  BehaviourInput in;
+  in.situation = &s;
+  in.pose = &pose;
+  in.plan = &plan;
+  in.planner = &failures;
+  // A wall close beside: every run yields in its first cycles. Ten of them fail nothing.
+  for (int run = 0; run < 10; ++run) {
+    plan.stamp = in.time;
+    TrackCommand c;
+    s[Flag::kObstacle].set = false;
+    Status st = mp.start(in, &c);
+    in.time += 0.1;
+    s[Flag::kObstacle].set = true;
+    s[Flag::kObstacle].directional[static_cast<int>(Direction::kLeft)] = 0.9;
+    while (st == Status::kRunning) st = mp.step(in, &c), in.time += 0.1;
+    EXPECT_TRUE(failures.goals.empty()) << "run " << run;
+  }
+  // A run that had its chance (3 s standing, no progress) does.
+  s[Flag::kObstacle].set = false;
+  plan.stamp = in.time;
+  TrackCommand c;
+  Status st = mp.start(in, &c);
+  for (int k = 0; k < 30 && st == Status::kRunning; ++k) in.time += 0.1, st = mp.step(in, &c);
+  s[Flag::kStuck].set = true;
+  in.time += 0.1;
+  mp.step(in, &c);
+  EXPECT_EQ(failures.goals.size(), 1u);
 }
 
 TEST(TrackDrive, PathFollowerReversesAlongAPath) {

@@ -98,6 +98,32 @@ TEST(FrontierPlanner, AFailedGoalIsNotChosenTwice) {
   EXPECT_EQ(p.frontiers, 2);
 }
 
+TEST(FrontierPlanner, AFailedGoalIsLeftOutForBlacklistTimeThenTriedAgain) {
+  const GridMap g = draw({
+      "############",
+      "?..........?",
+      "?..........?",
+      "?..........?",
+      "?..........?",
+      "############",
+  });
+  FrontierPlannerParams params = small();
+  params.blacklist_time = 60.0;
+  FrontierPlanner planner(params);
+  const FrontierPlan first = planner.plan(g, 0.85, 0.25, 100.0);
+  ASSERT_TRUE(first.found);
+  planner.blacklist(first.goal, 100.0);
+  EXPECT_EQ(planner.blacklisted(159.0), 1u);
+  EXPECT_GT(std::abs(planner.plan(g, 0.85, 0.25, 159.0).goal.x - first.goal.x), 0.3) << "the other side meanwhile";
+  EXPECT_EQ(planner.blacklisted(160.0), 0u);
+  const FrontierPlan again = planner.plan(g, 0.85, 0.25, 160.0);
+  ASSERT_TRUE(again.found);
+  EXPECT_NEAR(again.goal.x, first.goal.x, 1e-9);
+  EXPECT_EQ(again.blacklisted, 0);
+  params.blacklist_time = -1.0;
+  EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
+}
+
 TEST(FrontierPlanner, NothingToExploreOrNoGridGivesNoPlan) {
   FrontierPlanner planner(small());
   const GridMap closed = draw({"#####", "#...#", "#...#", "#...#", "#####"});

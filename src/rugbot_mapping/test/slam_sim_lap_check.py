@@ -7,7 +7,6 @@ The map frame is the laser's first pose; it is tied to the world by the first SL
 ground truth at its stamp. Waits are on sim time with wall-clock deadlines."""
 import bisect
 import math
-import os
 import sys
 import threading
 import time
@@ -19,8 +18,7 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rugbot_msgs.msg import TrackCommand
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import world_geometry  # noqa: E402
+from rugbot_mission import world_geometry
 
 LASER_HEIGHT = 0.40  # [m] urdf laser_front
 

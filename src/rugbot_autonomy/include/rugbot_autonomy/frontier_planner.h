@@ -17,6 +17,7 @@ struct FrontierPlannerParams {
   int min_frontier_cells = 6;     ///< smaller frontiers are noise
   double min_goal_distance = 0.5; ///< [m] frontiers this near the robot are its own blind spot
   double blacklist_radius = 0.5;  ///< [m] around a failed goal no frontier is chosen
+  double blacklist_time = 120.0;  ///< [s] for this long (0: for ever): the map, the robot's place and the way there change
   void validate() const;
 };
 
@@ -35,21 +36,30 @@ struct FrontierPlan {
  * ones; Dijkstra from the robot over free cells (unknown is never entered, obstacles grown by the
  * robot's inscribed radius, an inflation cost beyond) reaches some of them; of the reachable
  * frontiers the cheapest to get to wins. Unreachable frontiers are never chosen; a goal the robot
- * failed to reach is blacklisted and nothing near it is chosen again.
+ * failed to reach is blacklisted and nothing near it is chosen for `blacklist_time`.
  */
 class FrontierPlanner {
  public:
   explicit FrontierPlanner(const FrontierPlannerParams& params = {});
 
-  FrontierPlan plan(const GridMap& grid, double robot_x, double robot_y) const;
-  void blacklist(const Pose2D& goal) { blacklist_.push_back(goal); }
-  const std::vector<Pose2D>& blacklisted() const { return blacklist_; }
+  /** @brief The cheapest reachable frontier at `time` [s] (for the blacklist's expiry). */
+  FrontierPlan plan(const GridMap& grid, double robot_x, double robot_y, double time = 0.0) const;
+  /** @brief Leaves frontiers near `goal` out from `time` [s] for blacklist_time. */
+  void blacklist(const Pose2D& goal, double time = 0.0) { blacklist_.push_back({goal, time}); }
+  std::size_t blacklisted(double time) const;
 
  private:
-  bool isBlacklisted(double x, double y) const;
+  struct Failed {
+    Pose2D goal;
+    double time;
+  };
+  bool isBlacklisted(double x, double y, double time) const;
+  bool expired(const Failed& f, double time) const {
+    return params_.blacklist_time > 0.0 && time - f.time >= params_.blacklist_time;
+  }
 
   FrontierPlannerParams params_;
-  std::vector<Pose2D> blacklist_;
+  std::vector<Failed> blacklist_;
 };
 
 }  // namespace rugbot_autonomy

@@ -15,7 +15,8 @@ namespace rugbot_autonomy {
  * RollPitch, Stuck, MotorsStalling, a victim flag), an obstacle severity in front or at a side
  * reaches `yield_severity`, or a turn in place would swing a corner into something.
  * A goal the robot does not get `min_progress` [m] closer to in `max_failures` runs in a row is
- * reported failed, so the planner never chooses it again. Interruptible.
+ * reported failed, so the planner leaves it for a while. A run that yields within `min_run_time`
+ * [s] was not given a chance (a flag, a near wall) and is not counted. Interruptible.
  */
 class MotionPlanner : public Behaviour {
  public:
@@ -40,14 +41,14 @@ class MotionPlanner : public Behaviour {
 
   double speed_ = 0.35, follow_distance_ = 1.5, lookahead_ = 0.4, max_turn_rate_ = 0.8;
   double turn_tolerance_ = 0.25, goal_tolerance_ = 0.3, max_plan_age_ = 3.0, timeout_ = 12.0;
-  double yield_severity_ = 0.6, min_progress_ = 0.15, avoid_rate_ = 0.3;
+  double yield_severity_ = 0.6, min_progress_ = 0.15, avoid_rate_ = 0.3, min_run_time_ = 2.0;
   int max_failures_ = 2;
   TrackGeometry geometry_;
 
   Phase phase_ = Phase::kIdle;
   PathFollower follower_;
   Pose2D goal_, start_pose_;
-  double started_ = 0.0, start_goal_distance_ = 0.0;
+  double started_ = 0.0, start_goal_distance_ = 0.0, last_time_ = 0.0;
   double last_goal_distance_ = 0.0;
   Pose2D failing_goal_;
   int failures_ = 0;

@@ -34,13 +34,14 @@ void MotionPlanner::onInitialize(const ParameterSource& params) {
   geometry_.track_width = params.get("track_width", geometry_.track_width);
   geometry_.sweep_radius = params.get("sweep_radius", geometry_.sweep_radius);
   avoid_rate_ = params.get("avoid_rate", avoid_rate_);
+  min_run_time_ = params.get("min_run_time", min_run_time_);
   if (!(speed_ > 0.0 && follow_distance_ >= 0.0 && lookahead_ > 0.0 && max_turn_rate_ > 0.0 &&
         turn_tolerance_ > 0.0 && goal_tolerance_ > 0.0 && max_plan_age_ > 0.0 && timeout_ > 0.0 &&
         yield_severity_ > 0.0 && yield_severity_ <= 1.0 && min_progress_ >= 0.0 && max_failures_ >= 1 &&
-        avoid_rate_ >= 0.0 && geometry_.sweep_radius > 0.0 &&
+        avoid_rate_ >= 0.0 && min_run_time_ >= 0.0 && geometry_.sweep_radius > 0.0 &&
         geometry_.track_width > 0.0))
     throw std::invalid_argument(name() + ": speeds, distances, times must be > 0, yield_severity in (0, 1], "
-                                         "max_failures >= 1");
+                                         "max_failures >= 1, min_run_time >= 0");
 }
 
 Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
@@ -52,7 +53,7 @@ Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   follower_.setPath(in.plan->path);
   goal_ = in.plan->goal;
   start_pose_ = *in.pose;
-  started_ = in.time;
+  started_ = last_time_ = in.time;
   start_goal_distance_ = last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
   phase_ = Phase::kTurning;
   return onRunning(in, cmd);
@@ -70,6 +71,7 @@ void MotionPlanner::finishRun(const BehaviourInput* in) {
   const bool progressed = start_goal_distance_ - last_goal_distance_ >= min_progress_ ||
                           last_goal_distance_ <= goal_tolerance_;
   const bool same_goal = failures_ > 0 && std::hypot(goal_.x - failing_goal_.x, goal_.y - failing_goal_.y) < 0.3;
+  if (last_time_ - started_ < min_run_time_ && !progressed) return;  // cut short: not a try
   if (progressed) {
     failures_ = 0;
     return;
@@ -84,6 +86,7 @@ void MotionPlanner::finishRun(const BehaviourInput* in) {
 
 Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   if (phase_ == Phase::kIdle || !in.pose) return finish(in, cmd);
+  last_time_ = in.time;
   const auto& obstacle = (*in.situation)[Flag::kObstacle];
   const double front = obstacle.set ? obstacle[Direction::kFront] : 0.0;
   const double left = obstacle.set ? obstacle[Direction::kLeft] : 0.0;

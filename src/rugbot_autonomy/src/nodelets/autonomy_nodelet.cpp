@@ -163,6 +163,7 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("planner/min_frontier_cells", planner_params_.min_frontier_cells, planner_params_.min_frontier_cells);
   pnh.param("planner/min_goal_distance", planner_params_.min_goal_distance, planner_params_.min_goal_distance);
   pnh.param("planner/blacklist_radius", planner_params_.blacklist_radius, planner_params_.blacklist_radius);
+  pnh.param("planner/blacklist_time", planner_params_.blacklist_time, planner_params_.blacklist_time);
   pnh.param("guard/min_x", guard_params_.min_x, guard_params_.min_x);
   pnh.param("guard/max_x", guard_params_.max_x, guard_params_.max_x);
   pnh.param("guard/min_y", guard_params_.min_y, guard_params_.min_y);
@@ -342,7 +343,7 @@ void AutonomyNodelet::plannerLoop() {
       FrontierPlan fp;
       {
         std::lock_guard<std::mutex> lock(planner_mutex_);
-        fp = planner_->plan(grid, robot.x, robot.y);
+        fp = planner_->plan(grid, robot.x, robot.y, ros::Time::now().toSec());
         odom_from_map_ = odom_from_map;
       }
       Plan plan;
@@ -375,9 +376,9 @@ void AutonomyNodelet::plannerLoop() {
 
 void AutonomyNodelet::goalFailed(const Pose2D& goal_in_odom) {
   std::lock_guard<std::mutex> lock(planner_mutex_);
-  planner_->blacklist(odom_from_map_.inverse().apply(goal_in_odom));
-  NODELET_INFO("autonomy: frontier at (%.2f, %.2f) could not be reached; not chosen again", goal_in_odom.x,
-               goal_in_odom.y);
+  planner_->blacklist(odom_from_map_.inverse().apply(goal_in_odom), ros::Time::now().toSec());
+  NODELET_INFO("autonomy: frontier at (%.2f, %.2f) could not be reached; not chosen for %.0f s", goal_in_odom.x,
+               goal_in_odom.y, planner_params_.blacklist_time);
 }
 
 void AutonomyNodelet::teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
@@ -502,6 +503,7 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
       NODELET_WARN("autonomy: the collision guard held the robot %.1f s; forgetting its memory of the blind side",
                    now - blocked_since_);
       guard_->forget();
+      blocked_since_ = now;  // once per hold: the next forget only if it holds as long again
     }
     if (timer_flag.set && sel.winner->handles(rugbot_perception::Flag::kPlannerTimer))
       planner_due_ = now + planner_period_;

@@ -1,0 +1,87 @@
+"""Coverage of the reachable area: the floor the robot's body can sweep from its start, rasterised
+from the world's boxes, and the share of it a map has seen free."""
+import math
+
+import numpy as np
+from scipy import ndimage
+
+from rugbot_mission import world_geometry
+
+
+class ReachableArea:
+    """Cells (world frame, `resolution` [m]) of the floor that the robot's body can sweep: the
+    free floor at laser height, eroded by `radius` (where the body's centre fits), flood-filled
+    from `start`, and dilated back by `radius`. Voids behind gaps narrower than the body are not
+    reachable, even where the lasers see into them."""
+
+    def __init__(self, world_file, start, radius=0.33, resolution=0.05, height=0.40):
+        walls = world_geometry.rectangles(world_file, height)
+        if not walls:
+            raise ValueError("%s: no walls at %.2f m, nothing bounds the reachable area" % (world_file, height))
+        # The walls' rotated corners bound the raster.
+        corners = [(x0 + math.cos(yaw) * sx * hx - math.sin(yaw) * sy * hy, y0 + math.sin(yaw) * sx * hx + math.cos(yaw) * sy * hy)
+                   for x0, y0, yaw, hx, hy in walls for sx in (-1, 1) for sy in (-1, 1)]
+        xs, ys = [c[0] for c in corners], [c[1] for c in corners]
+        self.resolution = resolution
+        self.origin = (min(xs) - resolution, min(ys) - resolution)
+        nx = int(math.ceil((max(xs) - self.origin[0]) / resolution)) + 2
+        ny = int(math.ceil((max(ys) - self.origin[1]) / resolution)) + 2
+        cx = self.origin[0] + (np.arange(nx) + 0.5) * resolution
+        cy = self.origin[1] + (np.arange(ny) + 0.5) * resolution
+        gx, gy = np.meshgrid(cx, cy)  # [row = y, column = x]
+        occupied = np.zeros(gx.shape, dtype=bool)
+        for x0, y0, yaw, hx, hy in walls:
+            c, s = math.cos(yaw), math.sin(yaw)
+            lx, ly = c * (gx - x0) + s * (gy - y0), -s * (gx - x0) + c * (gy - y0)
+            occupied |= (np.abs(lx) <= hx + resolution / 2) & (np.abs(ly) <= hy + resolution / 2)
+        clearance = ndimage.distance_transform_edt(~occupied) * resolution
+        centre_fits = clearance > radius
+        sc, sr = self.cell(start[0], start[1])
+        if not (0 <= sr < ny and 0 <= sc < nx) or not centre_fits[sr, sc]:
+            raise ValueError("the start (%.2f, %.2f) is not on free floor %.2f m from every wall" % (start[0], start[1], radius))
+        labels, _ = ndimage.label(centre_fits)
+        centres = labels == labels[sr, sc]
+        reach = ndimage.distance_transform_edt(~centres) * resolution <= radius
+        self.mask = reach & ~occupied
+        self.cells = int(self.mask.sum())
+
+    def cell(self, x, y):
+        """(column, row) of the cell holding world point (x, y)."""
+        return int(math.floor((x - self.origin[0]) / self.resolution)), int(math.floor((y - self.origin[1]) / self.resolution))
+
+    def area(self):
+        """[m^2]"""
+        return self.cells * self.resolution ** 2
+
+    def covered(self, grid, to_world):
+        """The share [0..1] of the reachable cells that `grid` (a MapGrid) marks free, the grid's
+        cells placed in the world by `to_world(x, y) -> (wx, wy)` (arrays)."""
+        rows, cols = np.nonzero(grid.free)
+        if rows.size == 0:
+            return 0.0
+        mx = grid.origin[0] + (cols + 0.5) * grid.resolution
+        my = grid.origin[1] + (rows + 0.5) * grid.resolution
+        wx, wy = to_world(mx, my)
+        c = np.floor((wx - self.origin[0]) / self.resolution).astype(int)
+        r = np.floor((wy - self.origin[1]) / self.resolution).astype(int)
+        inside = (r >= 0) & (r < self.mask.shape[0]) & (c >= 0) & (c < self.mask.shape[1])
+        seen = np.zeros(self.mask.shape, dtype=bool)
+        seen[r[inside], c[inside]] = True
+        return float((seen & self.mask).sum()) / max(self.cells, 1)
+
+
+class MapGrid:
+    """An occupancy grid's free cells: nav_msgs/OccupancyGrid without ROS (values 0..100, -1
+    unknown; free below `free_below`)."""
+
+    def __init__(self, data, width, height, resolution, origin, free_below=25):
+        values = np.asarray(data, dtype=np.int16).reshape(height, width)
+        self.free = (values >= 0) & (values < free_below)
+        self.occupied = values >= 65
+        self.resolution = resolution
+        self.origin = origin  # (x, y) of cell (0, 0)'s corner, map frame, no rotation
+
+    @classmethod
+    def from_msg(cls, msg):
+        o = msg.info.origin.position
+        return cls(msg.data, msg.info.width, msg.info.height, msg.info.resolution, (o.x, o.y))

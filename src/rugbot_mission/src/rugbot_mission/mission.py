@@ -1,0 +1,336 @@
+"""A timed autonomous mission on a running stack: the headless operator and the recorder.
+
+The operator starts the autonomy, answers victims as the paper's operator would (looks a few
+seconds, then confirms), restarts the autonomy when a behaviour asks for help, and at the end
+stops it, saves the maps, renders the screenshots and writes the scorecard. Every wait is on sim
+time with a wall-clock bound; nothing sleeps for a result."""
+import math
+import os
+import subprocess
+import threading
+import time
+
+import rospkg
+import rospy
+import tf2_ros
+from nav_msgs.msg import OccupancyGrid, Odometry
+from rugbot_msgs.msg import AutonomyState, AutonomyTrace, SimEvent, SimVictimArray, Victim, VictimArray
+from rugbot_msgs.srv import ConfirmVictim, SaveMap
+from std_srvs.srv import Trigger
+
+from rugbot_mission import scorecard
+from rugbot_mission.coverage import MapGrid, ReachableArea
+from rugbot_mission.scorecard import MissionLog, Pose2D
+
+EVENT_KINDS = {SimEvent.COLLISION: "collision", SimEvent.FALL: "fall", SimEvent.TIP_OVER: "tip-over"}
+STATE_NAMES = {Victim.PENDING: "pending", Victim.CONFIRMED: "confirmed", Victim.DISCARDED: "discarded"}
+
+
+def yaw_of(q):
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+
+
+def pose_of(msg):
+    p = msg.pose.pose
+    return Pose2D(p.position.x, p.position.y, yaw_of(p.orientation))
+
+
+class MissionError(RuntimeError):
+    pass
+
+
+class Mission:
+    """Parameters (private): out (folder), world (SDF file, for the reachable area), duration [sim
+    s], progress_period [sim s], screenshot_period [sim s, 0: the final one only], rviz_config,
+    look_time [sim s the operator looks at a victim before answering], end_early (stop once every
+    true victim is found and coverage reaches `target_coverage`), max_help (restarts after help
+    requests before the mission gives up; -1: no limit)."""
+
+    def __init__(self):
+        g = rospy.get_param
+        if not rospy.has_param("~world"):
+            raise MissionError("~world: the SDF world the simulator runs is needed for the reachable area")
+        self.out = os.path.abspath(g("~out", "mission"))
+        self.world = g("~world")
+        self.duration = float(g("~duration", 600.0))
+        self.progress_period = float(g("~progress_period", 15.0))
+        self.screenshot_period = float(g("~screenshot_period", 120.0))
+        self.rviz_config = g("~rviz_config", "")
+        self.look_time = float(g("~look_time", 3.0))
+        self.end_early = bool(g("~end_early", False))
+        self.target_coverage = float(g("~target_coverage", 0.8))
+        self.max_help = int(g("~max_help", -1))
+        self.robot_radius = float(g("~robot_radius", 0.33))
+        if not os.path.isfile(self.world):
+            raise MissionError("~world: no such file: %s" % self.world)
+        if not self.duration > 0 or not self.progress_period > 0 or self.screenshot_period < 0:
+            raise MissionError("~duration and ~progress_period must be > 0, ~screenshot_period >= 0")
+        os.makedirs(os.path.join(self.out, "screenshots"), exist_ok=True)
+        self.lock = threading.Lock()
+        self.truth = self.state = self.trace = self.map_msg = self.sim_victims = self.victims = None
+        self.log = None
+        self._prev_trace = None
+        self._shot = None  # the screenshot running in the background: (thread, path)
+        self.shots = []
+        self.tf = tf2_ros.Buffer(rospy.Duration(30.0))
+        self.tf_listener = tf2_ros.TransformListener(self.tf)
+        self.subs = [
+            rospy.Subscriber("sim/ground_truth", Odometry, self._on_truth, queue_size=50),
+            rospy.Subscriber("sim/events", SimEvent, self._on_event, queue_size=50),
+            rospy.Subscriber("sim/victims", SimVictimArray, self._keep("sim_victims")),
+            rospy.Subscriber("autonomy/state", AutonomyState, self._keep("state")),
+            rospy.Subscriber("autonomy/trace", AutonomyTrace, self._on_trace, queue_size=50),
+            rospy.Subscriber("victims", VictimArray, self._keep("victims")),
+            rospy.Subscriber("map", OccupancyGrid, self._keep("map_msg")),
+        ]
+
+    # --- subscriptions (under the lock)
+    def _keep(self, name):
+        def cb(msg):
+            with self.lock:
+                setattr(self, name, msg)
+        return cb
+
+    def _on_truth(self, m):
+        with self.lock:
+            self.truth = m
+            if self.log is not None:
+                p = m.pose.pose.position
+                t = m.header.stamp.to_sec()
+                if not self.log.path or t - self.log.path[-1][0] >= 0.1:
+                    self.log.path.append((t, p.x, p.y))
+
+    def _on_event(self, m):
+        with self.lock:
+            if self.log is not None:
+                p = self.truth.pose.pose.position if self.truth else None
+                self.log.events.append((m.header.stamp.to_sec(), EVENT_KINDS.get(m.type, "event %d" % m.type), m.what,
+                                        p.x if p else float("nan"), p.y if p else float("nan")))
+
+    def _on_trace(self, m):
+        with self.lock:
+            self.trace = m
+            t = m.header.stamp.to_sec()
+            if self.log is not None and self._prev_trace is not None and m.mode != AutonomyState.STOPPED:
+                dt = min(max(t - self._prev_trace, 0.0), 0.5)
+                name = m.winner or "(stopped)"
+                self.log.behaviour_time[name] = self.log.behaviour_time.get(name, 0.0) + dt
+                if "stuck" in m.flags_set:
+                    self.log.stuck_time += dt
+            self._prev_trace = t
+
+    # --- helpers
+    def now(self):
+        return rospy.Time.now().to_sec()
+
+    def wait_for(self, condition, what, sim_timeout, wall_timeout=None):
+        wall_end = time.time() + (wall_timeout if wall_timeout is not None else 4.0 * sim_timeout + 60.0)
+        sim_end = None
+        while not rospy.is_shutdown() and time.time() < wall_end:
+            with self.lock:
+                if condition():
+                    return
+            now = self.now()
+            if now > 0:
+                sim_end = sim_end or now + sim_timeout
+                if now > sim_end:
+                    break
+            time.sleep(0.02)
+        raise MissionError("timed out waiting for " + what)
+
+    def progress(self, text):
+        print("mission: " + text, flush=True)
+
+    def world_from_map_now(self):
+        """Where the map frame lies in the world: the true pose times the inverse of the map's pose
+        of the robot, both now (at the start, before the robot moves)."""
+        truth = pose_of(self.truth)
+        try:
+            t = self.tf.lookup_transform("map", self.truth.child_frame_id or "base_link", rospy.Time(0), rospy.Duration(5.0))
+            tr = t.transform
+            map_base = Pose2D(tr.translation.x, tr.translation.y, yaw_of(tr.rotation))
+        except tf2_ros.TransformException as e:
+            raise MissionError("no tf map -> base_link to place the map in the world: %s" % e)
+        return truth.compose(map_base.inverse())
+
+    def to_map(self, frame):
+        """The 2D transform map <- frame (latest)."""
+        if frame in ("", "map"):
+            return Pose2D()
+        tr = self.tf.lookup_transform("map", frame, rospy.Time(0), rospy.Duration(2.0)).transform
+        return Pose2D(tr.translation.x, tr.translation.y, yaw_of(tr.rotation))
+
+    def reports(self):
+        """[(id, state, map x, map y)] of the tracked victims now."""
+        with self.lock:
+            msg = self.victims
+        if msg is None:
+            return []
+        try:
+            to_map = self.to_map(msg.header.frame_id)
+        except tf2_ros.TransformException as e:
+            rospy.logwarn("mission: victims in %s not placed on the map (%s); taken as map", msg.header.frame_id, e)
+            to_map = Pose2D()
+        out = []
+        for v in msg.victims:
+            x, y = to_map.apply(v.position.x, v.position.y)
+            out.append((v.id, STATE_NAMES.get(v.state, "?"), float(x), float(y)))
+        return out
+
+    def sample_coverage(self):
+        with self.lock:
+            msg = self.map_msg
+        if msg is None:
+            return 0.0
+        c = self.reachable.covered(MapGrid.from_msg(msg), self.log.world_from_map.apply)
+        self.log.coverage.append((self.now(), c))
+        return c
+
+    def found(self):
+        card = scorecard.compute(self._log_with_reports())
+        return card["victims"]["found"]
+
+    def _log_with_reports(self):
+        self.log.reports = self.reports()
+        return self.log
+
+    def screenshot(self, name, block=False):
+        """Renders rviz off-screen into screenshots/NAME.png, in the background unless `block`;
+        skipped while the last one is still rendering."""
+        if not self.rviz_config:
+            return
+        if self._shot is not None and self._shot[0].is_alive():
+            if not block:
+                return
+            self._shot[0].join()
+        tool = os.path.join(rospkg.RosPack().get_path("rugbot_operator"), "scripts", "rviz_screenshot")
+        path = os.path.join(self.out, "screenshots", name + ".png")
+
+        def render():
+            r = subprocess.run(["/usr/bin/python3", tool, "--config", self.rviz_config, "--output", path,
+                                "--wait-for", "RobotModel,Map", "--timeout", "90"],
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+            if r.returncode == 0 and os.path.exists(path):
+                self.shots.append(path)
+            else:
+                rospy.logwarn("mission: screenshot %s failed: %s", name, r.stdout.strip()[-300:])
+        th = threading.Thread(target=render, daemon=True)
+        th.start()
+        self._shot = (th, path)
+        if block:
+            th.join()
+
+    # --- the mission
+    def run(self):
+        self.wait_for(lambda: self.truth is not None and self.state is not None and self.sim_victims is not None,
+                      "the simulator's ground truth and victims, and autonomy/state", 120)
+        self.wait_for(lambda: self.map_msg is not None, "the first map", 30)
+        start = pose_of(self.truth)
+        self.reachable = ReachableArea(self.world, (start.x, start.y), radius=self.robot_radius)
+        log = MissionLog(os.path.basename(self.world), start, self.duration)
+        log.world_from_map = self.world_from_map_now()
+        log.reachable_area = self.reachable.area()
+        log.truth_victims = [(v.id, v.name, v.position.x, v.position.y) for v in self.sim_victims.victims]
+        rospy.wait_for_service("autonomy/start", 60)
+        start_srv = rospy.ServiceProxy("autonomy/start", Trigger)
+        stop_srv = rospy.ServiceProxy("autonomy/stop", Trigger)
+        confirm = rospy.ServiceProxy("victims/confirm", ConfirmVictim)
+        with self.lock:
+            self.log = log
+        log.t_start = self.now()
+        if not start_srv().success:
+            raise MissionError("autonomy/start refused")
+        self.wait_for(lambda: self.state.mode != AutonomyState.STOPPED, "the autonomy running", 5)
+        self.progress("started in %s at (%.2f, %.2f), %.0f sim s, %d victims to find, %.1f m^2 reachable; folder %s" % (
+            log.world, start.x, start.y, self.duration, len(log.truth_victims), log.reachable_area, self.out))
+        wall0 = time.time()
+        next_progress = next_coverage = log.t_start
+        next_shot = log.t_start + self.screenshot_period if self.screenshot_period > 0 else float("inf")
+        looked_since = {}
+        answered = set()
+        coverage = 0.0
+        try:
+            while not rospy.is_shutdown():
+                now = self.now()
+                elapsed = now - log.t_start
+                if elapsed >= self.duration:
+                    log.ended_because = "the mission's %.0f s are up" % self.duration
+                    break
+                with self.lock:
+                    pending = [v.id for v in (self.victims.victims if self.victims else [])
+                               if v.state == Victim.PENDING and v.id not in answered]
+                    waiting = self.trace is not None and self.trace.winner == "victim_found"
+                    mode, message = self.state.mode, self.state.message
+                    behaviour = self.trace.winner if self.trace else ""
+                # The operator looks at the pictures a few seconds, then answers.
+                for vid in pending:
+                    looked_since.setdefault(vid, now)
+                    if waiting and now - looked_since[vid] >= self.look_time:
+                        r = confirm(id=vid, accept=True)
+                        log.answers.append((now, vid, True))
+                        answered.add(vid)
+                        if not r.success:
+                            rospy.logwarn("mission: confirming victim %d: %s", vid, r.message)
+                if mode == AutonomyState.STOPPED:
+                    log.interventions.append((now, "restarted the autonomy: " + (message or "stopped")))
+                    self.progress("%s the autonomy stopped (%s); the operator restarts it" % (self.clock(elapsed), message))
+                    if 0 <= self.max_help < len(log.interventions):
+                        log.ended_because = "the autonomy needed the operator %d times" % len(log.interventions)
+                        break
+                    start_srv()
+                    self.wait_for(lambda: self.state.mode != AutonomyState.STOPPED, "the autonomy restarting", 5)
+                if now >= next_coverage:
+                    coverage = self.sample_coverage()
+                    next_coverage += 5.0
+                if now >= next_shot:
+                    self.screenshot("t%04d" % int(round(elapsed)))
+                    next_shot += self.screenshot_period
+                if now >= next_progress:
+                    found = self.found()
+                    self.progress("%s sim, coverage %3.0f %%, victims %d/%d, %-18s %.1f m driven, %.1fx real time" % (
+                        self.clock(elapsed), 100 * coverage, found, len(log.truth_victims), behaviour or "-",
+                        scorecard.path_length(log.path), elapsed / max(time.time() - wall0, 1e-3)))
+                    next_progress += self.progress_period
+                    if self.end_early and found == len(log.truth_victims) and coverage >= self.target_coverage:
+                        log.ended_because = "every victim found and %.0f %% covered" % (100 * coverage)
+                        break
+                time.sleep(0.05)
+        finally:
+            log.t_end = self.now()
+            try:
+                stop_srv()
+            except rospy.ServiceException as e:
+                rospy.logwarn("mission: autonomy/stop: %s", e)
+        if rospy.is_shutdown():
+            raise MissionError("ROS shut down during the mission")
+        self.sample_coverage()
+        return self.finish()
+
+    @staticmethod
+    def clock(seconds):
+        return "%02d:%02d" % (int(seconds) // 60, int(seconds) % 60)
+
+    def finish(self):
+        """Saves the maps, the last screenshot and the scorecard into the mission folder."""
+        log = self._log_with_reports()
+        for srv, path in (("slam/save", self.out), ("octomap/save", os.path.join(self.out, "octomap.bt"))):
+            try:
+                rospy.wait_for_service(srv, 10)
+                r = rospy.ServiceProxy(srv, SaveMap)(path=path)
+                if not r.success:
+                    rospy.logwarn("mission: %s: %s", srv, r.message)
+            except (rospy.ServiceException, rospy.ROSException) as e:
+                rospy.logwarn("mission: %s: %s", srv, e)
+        self.screenshot("final", block=True)
+        card = scorecard.compute(log)
+        card["screenshots"] = sorted(os.path.relpath(p, self.out) for p in self.shots)
+        scorecard.write_yaml(card, os.path.join(self.out, "scorecard.yaml"))
+        scorecard.plot(card, os.path.join(self.out, "scorecard.png"))
+        with self.lock:
+            grid = MapGrid.from_msg(self.map_msg) if self.map_msg else None
+        r = self.reachable
+        bounds = (r.origin[0], r.origin[0] + r.mask.shape[1] * r.resolution, r.origin[1], r.origin[1] + r.mask.shape[0] * r.resolution)
+        scorecard.plot_map(grid, log, card, os.path.join(self.out, "map.png"), bounds)
+        print(scorecard.summary(card), flush=True)
+        self.progress("folder %s: map.pgm/.yaml, map.png, octomap.bt, victims/, screenshots/, scorecard.yaml/.png" % self.out)
+        return card

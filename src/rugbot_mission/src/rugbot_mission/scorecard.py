@@ -1,0 +1,205 @@
+"""The mission scorecard: what a mission log adds up to against the simulator's ground truth, as
+a dict (written as YAML), a text summary, and two pictures (the map with the path and numbered
+victims; coverage over time and the share of time per behaviour). ROS-free."""
+import math
+
+import yaml
+
+from rugbot_mission.victim_matching import match
+
+
+class Pose2D:
+    def __init__(self, x=0.0, y=0.0, yaw=0.0):
+        self.x, self.y, self.yaw = x, y, yaw
+
+    def apply(self, x, y):
+        """This pose applied to a point (numbers or numpy arrays)."""
+        import numpy as np
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        return self.x + c * np.asarray(x) - s * np.asarray(y), self.y + s * np.asarray(x) + c * np.asarray(y)
+
+    def compose(self, other):
+        x, y = self.apply(other.x, other.y)
+        return Pose2D(float(x), float(y), self.yaw + other.yaw)
+
+    def inverse(self):
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        return Pose2D(-c * self.x - s * self.y, s * self.x - c * self.y, -self.yaw)
+
+
+class MissionLog:
+    """What a mission records; filled by the mission node (or by hand in tests)."""
+
+    def __init__(self, world, start, duration):
+        self.world = world
+        self.start = start              # Pose2D, world frame
+        self.duration = duration        # [s] planned
+        self.t_start = self.t_end = 0.0  # [s] sim time
+        self.path = []                  # [(t, x, y)] ground truth, world frame
+        self.events = []                # [(t, kind, what, x, y)] kind: collision, fall, tip-over; where the robot was
+        self.behaviour_time = {}        # behaviour -> [s] it won
+        self.stuck_time = 0.0           # [s] with Stuck raised
+        self.coverage = []              # [(t, share of the reachable area)]
+        self.interventions = []         # [(t, what)] the operator acting on the autonomy
+        self.answers = []               # [(t, victim id, accepted)]
+        self.reports = []               # [(id, state name, map x, map y)] the victims at the end
+        self.truth_victims = []         # [(id, name, x, y)] world frame
+        self.world_from_map = Pose2D()  # where the map frame lies in the world
+        self.reachable_area = 0.0       # [m^2]
+        self.ended_because = ""
+
+
+def path_length(path):
+    return sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(path, path[1:]))
+
+
+def compute(log, max_error=0.5):
+    """The scorecard as a plain dict (YAML-ready)."""
+    reports = []
+    world_xy = {}
+    for vid, state, mx, my in log.reports:
+        wx, wy = log.world_from_map.apply(mx, my)
+        world_xy[vid] = (float(wx), float(wy))
+    matched = match([(vid, x, y) for vid, (x, y) in world_xy.items()], log.truth_victims, max_error)
+    for vid, state, mx, my in log.reports:
+        m = matched.get(vid)
+        reports.append({
+            "id": int(vid), "state": state,
+            "map": [round(float(mx), 3), round(float(my), 3)],
+            "world": [round(world_xy[vid][0], 3), round(world_xy[vid][1], 3)],
+            "matched": m[1] if m else None,
+            "error_m": round(m[2], 3) if m else None,
+        })
+    errors = [m[2] for m in matched.values()]
+    driven = max(log.t_end - log.t_start, 1e-9)
+    total_behaviour = sum(log.behaviour_time.values()) or 1.0
+    final_coverage = log.coverage[-1][1] if log.coverage else 0.0
+    return {
+        "world": log.world,
+        "ended": log.ended_because,
+        "sim_time_s": round(driven, 1),
+        "victims": {
+            "true": len(log.truth_victims),
+            "found": len(matched),
+            "false_reports": len(log.reports) - len(matched),
+            "mean_error_m": round(sum(errors) / len(errors), 3) if errors else None,
+            "max_error_m": round(max(errors), 3) if errors else None,
+            "within_m": max_error,
+            "missed": sorted(name for tid, name, _, _ in log.truth_victims
+                             if name not in {m[1] for m in matched.values()}),
+            "reports": reports,
+        },
+        "coverage": {
+            "final": round(final_coverage, 3),
+            "reachable_area_m2": round(log.reachable_area, 2),
+            "over_time": [[round(t - log.t_start, 1), round(c, 3)] for t, c in log.coverage],
+        },
+        "path_length_m": round(path_length(log.path), 2),
+        "falls": sum(1 for e in log.events if e[1] in ("fall", "tip-over")),
+        "collisions": sum(1 for e in log.events if e[1] == "collision"),
+        "events": ["%.1f s %s %s at (%.2f, %.2f)" % (t - log.t_start, kind, what, x, y) for t, kind, what, x, y in log.events],
+        "time_stuck_s": round(log.stuck_time, 1),
+        "operator_interventions": len(log.interventions),
+        "interventions": ["%.1f s %s" % (t - log.t_start, what) for t, what in log.interventions],
+        "victim_answers": len(log.answers),
+        "behaviour_share": {k: round(v / total_behaviour, 3) for k, v in sorted(log.behaviour_time.items())},
+    }
+
+
+def summary(card):
+    """The scorecard in a few lines for the terminal."""
+    v, c = card["victims"], card["coverage"]
+    lines = [
+        "scorecard: %s, %.0f sim s (%s)" % (card["world"], card["sim_time_s"], card["ended"]),
+        "  victims found %d of %d within %.1f m (mean error %s m), false reports %d%s" % (
+            v["found"], v["true"], v["within_m"], v["mean_error_m"], v["false_reports"],
+            ", missed " + ", ".join(v["missed"]) if v["missed"] else ""),
+        "  coverage %.0f %% of %.1f m^2 reachable, path %.1f m" % (100 * c["final"], c["reachable_area_m2"], card["path_length_m"]),
+        "  falls %d, collisions %d, stuck %.0f s, operator interventions %d, victim answers %d" % (
+            card["falls"], card["collisions"], card["time_stuck_s"], card["operator_interventions"], card["victim_answers"]),
+        "  behaviours: " + ", ".join("%s %.0f %%" % (k, 100 * s) for k, s in card["behaviour_share"].items()),
+    ]
+    return "\n".join(lines)
+
+
+def write_yaml(card, path):
+    with open(path, "w") as f:
+        yaml.safe_dump(card, f, sort_keys=False, default_flow_style=None)
+
+
+def plot(card, path):
+    """Coverage over time and the share of time per behaviour."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
+    over = card["coverage"]["over_time"]
+    a.plot([t / 60.0 for t, _ in over], [100 * c for _, c in over], color="tab:blue")
+    a.set_xlabel("sim time [min]")
+    a.set_ylabel("reachable area mapped [%]")
+    a.set_ylim(0, 100)
+    a.grid(True, alpha=0.3)
+    a.set_title("coverage: %.0f %% of %.1f m$^2$" % (100 * card["coverage"]["final"], card["coverage"]["reachable_area_m2"]))
+    share = card["behaviour_share"]
+    b.barh(list(share.keys()), [100 * s for s in share.values()], color="tab:orange")
+    b.set_xlabel("time won [%]")
+    v = card["victims"]
+    b.set_title("victims %d/%d, false %d, falls %d, collisions %d" % (
+        v["found"], v["true"], v["false_reports"], card["falls"], card["collisions"]))
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def plot_map(grid, log, card, path, bounds=None):
+    """The 2D map in the world frame with the driven path, the numbered reported victims and the
+    true ones. `grid` is a coverage.MapGrid (or None); `bounds` (x0, x1, y0, y1) [m, world] crops
+    the picture (default: what the map has seen)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    fig, ax = plt.subplots(figsize=(8, 7))
+    if grid is not None:
+        rows, cols = grid.free.shape
+        img = np.full(grid.free.shape, 0.75)
+        img[grid.free] = 1.0
+        img[grid.occupied] = 0.0
+        # Each cell drawn where the map lies in the world (rotation included).
+        jj, ii = np.meshgrid(np.arange(cols + 1), np.arange(rows + 1))
+        wx, wy = log.world_from_map.apply(grid.origin[0] + jj * grid.resolution, grid.origin[1] + ii * grid.resolution)
+        ax.pcolormesh(wx, wy, img, cmap="gray", vmin=0, vmax=1, shading="flat")
+    if log.path:
+        ax.plot([p[1] for p in log.path], [p[2] for p in log.path], color="tab:blue", lw=1.2, label="path (ground truth)")
+        ax.plot(log.path[0][1], log.path[0][2], "o", color="tab:blue", ms=7)
+    for tid, name, x, y in log.truth_victims:
+        ax.plot(x, y, "x", color="tab:green", ms=12, mew=2.5)
+        ax.annotate(name, (x, y), xytext=(6, -12), textcoords="offset points", color="tab:green", fontsize=8)
+    for t, kind, what, x, y in log.events:
+        ax.plot(x, y, "^", color="tab:red", ms=9)
+    for r in card["victims"]["reports"]:
+        x, y = r["world"]
+        colour = "tab:red" if r["matched"] is None else "tab:orange"
+        ax.add_patch(plt.Circle((x, y), 0.18, color=colour, alpha=0.8))
+        ax.annotate(str(r["id"]), (x, y), ha="center", va="center", color="white", fontsize=9, weight="bold")
+    if bounds is None and grid is not None and (grid.free | grid.occupied).any():
+        rows, cols = np.nonzero(grid.free | grid.occupied)
+        mx = grid.origin[0] + np.concatenate([cols, cols + 1]) * grid.resolution
+        my = grid.origin[1] + np.concatenate([rows, rows + 1]) * grid.resolution
+        wx, wy = log.world_from_map.apply(mx, my)
+        bounds = (wx.min(), wx.max(), wy.min(), wy.max())
+    if bounds is not None:
+        xs = [bounds[0], bounds[1]] + [v[2] for v in log.truth_victims]
+        ys = [bounds[2], bounds[3]] + [v[3] for v in log.truth_victims]
+        ax.set_xlim(min(xs) - 0.5, max(xs) + 0.5)
+        ax.set_ylim(min(ys) - 0.5, max(ys) + 0.5)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m] (world)")
+    ax.set_ylabel("y [m] (world)")
+    v = card["victims"]
+    ax.set_title("%s: %d/%d victims (numbered; red = false), %.0f %% covered, %.1f m" % (
+        card["world"], v["found"], v["true"], 100 * card["coverage"]["final"], card["path_length_m"]), fontsize=10)
+    ax.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""The scorecard's parts: the reachable area of a world, coverage of a map, victim matching and
+the scorecard of a hand-made mission log (its YAML and pictures)."""
+import math
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+import yaml
+
+from rugbot_mission import scorecard
+from rugbot_mission.coverage import MapGrid, ReachableArea
+from rugbot_mission.scorecard import MissionLog, Pose2D
+from rugbot_mission.victim_matching import match
+
+WALL = ('<model name="{n}"><static>true</static><pose>{x} {y} 0.5 0 0 {yaw}</pose><link name="link">'
+        '<collision name="c"><geometry><box><size>{l} 0.1 1</size></box></geometry></collision></link></model>')
+
+
+def world(path, walls):
+    """An SDF world of 1 m high walls [(x, y, yaw, length)]."""
+    models = "\n".join(WALL.format(n="w%d" % i, x=x, y=y, yaw=yaw, l=l) for i, (x, y, yaw, l) in enumerate(walls))
+    with open(path, "w") as f:
+        f.write('<?xml version="1.0"?><sdf version="1.7"><world name="t">%s</world></sdf>' % models)
+    return path
+
+
+class Scorecard(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="rugbot_scorecard_")
+        # A 4 x 2 m box room split by a wall with a 1 m door (x = 0, y from -1 to 0), and a
+        # 0.4 m wide pocket the body cannot enter (x from 2 to 3, behind a wall at y = 0.6).
+        half_pi = math.pi / 2
+        self.room = world(os.path.join(self.dir, "room.world"), [
+            (0, -1, 0, 4.1), (0, 1, 0, 4.1), (-2, 0, half_pi, 2.1), (2, 0, half_pi, 2.1),
+            (0, -0.5, half_pi, 1.0), (1.5, 0.6, 0, 1.0)])
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def test_reachable_area_is_the_floor_the_body_sweeps(self):
+        r = ReachableArea(self.room, (-1.0, 0.0), radius=0.3)
+        inner = 3.9 * 1.9  # the floor inside the walls' faces
+        self.assertLess(r.area(), inner)
+        self.assertGreater(r.area(), 0.7 * inner)
+        # Through the door into the right half; but not behind the pocket's wall (0.35 m gap).
+        self.assertTrue(r.mask[r.cell(1.0, -0.5)[1], r.cell(1.0, -0.5)[0]])
+        self.assertFalse(r.mask[r.cell(1.5, 0.8)[1], r.cell(1.5, 0.8)[0]])
+        self.assertFalse(r.mask[r.cell(0.0, -0.5)[1], r.cell(0.0, -0.5)[0]], "inside the wall")
+
+    def test_a_start_in_a_wall_or_a_world_without_walls_is_an_error(self):
+        with self.assertRaisesRegex(ValueError, "not on free floor"):
+            ReachableArea(self.room, (0.0, -0.5))
+        empty = world(os.path.join(self.dir, "empty.world"), [])
+        with self.assertRaisesRegex(ValueError, "no walls"):
+            ReachableArea(empty, (0.0, 0.0))
+
+    def test_coverage_counts_reachable_cells_a_map_has_seen_free(self):
+        r = ReachableArea(self.room, (-1.0, 0.0), radius=0.3)
+        # A map of the left half free, in a map frame whose origin is the world's (-1, 0) turned
+        # by 90 degrees (the robot started there facing +y), placed by world_from_map.
+        res = 0.05
+        w, h = 160, 160  # 8 x 8 m, origin (-4, -4) in the map frame
+        to_world = Pose2D(-1.0, 0.0, math.pi / 2)
+        data = np.full((h, w), -1, dtype=np.int16)
+        jj, ii = np.meshgrid(np.arange(w), np.arange(h))
+        wx, wy = to_world.apply(-4.0 + (jj + 0.5) * res, -4.0 + (ii + 0.5) * res)
+        data[wx < 0.0] = 0
+        grid = MapGrid(data.ravel().tolist(), w, h, res, (-4.0, -4.0))
+        left = r.covered(grid, to_world.apply)
+        self.assertGreater(left, 0.35)
+        self.assertLess(left, 0.65)
+        data[:] = 0
+        full = MapGrid(data.ravel().tolist(), w, h, res, (-4.0, -4.0))
+        self.assertAlmostEqual(r.covered(full, to_world.apply), 1.0, places=6)
+        data[:] = 100
+        self.assertEqual(r.covered(MapGrid(data.ravel().tolist(), w, h, res, (-4.0, -4.0)), to_world.apply), 0.0)
+
+    def test_each_true_victim_matches_at_most_one_report_nearest_first(self):
+        truth = [(1, "a", 0.0, 0.0), (2, "b", 3.0, 0.0)]
+        m = match([(10, 0.3, 0.0), (11, 0.1, 0.0), (12, 3.6, 0.0), (13, 2.8, 0.1)], truth, 0.5)
+        self.assertEqual(sorted(m), [11, 13])
+        self.assertEqual(m[11][1], "a")
+        self.assertAlmostEqual(m[13][2], math.hypot(0.2, 0.1))
+        self.assertEqual(match([(1, 5.0, 5.0)], truth), {})
+
+    def test_the_scorecard_of_a_mission_log(self):
+        log = MissionLog("room.world", Pose2D(-1.0, 0.0, 0.0), 60.0)
+        log.t_start, log.t_end = 10.0, 70.0
+        log.path = [(10.0 + k, -1.0 + 0.1 * k, 0.0) for k in range(21)]  # 2 m
+        log.events = [(40.0, "collision", "w1::link::c", 0.5, 0.0)]
+        log.behaviour_time = {"motion_planner": 45.0, "obstacle_avoidance": 15.0}
+        log.stuck_time = 3.0
+        log.coverage = [(10.0, 0.1), (70.0, 0.6)]
+        log.interventions = [(50.0, "restarted the autonomy: back_off: needs the operator")]
+        log.answers = [(30.0, 1, True)]
+        log.world_from_map = Pose2D(-1.0, 0.0, math.pi / 2)  # map (x, y) -> world (-1 - y, x)
+        log.truth_victims = [(1, "victim_1", 1.5, -0.5), (2, "victim_2", -1.5, 0.5)]
+        log.reports = [(1, "confirmed", -0.4, -2.3), (2, "pending", 0.0, 1.0)]  # world (1.3, -0.4), (-2, 0)
+        log.reachable_area = 5.2
+        log.ended_because = "test"
+        card = scorecard.compute(log)
+        v = card["victims"]
+        self.assertEqual((v["true"], v["found"], v["false_reports"]), (2, 1, 1))
+        self.assertEqual(v["missed"], ["victim_2"])
+        self.assertEqual(v["reports"][0]["matched"], "victim_1")
+        self.assertEqual(v["reports"][0]["world"], [1.3, -0.4])
+        self.assertAlmostEqual(v["reports"][0]["error_m"], math.hypot(0.2, 0.1), places=3)
+        self.assertIsNone(v["reports"][1]["matched"])
+        self.assertEqual(card["coverage"]["final"], 0.6)
+        self.assertEqual(card["coverage"]["over_time"], [[0.0, 0.1], [60.0, 0.6]])
+        self.assertAlmostEqual(card["path_length_m"], 2.0)
+        self.assertEqual((card["collisions"], card["falls"], card["operator_interventions"]), (1, 0, 1))
+        self.assertEqual(card["behaviour_share"], {"motion_planner": 0.75, "obstacle_avoidance": 0.25})
+        text = scorecard.summary(card)
+        self.assertIn("victims found 1 of 2", text)
+        self.assertIn("missed victim_2", text)
+        # Written and read back; the pictures are PNGs with more than one colour.
+        path = os.path.join(self.dir, "scorecard.yaml")
+        scorecard.write_yaml(card, path)
+        with open(path) as f:
+            self.assertEqual(yaml.safe_load(f), card)
+        grid = MapGrid([0] * 400, 20, 20, 0.1, (-1.0, -1.0))
+        for draw, name in ((lambda p: scorecard.plot(card, p), "card.png"),
+                           (lambda p: scorecard.plot_map(grid, log, card, p), "map.png")):
+            p = os.path.join(self.dir, name)
+            draw(p)
+            from PIL import Image
+            img = np.asarray(Image.open(p).convert("RGB"))
+            self.assertGreater(len(np.unique(img.reshape(-1, 3), axis=0)), 10, name)
+
+
+if __name__ == "__main__":
+    import rostest
+    rostest.rosrun("rugbot_mission", "scorecard", Scorecard, sys.argv)
