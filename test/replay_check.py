@@ -19,13 +19,10 @@ VICTIM_TOLERANCE = 0.01  # [m]
 
 
 def read_pgm(path):
-    with open(path, "rb") as f:
-        data = f.read()
-    # P5 header: magic, width height, maxval, one whitespace, then the pixels.
-    parts = data.split(maxsplit=4)
-    assert parts[0] == b"P5", path
-    w, h = int(parts[1]), int(parts[2])
-    return w, h, parts[4][-w * h:]
+    """(width, height, pixels) of a PGM."""
+    from PIL import Image
+    with Image.open(path) as img:
+        return img.width, img.height, img.tobytes()
 
 
 class Replay(unittest.TestCase):
