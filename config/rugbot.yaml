@@ -167,6 +167,7 @@ autonomy:                   # rugbot_autonomy/autonomy
                             # arena's corners: 6-10 cm of odometry drift in about 1.2 m of reversing and turning)
     relearn_distance: 0.3   # [m] after the guard held the robot 3 x stuck_after and forgot its memory, only
     relearn_radius: 1.0     # [m] forward arcs this gentle, until the laser has driven this far ahead
+    relearn_speed: 0.1      # [m/s] and when the behaviour's command is refused, a straight creep (not towards a ditch)
     stuck_after: 2.0        # [s] the guard holding the robot (nothing, or under 2 cm/s), or an interruptible
                             # behaviour standing still, this long raises Stuck
   planner:                  # the motion planner thread, on `map` (frontier exploration)

@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rviz pluginlib rugbot_msgs topic_tools)
+find_package(catkin REQUIRED COMPONENTS roscpp rviz pluginlib rugbot_msgs topic_tools std_srvs nav_msgs sensor_msgs)
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 
 # Full-stack scenarios live in the checkout's top-level test/ (package rugbot_scenarios).
@@ -21,11 +21,13 @@ catkin_package(
 ## Build ##
 ###########
 
-add_library(${PROJECT_NAME}_core src/screenshot_request.cpp)
+# ROS-free: when a screenshot may be taken, the joystick device, teleop mapping, stale streams.
+add_library(${PROJECT_NAME}_core src/screenshot_request.cpp src/joystick.cpp src/teleop_mapping.cpp src/link_monitor.cpp)
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
-# rviz plugins (no Q_OBJECT classes yet, so no moc).
-add_library(${PROJECT_NAME}_rviz src/rviz/screenshot_display.cpp)
+# rviz plugins: the screenshot display and the operator panel (a Q_OBJECT: moc).
+set(CMAKE_AUTOMOC ON)
+add_library(${PROJECT_NAME}_rviz src/rviz/screenshot_display.cpp src/rviz/operator_panel.cpp src/rviz/operator_panel.h)
 target_include_directories(${PROJECT_NAME}_rviz PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_rviz ${PROJECT_NAME}_core ${catkin_LIBRARIES} Qt5::Widgets)
 add_dependencies(${PROJECT_NAME}_rviz ${catkin_EXPORTED_TARGETS})
@@ -36,7 +38,7 @@ add_dependencies(${PROJECT_NAME}_rviz ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  catkin_add_gtest(${PROJECT_NAME}_core_test test/screenshot_request_test.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_core_test test/screenshot_request_test.cpp test/operator_core_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
   add_rostest(test/screenshot.test)
 endif()

@@ -10,9 +10,9 @@ namespace rugbot_autonomy {
 void CollisionGuardParams::validate() const {
   if (!(min_x < max_x && min_y < max_y && margin >= 0.0 && horizon > 0.0 && step > 0.0 && step <= horizon &&
         memory > 0.0 && memory_distance > 0.0 && max_range > 0.0 && drift >= 0.0 && relearn_distance >= 0.0 &&
-        relearn_radius > 0.0))
+        relearn_radius > 0.0 && relearn_speed > 0.0))
     throw std::invalid_argument("guard: footprint min < max, margin >= 0, drift >= 0, 0 < step <= horizon, "
-                                "relearn_distance >= 0, memory, memory_distance, max_range and relearn_radius > 0");
+                                "relearn_distance >= 0, memory, memory_distance, max_range, relearn_radius and relearn_speed > 0");
 }
 
 CollisionGuard::CollisionGuard(const CollisionGuardParams& params, const TrackGeometry& geometry)
@@ -71,6 +71,16 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
 void CollisionGuard::forget() {
   scans_.clear();
   relearn_until_ = forward_ + params_.relearn_distance;
+}
+
+bool CollisionGuard::relearnCreep(const Pose2D& pose, TrackCommand* cmd) const {
+  *cmd = TrackCommand{};
+  if (!relearning()) return false;
+  Box box;
+  const auto pts = nearby(pose, params_.relearn_speed, &box);
+  if (!clear(pts, box, params_.relearn_speed, 0.0)) return false;
+  *cmd = geometry_.command(params_.relearn_speed, 0.0);
+  return true;
 }
 
 std::size_t CollisionGuard::points() const {

@@ -210,6 +210,22 @@ TEST(CollisionGuard, AfterForgettingOnlyForwardArcsAreSafeUntilTheLaserHasDriven
   EXPECT_TRUE(guard.safe(g.command(-0.25, 0.0), Pose2D{-0.15, 0.0, 0.0}));
 }
 
+TEST(CollisionGuard, WhileRelearningItOffersAForwardCreepWhereForwardIsClear) {
+  CollisionGuard guard;
+  TrackCommand c;
+  EXPECT_FALSE(guard.relearnCreep(Pose2D{}, &c)) << "not relearning";
+  guard.addScan(boxAheadScan(), Pose2D{0.2, 0.0, 0.0}, 0.0);  // a box 0.7 m ahead of the laser
+  guard.forget();
+  guard.addScan(emptyScan(), Pose2D{0.2, 0.0, 0.0}, 0.1);
+  ASSERT_TRUE(guard.relearnCreep(Pose2D{}, &c));
+  EXPECT_GT(c.left, 0.0);
+  EXPECT_DOUBLE_EQ(c.left, c.right);
+  // Right up against the box (at x = 0.9; the flippers' tips 1 cm short of it): no creep.
+  guard.addScan(boxAheadScan(), Pose2D{0.2, 0.0, 0.0}, 0.2);
+  EXPECT_FALSE(guard.relearnCreep(Pose2D{0.33, 0.0, 0.0}, &c));
+  EXPECT_EQ(c.left, 0.0);
+}
+
 TEST(CollisionGuard, RejectsBadRelearnParameters) {
   CollisionGuardParams p;
   p.relearn_radius = 0.0;

@@ -6,6 +6,8 @@
   <arg name="start_yaw"/>
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../../../config/rugbot.yaml"/>
+  <!-- No SLAM here: the tracker keeps victims in odom. -->
+  <param name="/victim_tracker/map_frame" value="odom"/>
   <include file="$(dirname)/../../../launch/robot_model.launch"/>
   <node pkg="nodelet" type="nodelet" name="base_manager" args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="sim" args="load rugbot_driver/simulator base_manager" output="screen">

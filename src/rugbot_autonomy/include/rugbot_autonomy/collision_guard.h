@@ -22,6 +22,7 @@ struct CollisionGuardParams {
   double max_range = 1.5;    ///< [m] farther returns cannot be reached within the horizon
   double relearn_distance = 0.3;  ///< [m] after forget(), only forward until the laser has driven this far ahead
   double relearn_radius = 1.0;    ///< [m] and on arcs no tighter than this: the tail swings out little
+  double relearn_speed = 0.1;     ///< [m/s] the creep forward that relearns when nothing else may move
   void validate() const;
 };
 
@@ -62,6 +63,12 @@ class CollisionGuard {
   void forget();
   /** @brief Whether the guard forgot its memory and has not driven far enough forward since. */
   bool relearning() const { return forward_ < relearn_until_; }
+  /**
+   * @brief While relearning: straight forward at `relearn_speed` if that is clear, so a robot whose
+   * behaviour only reverses or turns (Back Off) is not held for good. The caller decides whether
+   * forward is wise (not towards a ditch). False, and zero, when not relearning or not clear.
+   */
+  bool relearnCreep(const Pose2D& pose, TrackCommand* cmd) const;
 
  private:
   /** @brief The box checked along an arc: the body grown by each side's margin. */

@@ -175,6 +175,7 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("guard/drift", guard_params_.drift, guard_params_.drift);
   pnh.param("guard/relearn_distance", guard_params_.relearn_distance, guard_params_.relearn_distance);
   pnh.param("guard/relearn_radius", guard_params_.relearn_radius, guard_params_.relearn_radius);
+  pnh.param("guard/relearn_speed", guard_params_.relearn_speed, guard_params_.relearn_speed);
   pnh.param("guard/stuck_after", guard_stuck_after_, guard_stuck_after_);
   pnh.param("track_width", geometry_.track_width, geometry_.track_width);
   guard_params_.validate();
@@ -483,6 +484,17 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     drive = true;
     bool blocked = false;
     command = have_pose_ ? guard_->guard(sel.command, pose_, &blocked) : sel.command;
+    // After a forget the guard lets only forward arcs through; a behaviour that only reverses or
+    // turns would be held for good, so the robot creeps forward to relearn, unless forward is
+    // where the trouble is (a ditch, a tilt).
+    const bool forward_trouble = situation_[rugbot_perception::Flag::kDitch].set ||
+                                 situation_[rugbot_perception::Flag::kRollPitch].set;
+    TrackCommand creep;
+    if (blocked && !forward_trouble && guard_->relearnCreep(pose_, &creep)) {
+      creep.flipper = sel.command.flipper;
+      command = creep;
+      blocked = false;
+    }
     trace->guarded = command.left != sel.command.left || command.right != sel.command.right;
     trace->blocked = blocked;
     // Held back: blocked, or let through only at a crawl that moves nothing (the dead end's

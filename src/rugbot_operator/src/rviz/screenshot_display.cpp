@@ -15,6 +15,9 @@
 #include <map>
 
 #include <OgreRenderWindow.h>
+#include <QImage>
+#include <QPainter>
+#include <QWidget>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <rviz/display.h>
@@ -25,6 +28,7 @@
 #include <topic_tools/shape_shifter.h>
 #include <rviz/render_panel.h>
 #include <rviz/visualization_manager.h>
+#include <rviz/window_manager_interface.h>
 
 #include "rugbot_msgs/Screenshot.h"
 #include "rugbot_operator/screenshot_request.h"
@@ -59,7 +63,7 @@ class ScreenshotDisplay : public rviz::Display {
     if (step == ScreenshotRequest::Step::kTimedOut) {
       result_ = Result{false, pending_->failure()};
     } else if (step == ScreenshotRequest::Step::kCapture) {
-      result_ = capture(path_);
+      result_ = capture(path_, whole_window_);
     }
     if (result_) done_.notify_all();
     context_->queueRender();  // keep frames coming while a request waits
@@ -127,7 +131,7 @@ class ScreenshotDisplay : public rviz::Display {
     s->received = *it->second.received;
   }
 
-  Result capture(const std::string& path) {
+  Result capture(const std::string& path, bool whole_window) {
     auto* manager = dynamic_cast<rviz::VisualizationManager*>(context_);
     if (!manager || !manager->getRenderPanel() || !manager->getRenderPanel()->getRenderWindow())
       return {false, "rviz has no render window"};
@@ -139,6 +143,20 @@ class ScreenshotDisplay : public rviz::Display {
       window->writeContentsToFile(part);
     } catch (const std::exception& e) {
       return {false, std::string("could not write ") + path + ": " + e.what()};
+    }
+    if (whole_window) {
+      // Qt grabs the panels; the 3D view is Ogre's and comes out blank in a grab, so its own
+      // picture is painted where its panel sits.
+      QWidget* top = context_->getWindowManager() ? context_->getWindowManager()->getParentWindow() : nullptr;
+      if (!top) return {false, "rviz has no main window to grab"};
+      top = top->window();
+      QImage shot = top->grab().toImage();
+      const QImage view(QString::fromStdString(part));
+      QWidget* panel = manager->getRenderPanel();
+      QPainter painter(&shot);
+      painter.drawImage(QRect(panel->mapTo(top, QPoint(0, 0)), panel->size()), view);
+      painter.end();
+      if (!shot.save(QString::fromStdString(part), "PNG")) return {false, "could not write " + part};
     }
     if (std::rename(part.c_str(), path.c_str()) != 0)
       return {false, "could not move " + part + " to " + path};
@@ -160,6 +178,7 @@ class ScreenshotDisplay : public rviz::Display {
     }
     pending_.emplace(req.wait_for, now() + timeout);
     path_ = req.path;
+    whole_window_ = req.window;
     result_.reset();
     const bool answered = done_.wait_for(lock, std::chrono::duration<double>(timeout + 10.0),
                                          [this] { return result_.has_value(); });
@@ -180,6 +199,7 @@ class ScreenshotDisplay : public rviz::Display {
   std::optional<ScreenshotRequest> pending_;
   std::optional<Result> result_;
   std::string path_;
+  bool whole_window_ = false;
   struct Probe {
     ros::Subscriber sub;
     std::shared_ptr<std::atomic<bool>> received;
