@@ -37,7 +37,7 @@ class MissionTest(unittest.TestCase):
         free = grey & (r > 150) & (r < 215)
         wall = grey & (r < 35)
         yellow = (r > 200) & (g > 160) & (b < 100) & (r - b > 120)
-        white = (r > 235) & (g > 235) & (b > 235)
+        white = (r > 225) & (g > 225) & (b > 180)  # the label, blended a little with the sphere
         rospy.loginfo("screenshot: free %.3f, walls %.3f, yellow %d px, white %d px", free.mean(), wall.mean(),
                       yellow.sum(), white.sum())
         self.assertGreater(free.mean(), 0.10, "the map's free cells")
