@@ -162,15 +162,18 @@ void OperatorPanel::onInitialize() {
 void OperatorPanel::load(const rviz::Config& config) {
   rviz::Panel::load(config);
   QString robot, joystick;
+  bool joystick_on = false;
   if (config.mapGetString("Robot", &robot)) robot_edit_->setText(robot);
   if (config.mapGetString("Joystick", &joystick)) joystick_edit_->setText(joystick);
   setRobot();
+  if (config.mapGetBool("Joystick Enabled", &joystick_on)) joystick_check_->setChecked(joystick_on);
 }
 
 void OperatorPanel::save(rviz::Config config) const {
   rviz::Panel::save(config);
   config.mapSetValue("Robot", robot_edit_->text());
   config.mapSetValue("Joystick", joystick_edit_->text());
+  config.mapSetValue("Joystick Enabled", joystick_check_->isChecked());
 }
 
 void OperatorPanel::setRobot() {
@@ -268,6 +271,7 @@ void OperatorPanel::tick() {
                                         : "<span style='color:#d22'><b>STALE:</b> " + quiet.join(", ") + "</span>");
   // Teleop: the joystick first (deadman held), then held keys; each command takes over at once.
   std::optional<TeleopCommand> cmd;
+  if (joystick_check_->isChecked() && !joystick_.isOpen() && ++joystick_retry_ % 10 == 0) setJoystick();
   if (joystick_.isOpen() && !joystick_.poll()) teleop_label_->setText(QString::fromStdString(joystick_.error()));
   if (joystick_.isOpen()) cmd = mapping_.fromJoystick(joystick_.state());
   if (!cmd && pad_->hasFocus() && pad_->keys.any()) cmd = mapping_.fromKeys(pad_->keys);

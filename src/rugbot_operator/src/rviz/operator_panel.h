@@ -63,6 +63,7 @@ class OperatorPanel : public rviz::Panel {
   TeleopMapping mapping_;
   JoystickDevice joystick_;
   bool was_driving_ = false;
+  int joystick_retry_ = 0;
 
   QLineEdit* robot_edit_;
   QLabel *mode_label_, *behaviour_label_, *flags_label_, *message_label_, *stale_label_, *teleop_label_;
