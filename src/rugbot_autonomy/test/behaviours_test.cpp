@@ -372,21 +372,34 @@ TEST(MotionPlanner, TurnsOntoThePathFollowsItAndYieldsToCriticalFlags) {
   EXPECT_EQ(mp.start(in, &c), Status::kDeclined);
 }
 
-TEST(MotionPlanner, AGoalWithoutProgressIsReportedAfterRepeatedRuns) {
-  MotionPlanner mp;
-  init(&mp, {{"max_failures", 2}, {"timeout", 1.0}, {"min_run_time", 0.5}});
+namespace {
+/** @brief A Motion Planner's world: a 2 m straight plan, the robot at its start, failures recorded. */
+struct PlannerRig {
+  PlannerRig() {
+    plan.valid = true;
+    plan.path = {Pose2D{0, 0, 0}, Pose2D{1, 0, 0}, Pose2D{2, 0, 0}};
+    plan.goal = plan.path.back();
+    in.situation = &s;
+    in.pose = &pose;
+    in.plan = &plan;
+    in.planner = &failures;
+  }
   Situation s;
   Plan plan;
-  plan.valid = true;
-  plan.path = {Pose2D{0, 0, 0}, Pose2D{1, 0, 0}, Pose2D{2, 0, 0}};
-  plan.goal = plan.path.back();
   Pose2D pose;
   Failures failures;
   BehaviourInput in;
-  in.situation = &s;
-  in.pose = &pose;
-  in.plan = &plan;
-  in.planner = &failures;
+};
+}  // namespace
+
+TEST(MotionPlanner, AGoalWithoutProgressIsReportedAfterRepeatedRuns) {
+  MotionPlanner mp;
+  init(&mp, {{"max_failures", 2}, {"timeout", 1.0}, {"min_run_time", 0.5}});
+  PlannerRig rig;
+  Situation& s = rig.s;
+  Plan& plan = rig.plan;
+  Failures& failures = rig.failures;
+  BehaviourInput& in = rig.in;
   for (int run = 0; run < 2; ++run) {
     plan.stamp = in.time;
     TrackCommand c;
@@ -404,18 +417,11 @@ TEST(MotionPlanner, AGoalWithoutProgressIsReportedAfterRepeatedRuns) {
 TEST(MotionPlanner, RunsCutShortByAYieldAreNotCountedAsFailures) {
   MotionPlanner mp;
   init(&mp, {{"max_failures", 1}, {"min_run_time", 2.0}, {"yield_severity", 0.6}});
-  Situation s;
-  Plan plan;
-  plan.valid = true;
-  plan.path = {Pose2D{0, 0, 0}, Pose2D{1, 0, 0}, Pose2D{2, 0, 0}};
-  plan.goal = plan.path.back();
-  Pose2D pose;
-  Failures failures;
-  BehaviourInput in;
-  in.situation = &s;
-  in.pose = &pose;
-  in.plan = &plan;
-  in.planner = &failures;
+  PlannerRig rig;
+  Situation& s = rig.s;
+  Plan& plan = rig.plan;
+  Failures& failures = rig.failures;
+  BehaviourInput& in = rig.in;
   // A wall close beside: every run yields in its first cycles. Ten of them fail nothing.
   for (int run = 0; run < 10; ++run) {
     plan.stamp = in.time;

@@ -73,9 +73,10 @@ TEST(FrontierPlanner, ChoosesTheReachableFrontierNotTheNearestUnreachableOne) {
   }
 }
 
-TEST(FrontierPlanner, AFailedGoalIsNotChosenTwice) {
-  // Frontiers left and right of a room; the robot nearer the right one.
-  const GridMap g = draw({
+namespace {
+/** @brief A room with frontiers left and right. */
+GridMap roomWithTwoFrontiers() {
+  return draw({
       "############",
       "?..........?",
       "?..........?",
@@ -83,6 +84,12 @@ TEST(FrontierPlanner, AFailedGoalIsNotChosenTwice) {
       "?..........?",
       "############",
   });
+}
+}  // namespace
+
+TEST(FrontierPlanner, AFailedGoalIsNotChosenTwice) {
+  // Frontiers left and right of a room; the robot nearer the right one.
+  const GridMap g = roomWithTwoFrontiers();
   FrontierPlanner planner(small());
   FrontierPlan p = planner.plan(g, 0.85, 0.25);
   ASSERT_TRUE(p.found);
@@ -99,14 +106,7 @@ TEST(FrontierPlanner, AFailedGoalIsNotChosenTwice) {
 }
 
 TEST(FrontierPlanner, AFailedGoalIsLeftOutForBlacklistTimeThenTriedAgain) {
-  const GridMap g = draw({
-      "############",
-      "?..........?",
-      "?..........?",
-      "?..........?",
-      "?..........?",
-      "############",
-  });
+  const GridMap g = roomWithTwoFrontiers();
   FrontierPlannerParams params = small();
   params.blacklist_time = 60.0;
   FrontierPlanner planner(params);
