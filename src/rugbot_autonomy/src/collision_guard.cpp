@@ -78,7 +78,7 @@ bool CollisionGuard::relearnCreep(const Pose2D& pose, TrackCommand* cmd) const {
   if (!relearning()) return false;
   Box box;
   const auto pts = nearby(pose, params_.relearn_speed, &box);
-  if (!clear(pts, box, params_.relearn_speed, 0.0)) return false;
+  if (!clear(pts, box, params_.relearn_speed, 0.0, pose, nullptr)) return false;
   *cmd = geometry_.command(params_.relearn_speed, 0.0);
   return true;
 }
@@ -134,8 +134,40 @@ std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, dou
   return pts;
 }
 
-bool CollisionGuard::clear(const std::vector<Near>& pts, const Box& box, double v, double w) const {
-  if (relearning() && !(v > 0.0 && std::abs(w) * params_.relearn_radius <= v)) return false;
+bool CollisionGuard::withinTrail(const Trail& trail, const Pose2D& pose, double v, double w) const {
+  const CollisionGuardParams& p = params_;
+  const auto& poses = trail.points();
+  if (poses.empty()) return false;
+  // The body's corners and mid-sides, each inside the body's box now or at some pose of the trail.
+  const double xs[] = {p.min_x, 0.5 * (p.min_x + p.max_x), p.max_x}, ys[] = {p.min_y, 0.0, p.max_y};
+  for (double t = p.step; t <= p.horizon + 1e-9; t += p.step) {
+    const double yaw = w * t;
+    const double ax = std::abs(w) < 1e-6 ? v * t : v / w * std::sin(yaw);
+    const double ay = std::abs(w) < 1e-6 ? 0.0 : v / w * (1.0 - std::cos(yaw));
+    const Pose2D at{pose.x + std::cos(pose.yaw) * ax - std::sin(pose.yaw) * ay,
+                    pose.y + std::sin(pose.yaw) * ax + std::cos(pose.yaw) * ay, pose.yaw + yaw};
+    for (double bx : xs)
+      for (double by : ys) {
+        if (bx == xs[1] && by == 0.0) continue;
+        const double wx = at.x + std::cos(at.yaw) * bx - std::sin(at.yaw) * by;
+        const double wy = at.y + std::sin(at.yaw) * bx + std::cos(at.yaw) * by;
+        auto within = [&](const Pose2D& q) {
+          double lx, ly;
+          toLocal(q, wx, wy, &lx, &ly);
+          return lx >= p.min_x && lx <= p.max_x && ly >= p.min_y && ly <= p.max_y;
+        };
+        // Where the body is now counts too: the trail keeps a point only every few centimetres.
+        if (!within(pose) && std::none_of(poses.begin(), poses.end(), within)) return false;
+      }
+  }
+  return true;
+}
+
+bool CollisionGuard::clear(const std::vector<Near>& pts, const Box& box, double v, double w, const Pose2D& pose,
+                           const Trail* trail) const {
+  if (relearning() && !(v > 0.0 && std::abs(w) * params_.relearn_radius <= v) &&
+      !(trail && withinTrail(*trail, pose, v, w)))
+    return false;
   for (double t = params_.step; t <= params_.horizon + 1e-9; t += params_.step) {
     // The body's pose after t on the arc, relative to now.
     const double yaw = w * t;
@@ -153,23 +185,24 @@ bool CollisionGuard::clear(const std::vector<Near>& pts, const Box& box, double 
   return true;
 }
 
-bool CollisionGuard::safe(const TrackCommand& cmd, const Pose2D& pose) const {
+bool CollisionGuard::safe(const TrackCommand& cmd, const Pose2D& pose, const Trail* trail) const {
   const double v = 0.5 * (cmd.left + cmd.right), w = (cmd.right - cmd.left) / geometry_.track_width;
   Box box;
   const auto pts = nearby(pose, std::abs(v), &box);
-  return clear(pts, box, v, w);
+  return clear(pts, box, v, w, pose, trail);
 }
 
-TrackCommand CollisionGuard::guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked) const {
+TrackCommand CollisionGuard::guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked,
+                                   const Trail* trail) const {
   if (blocked) *blocked = false;
   const double v = 0.5 * (cmd.left + cmd.right), w = (cmd.right - cmd.left) / geometry_.track_width;
   Box box;
   const auto pts = nearby(pose, std::abs(v), &box);
-  if (clear(pts, box, v, w)) return cmd;
+  if (clear(pts, box, v, w, pose, trail)) return cmd;
   // Less turn first (the turn swings the corners), then less speed, then the turn alone.
   for (const Arc a : {Arc{v, 0.5 * w}, Arc{v, 0.0}, Arc{0.5 * v, 0.5 * w}, Arc{0.5 * v, 0.0}, Arc{0.0, w},
                       Arc{0.0, 0.5 * w}}) {
-    if (std::abs(a.v) + std::abs(a.w) < 1e-6 || !clear(pts, box, a.v, a.w)) continue;
+    if (std::abs(a.v) + std::abs(a.w) < 1e-6 || !clear(pts, box, a.v, a.w, pose, trail)) continue;
     TrackCommand c = geometry_.command(a.v, a.w);
     c.flipper = cmd.flipper;
     return c;

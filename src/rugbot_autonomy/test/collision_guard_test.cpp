@@ -226,6 +226,24 @@ TEST(CollisionGuard, WhileRelearningItOffersAForwardCreepWhereForwardIsClear) {
   EXPECT_EQ(c.left, 0.0);
 }
 
+TEST(CollisionGuard, WhileRelearningItMayBackAlongTheWayItCame) {
+  CollisionGuard guard;
+  TrackGeometry g;
+  Trail trail;
+  // The robot drove 1 m straight along +x to the origin, then forgot.
+  for (int k = 0; k <= 20; ++k) trail.add(Pose2D{-1.0 + 0.05 * k, 0.0, 0.0});
+  guard.forget();
+  EXPECT_FALSE(guard.safe(g.command(-0.25, 0.0), Pose2D{})) << "without the trail: blind";
+  EXPECT_TRUE(guard.safe(g.command(-0.25, 0.0), Pose2D{}, &trail)) << "straight back: the body was there";
+  EXPECT_FALSE(guard.safe(g.command(0.0, 0.8), Pose2D{}, &trail)) << "turning on the spot swings off it";
+  // Facing back the way it came (turned at the end), reversing leaves the trail.
+  EXPECT_FALSE(guard.safe(g.command(-0.25, 0.0), Pose2D{0.0, 0.0, M_PI}, &trail));
+  bool blocked = true;
+  const TrackCommand c = guard.guard(g.command(-0.25, 0.0), Pose2D{}, &blocked, &trail);
+  EXPECT_FALSE(blocked);
+  EXPECT_LT(c.left, 0.0);
+}
+
 TEST(CollisionGuard, RejectsBadRelearnParameters) {
   CollisionGuardParams p;
   p.relearn_radius = 0.0;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rugbot_autonomy/behaviour.h"
+#include "rugbot_autonomy/pose2d.h"
 #include "rugbot_autonomy/track_drive.h"
 
 namespace rugbot_autonomy {
@@ -46,13 +47,18 @@ class CollisionGuard {
 
   /** @brief Remembers a scan taken at `time` [s] with the laser at `laser_in_odom`. */
   void addScan(const rugbot_perception::LaserScan& scan, const Pose2D& laser_in_odom, double time);
-  /** @brief Whether `cmd` keeps the body clear of every remembered point, from `pose` (odom). */
-  bool safe(const TrackCommand& cmd, const Pose2D& pose) const;
+  /**
+   * @brief Whether `cmd` keeps the body clear of every remembered point, from `pose` (odom).
+   * `trail` (optional): the way the robot came; while relearning, a motion that keeps the body
+   * inside the footprints it had along it is safe too, whatever its direction: it was there.
+   */
+  bool safe(const TrackCommand& cmd, const Pose2D& pose, const Trail* trail = nullptr) const;
   /**
    * @brief `cmd`, or the nearest safe alternative; `blocked` (optional) is set when no alternative
    * that moves is safe (the result then stands still).
    */
-  TrackCommand guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked = nullptr) const;
+  TrackCommand guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked = nullptr,
+                     const Trail* trail = nullptr) const;
   std::size_t points() const;
   /**
    * @brief Forgets every remembered scan (after slip the memory may hold the world shifted). Until
@@ -86,7 +92,10 @@ class CollisionGuard {
    */
   std::vector<Near> nearby(const Pose2D& pose, double speed, Box* box) const;
   /** @brief Whether the arc (v [m/s], w [rad/s]) keeps `box`, grown by each point's extra, off it. */
-  bool clear(const std::vector<Near>& pts, const Box& box, double v, double w) const;
+  bool clear(const std::vector<Near>& pts, const Box& box, double v, double w, const Pose2D& pose,
+             const Trail* trail) const;
+  /** @brief Whether the body along the arc stays within its footprints at the trail's poses. */
+  bool withinTrail(const Trail& trail, const Pose2D& pose, double v, double w) const;
 
   struct Memory {
     double time;

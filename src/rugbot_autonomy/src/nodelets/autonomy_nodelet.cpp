@@ -479,11 +479,11 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     in.trail = &trail_;
     in.plan = &plan_;
     in.planner = this;
-    if (have_pose_) in.safe = [this](const TrackCommand& c) { return guard_->safe(c, pose_); };
+    if (have_pose_) in.safe = [this](const TrackCommand& c) { return guard_->safe(c, pose_, &trail_); };
     const Selection sel = selector_->cycle(in);
     drive = true;
     bool blocked = false;
-    command = have_pose_ ? guard_->guard(sel.command, pose_, &blocked) : sel.command;
+    command = have_pose_ ? guard_->guard(sel.command, pose_, &blocked, &trail_) : sel.command;
     // After a forget the guard lets only forward arcs through; a behaviour that only reverses or
     // turns would be held for good, so the robot creeps forward to relearn, unless forward is
     // where the trouble is (a ditch, a tilt).
