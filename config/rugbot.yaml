@@ -203,6 +203,7 @@ motion_detector:            # rugbot_victims/motion_detector (webcam, Sec. III-B
   max_jump: 0.15            # [fraction of the width] between them
   max_gap: 1                # frames without motion a streak survives (turning points)
   horizontal_fov: 1.047     # [rad] of the webcam
+  centre_beyond: 0.15       # [m] the depth behind a blob is the body's near side: its centre is this much farther
   frame_rate: 5.0           # [Hz] for victims/motion_still_time
   still_speed: 0.02         # [m/s] below this (and still_turn) the robot stands still
   still_turn: 0.03          # [rad/s]
@@ -214,6 +215,7 @@ thermal_detector:           # rugbot_victims/thermal_detector (Sec. III-D.4)
   min_area: 0.003           # fraction of the image
   decoy_margin: 2           # [px]
   horizontal_fov: 0.785     # [rad] of the thermal camera
+  centre_beyond: 0.15       # [m] as motion_detector
 
 co2_monitor:                # rugbot_victims/co2_monitor
   rise: 300.0               # [ppm] above the background that counts as evidence

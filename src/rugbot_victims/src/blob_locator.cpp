@@ -25,7 +25,7 @@ bool Pinhole::project(const Eigen::Vector3f& p, cv::Point* pixel) const {
 }
 
 std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,
-                                   int min_support) {
+                                   int min_support, double beyond) {
   if (mask.empty() || mask.type() != CV_8UC1 || camera.width <= 0 || camera.height <= 0) return {};
   // The mask may be a reduction of the image (the motion detector works on a smaller one).
   const double sx = static_cast<double>(mask.cols) / camera.width, sy = static_cast<double>(mask.rows) / camera.height;
@@ -47,6 +47,8 @@ std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, c
   Location l;
   l.support = static_cast<int>(xs.size());
   l.position = Eigen::Vector3f(median(xs), median(ys), median(zs));
+  const float range = l.position.norm();
+  if (range > 1e-3f) l.position *= (range + static_cast<float>(beyond)) / range;
   return l;
 }
 

@@ -139,6 +139,11 @@ TEST(BlobLocator, TheDepthBehindTheBlobPlacesIt) {
   EXPECT_NEAR(l->position.y(), 0.3, 0.05);
   EXPECT_NEAR(l->position.z(), -0.1, 0.05);
   EXPECT_FALSE(locateBlob(mask, cam, {})) << "nothing measured behind it";
+  // The near side's median moved on along the ray by `beyond`: the body's centre.
+  const auto beyond = locateBlob(mask, cam, points, 5, 0.15);
+  ASSERT_TRUE(beyond);
+  EXPECT_NEAR(beyond->position.norm(), l->position.norm() + 0.15f, 1e-4);
+  EXPECT_NEAR(beyond->position.normalized().dot(l->position.normalized()), 1.0f, 1e-5);
 }
 
 TEST(Co2Monitor, ARiseAboveTheBackgroundIsEvidenceAndTheBackgroundClimbsSlowly) {

@@ -31,8 +31,11 @@ struct Location {
  * Locates an image blob in 3D from a depth cloud already in the camera's frame (the SwissRanger
  * cloud moved there with tf): the per-axis median of the points that project into the blob's
  * mask (which may be a reduction of the camera's image). Needs at least `min_support` of them; a blob nothing was measured behind has no place.
+ * Those points are the body's near side; its centre lies about half a body's thickness farther,
+ * so the result is moved `beyond` [m] further along the ray from the camera (a victim seen
+ * head-first through a gap was placed on its head, 0.35-0.5 m from its centre).
  */
 std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,
-                                   int min_support = 5);
+                                   int min_support = 5, double beyond = 0.0);
 
 }  // namespace rugbot_victims

@@ -36,10 +36,10 @@ struct DepthSource {
  */
 inline bool publishLocated(const ros::Publisher& pub, const DepthCloud& depth, double max_cloud_age,
                            const sensor_msgs::ImageConstPtr& image, const Pinhole& camera, const Blob& blob,
-                           uint8_t source, float confidence, float temperature, std::string* why) {
+                           uint8_t source, float confidence, float temperature, double beyond, std::string* why) {
   std::vector<Eigen::Vector3f> points;
   if (!depth.pointsIn(image->header.frame_id, image->header.stamp, max_cloud_age, &points, why)) return false;
-  const auto where = locateBlob(blob.mask, camera, points);
+  const auto where = locateBlob(blob.mask, camera, points, 5, beyond);
   if (!where) {
     *why = "no depth behind the blob";
     return false;

@@ -23,6 +23,7 @@ class MotionDetectorNodelet : public nodelet::Nodelet {
   double horizontal_fov_ = 1.047;  // [rad] of the webcam (the simulator's; a CameraInfo would be better)
   double still_speed_ = 0.02, still_turn_ = 0.03;  // [m/s], [rad/s] below these the robot stands
   double max_cloud_age_ = 0.3;  // [s]
+  double centre_beyond_ = 0.15;  // [m] from the body's near side to its centre (locateBlob)
   float confidence_ = 0.7f;
   ros::Subscriber image_sub_, odom_sub_;
   ros::Publisher detection_pub_, still_time_pub_;
@@ -35,6 +36,7 @@ class MotionDetectorNodelet : public nodelet::Nodelet {
 void MotionDetectorNodelet::onInit() {
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
+  pnh.param("centre_beyond", centre_beyond_, centre_beyond_);
   MotionParams p;
   double rate = 5.0;
   pnh.param("work_width", p.work_width, p.work_width);
@@ -96,7 +98,7 @@ void MotionDetectorNodelet::imageCb(const sensor_msgs::ImageConstPtr& msg) {
   std::string why;
   const Pinhole camera = Pinhole::fromFov(static_cast<int>(msg->width), static_cast<int>(msg->height), horizontal_fov_);
   if (!publishLocated(detection_pub_, depth_->depth, max_cloud_age_, msg, camera, r.victim_blob,
-                      rugbot_msgs::VictimDetection::MOTION, confidence_, NAN, &why))
+                      rugbot_msgs::VictimDetection::MOTION, confidence_, NAN, centre_beyond_, &why))
     NODELET_WARN_THROTTLE(5.0, "motion_detector: motion seen but not placed: %s", why.c_str());
 }
 

@@ -17,6 +17,7 @@ class ThermalDetectorNodelet : public nodelet::Nodelet {
 
   double horizontal_fov_ = 0.785;  // [rad] of the thermal camera
   double max_cloud_age_ = 0.3;     // [s]
+  double centre_beyond_ = 0.15;  // [m] from the body's near side to its centre (locateBlob)
   float confidence_ = 0.8f;
   ros::Subscriber image_sub_;
   ros::Publisher detection_pub_;
@@ -27,6 +28,7 @@ class ThermalDetectorNodelet : public nodelet::Nodelet {
 void ThermalDetectorNodelet::onInit() {
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
+  pnh.param("centre_beyond", centre_beyond_, centre_beyond_);
   ThermalParams p;
   pnh.param("min_temperature", p.min_temperature, p.min_temperature);
   pnh.param("max_temperature", p.max_temperature, p.max_temperature);
@@ -64,7 +66,7 @@ void ThermalDetectorNodelet::imageCb(const sensor_msgs::ImageConstPtr& msg) {
   for (const Blob& b : blobs) {
     std::string why;
     if (!publishLocated(detection_pub_, depth_->depth, max_cloud_age_, msg, camera, b, rugbot_msgs::VictimDetection::THERMAL,
-                        confidence_, static_cast<float>(b.temperature), &why))
+                        confidence_, static_cast<float>(b.temperature), centre_beyond_, &why))
       NODELET_WARN_THROTTLE(5.0, "thermal_detector: a warm blob (%.1f deg C) not placed: %s", b.temperature, why.c_str());
   }
 }
