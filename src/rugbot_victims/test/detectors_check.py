@@ -2,6 +2,7 @@
 """rostest: bad thermal and camera images (wrong encoding, sizes that do not add up, empty) are
 refused with a message; the detector goes on and turns the next good image into a detection
 located from the depth cloud."""
+import math
 import sys
 import threading
 import time
@@ -70,7 +71,9 @@ class Detectors(unittest.TestCase):
         d = detections[0]
         self.assertEqual(d.source, VictimDetection.THERMAL)
         self.assertTrue(d.has_position)
-        self.assertAlmostEqual(d.position.x, 1.5, delta=0.01)
+        # The wall 1.5 m ahead, then 0.2 m (~centre_beyond) on along the ray.
+        r = math.sqrt(d.position.x ** 2 + d.position.y ** 2 + d.position.z ** 2)
+        self.assertAlmostEqual(d.position.x * (r - 0.2) / r, 1.5, delta=0.01)
         self.assertGreater(d.position.y, 0.0)  # left of the centre is +y
         self.assertAlmostEqual(d.temperature, 36.5, delta=0.1)
         self.assertEqual(d.image.encoding, "32FC1")
