@@ -93,6 +93,13 @@ namespace {
 struct Arc {
   double v, w;
 };
+
+/** @brief The body's pose after `t` [s] on the arc (v [m/s], w [rad/s]), relative to its start. */
+Pose2D alongArc(double v, double w, double t) {
+  const double yaw = w * t;
+  if (std::abs(w) < 1e-6) return Pose2D{v * t, 0.0, yaw};
+  return Pose2D{v / w * std::sin(yaw), v / w * (1.0 - std::cos(yaw)), yaw};
+}
 }  // namespace
 
 std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, double speed, Box* box) const {
@@ -141,11 +148,9 @@ bool CollisionGuard::withinTrail(const Trail& trail, const Pose2D& pose, double 
   // The body's corners and mid-sides, each inside the body's box now or at some pose of the trail.
   const double xs[] = {p.min_x, 0.5 * (p.min_x + p.max_x), p.max_x}, ys[] = {p.min_y, 0.0, p.max_y};
   for (double t = p.step; t <= p.horizon + 1e-9; t += p.step) {
-    const double yaw = w * t;
-    const double ax = std::abs(w) < 1e-6 ? v * t : v / w * std::sin(yaw);
-    const double ay = std::abs(w) < 1e-6 ? 0.0 : v / w * (1.0 - std::cos(yaw));
-    const Pose2D at{pose.x + std::cos(pose.yaw) * ax - std::sin(pose.yaw) * ay,
-                    pose.y + std::sin(pose.yaw) * ax + std::cos(pose.yaw) * ay, pose.yaw + yaw};
+    const Pose2D a = alongArc(v, w, t);
+    const Pose2D at{pose.x + std::cos(pose.yaw) * a.x - std::sin(pose.yaw) * a.y,
+                    pose.y + std::sin(pose.yaw) * a.x + std::cos(pose.yaw) * a.y, pose.yaw + a.yaw};
     for (double bx : xs)
       for (double by : ys) {
         if (bx == xs[1] && by == 0.0) continue;
@@ -169,11 +174,8 @@ bool CollisionGuard::clear(const std::vector<Near>& pts, const Box& box, double 
       !(trail && withinTrail(*trail, pose, v, w)))
     return false;
   for (double t = params_.step; t <= params_.horizon + 1e-9; t += params_.step) {
-    // The body's pose after t on the arc, relative to now.
-    const double yaw = w * t;
-    const double px = std::abs(w) < 1e-6 ? v * t : v / w * std::sin(yaw);
-    const double py = std::abs(w) < 1e-6 ? 0.0 : v / w * (1.0 - std::cos(yaw));
-    const double c = std::cos(yaw), s = std::sin(yaw);
+    const Pose2D a = alongArc(v, w, t);
+    const double px = a.x, py = a.y, c = std::cos(a.yaw), s = std::sin(a.yaw);
     for (const Near& n : pts) {
       const double dx = n.x - px, dy = n.y - py;
       const double lx = c * dx + s * dy, ly = -s * dx + c * dy;

@@ -146,18 +146,16 @@ class Mission:
         of the robot, both now (at the start, before the robot moves)."""
         truth = pose_of(self.truth)
         try:
-            t = self.tf.lookup_transform("map", self.truth.child_frame_id or "base_link", rospy.Time(0), rospy.Duration(5.0))
-            tr = t.transform
-            map_base = Pose2D(tr.translation.x, tr.translation.y, yaw_of(tr.rotation))
+            map_base = self.to_map(self.truth.child_frame_id or "base_link", timeout=5.0)
         except tf2_ros.TransformException as e:
             raise MissionError("no tf map -> base_link to place the map in the world: %s" % e)
         return truth.compose(map_base.inverse())
 
-    def to_map(self, frame):
+    def to_map(self, frame, timeout=2.0):
         """The 2D transform map <- frame (latest)."""
         if frame in ("", "map"):
             return Pose2D()
-        tr = self.tf.lookup_transform("map", frame, rospy.Time(0), rospy.Duration(2.0)).transform
+        tr = self.tf.lookup_transform("map", frame, rospy.Time(0), rospy.Duration(timeout)).transform
         return Pose2D(tr.translation.x, tr.translation.y, yaw_of(tr.rotation))
 
     def reports(self):

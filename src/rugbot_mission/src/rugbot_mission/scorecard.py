@@ -3,6 +3,7 @@ a dict (written as YAML), a text summary, and two pictures (the map with the pat
 victims; coverage over time and the share of time per behaviour). ROS-free."""
 import math
 
+import numpy as np
 import yaml
 
 from rugbot_mission.victim_matching import match
@@ -14,7 +15,6 @@ class Pose2D:
 
     def apply(self, x, y):
         """This pose applied to a point (numbers or numpy arrays)."""
-        import numpy as np
         c, s = math.cos(self.yaw), math.sin(self.yaw)
         return self.x + c * np.asarray(x) - s * np.asarray(y), self.y + s * np.asarray(x) + c * np.asarray(y)
 
@@ -158,7 +158,6 @@ def plot_map(grid, log, card, path, bounds=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
     fig, ax = plt.subplots(figsize=(8, 7))
     if grid is not None:
         rows, cols = grid.free.shape
