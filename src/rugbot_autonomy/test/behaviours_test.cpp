@@ -256,8 +256,10 @@ TEST(BackOff, ReversingRetracesATurnOnTheSpotInsteadOfCuttingTheCorner) {
 
 TEST(BackOff, ReversingIsBoundedInTimeWhenTheRobotDoesNotMove) {
   BackOffRig r({{"max_time", 2.0}, {"opening/timeout", 1.0}});
+  for (int k = -20; k <= 0; ++k) r.trail.add(Pose2D{0.05 * k, 0.0, 0.0});
   TrackCommand c;
   Status st = r.b.start(r.in, &c);
+  EXPECT_EQ(r.b.phase(), BackOff::Phase::kReversing);
   int cycles = 1;
   while (st == Status::kRunning && cycles < 1000) {  // a wedged robot: the pose never changes
     r.in.time += 0.1;
@@ -266,6 +268,38 @@ TEST(BackOff, ReversingIsBoundedInTimeWhenTheRobotDoesNotMove) {
   }
   EXPECT_EQ(st, Status::kDeclined);
   EXPECT_LE(cycles, 32) << "2 s reversing + 1 s turning, at 10 Hz";
+}
+
+TEST(BackOff, NeverReversesBeyondTheTrailsStart) {
+  // The robot had come only 0.25 m when it got stuck: behind the trail's start is ground the
+  // front-looking lasers never saw (in the arena, a wall 0.1 m further back).
+  BackOffRig r;
+  for (int k = -5; k <= 0; ++k) r.trail.add(Pose2D{0.05 * k, 0.0, 0.0});
+  r.pose = Pose2D{0.0, 0.0, 0.0};
+  TrackCommand c;
+  Status st = r.b.start(r.in, &c);
+  double min_x = 0.0;
+  for (int n = 0; st == Status::kRunning && n < 300; ++n) {
+    drive(c, 0.1, &r.pose);
+    r.trail.add(r.pose);
+    min_x = std::min(min_x, r.pose.x);
+    r.in.time += 0.1;
+    st = r.b.step(r.in, &c);
+  }
+  EXPECT_GT(min_x, -0.25 - 0.03) << "it backed past the trail's start";
+  EXPECT_LT(min_x, -0.15) << "it backed along the trail it had";
+
+  // No trail at all: it turns on the spot, and never drives backwards.
+  BackOffRig bare;
+  st = bare.b.start(bare.in, &c);
+  for (int n = 0; st == Status::kRunning && n < 300; ++n) {
+    EXPECT_NE(bare.b.phase(), BackOff::Phase::kReversing);
+    EXPECT_GE(c.left + c.right, -1e-9) << "a net reverse command with no trail behind";
+    drive(c, 0.1, &bare.pose);
+    bare.in.time += 0.1;
+    st = bare.b.step(bare.in, &c);
+  }
+  EXPECT_NEAR(normalizeAngle(bare.pose.yaw - 100 * kDeg), 0.0, 0.12) << "it turned to the opening";
 }
 
 TEST(BackOff, AsksForHelpAfterRepeatedTriesAndCanBeHaltedAnyCycle) {

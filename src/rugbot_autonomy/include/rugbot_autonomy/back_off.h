@@ -10,9 +10,10 @@ namespace rugbot_autonomy {
 /**
  * Back Off (paper Sec. III-E.3): handles Stuck, Ditch, RollPitch and MotorsStalling. It reverses
  * `distance` [m] along the trail, into space it has just driven through, matching the heading it
- * had at each point so that the body sweeps the same ground (straight back when it has no trail,
- * or when the guard refuses the trail), then runs Largest Opening with the direction of the trouble left out. Bounded: reversing
- * ends after `distance` or `max_time` [s], the turn after its own timeout; a turn that would swing a
+ * had at each point so that the body sweeps the same ground (straight back where the guard refuses
+ * the trail's odometry poses), then runs Largest Opening with the direction of the trouble left out.
+ * It never reverses beyond the trail's start: behind it lies ground no laser has seen; with no trail
+ * it only turns. Bounded: reversing ends after `distance` or `max_time` [s], the turn after its own timeout; a turn that would swing a
  * corner into something reverses another `distance`, up to `max_distance` in all; and the
  * start after 1 + retries starts within `retry_window` [s] stands still and asks the operator for help.
  * Interruptible at every cycle.
@@ -41,6 +42,7 @@ class BackOff : public Behaviour {
 
   double max_distance_ = 1.2;  ///< [m] reversed in all, when turns keep being blocked
   double reversed_ = 0.0;      ///< [m] asked for so far in this run
+  double target_ = 0.0;        ///< [m] this reversing's length: distance, or the shorter trail
   double distance_ = 0.4, speed_ = 0.25, max_time_ = 6.0, lookahead_ = 0.25, max_turn_rate_ = 1.0;
   int retries_ = 3;
   double retry_window_ = 30.0, exclude_half_ = 0.6;

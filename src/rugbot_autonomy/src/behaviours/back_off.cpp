@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rugbot_autonomy/back_off.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,8 @@ namespace {
 constexpr Flag kHandled[] = {Flag::kStuck, Flag::kDitch, Flag::kRollPitch, Flag::kMotorsStalling};
 // Centres of the Situation's directions in the laser's frame (front, left, right, back).
 constexpr double kDirectionBearing[] = {0.0, 1.3, -1.3, M_PI};
+// [m] Less trail than this is no way back: turn on the spot instead.
+constexpr double kMinReverse = 0.05;
 }  // namespace
 
 double BackOff::defaultFlagPriority(Flag f) const {
@@ -81,10 +84,15 @@ Status BackOff::startReversing(const BehaviourInput& in, TrackCommand* cmd) {
       path.push_back(*it);
     }
   }
-  if (length < 0.5 * distance_) {  // no trail worth the name: straight back
-    path.clear();
+  if (!in.trail) {  // a caller that keeps no trail: straight back, the caller's guard its only check
     for (double s = 0.0; s <= distance_ + lookahead_; s += 0.05)
       path.push_back(Pose2D{in.pose->x - s * std::cos(in.pose->yaw), in.pose->y - s * std::sin(in.pose->yaw), in.pose->yaw});
+    target_ = distance_;
+  } else {
+    // The trail is the only ground behind known to be free (the lasers look forward): reversing
+    // ends at its start. Beyond it, a wall the laser never saw had stopped the robot.
+    target_ = std::min(distance_, length);
+    if (target_ < kMinReverse) return startTurn(in, cmd);
   }
   follower_.setPath(std::move(path));
   return onRunning(in, cmd);
@@ -100,7 +108,7 @@ Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   *cmd = TrackCommand{};
   if (phase_ == Phase::kReversing) {
     const bool far_enough =
-        !in.pose || std::hypot(in.pose->x - start_pose_.x, in.pose->y - start_pose_.y) >= distance_;
+        !in.pose || std::hypot(in.pose->x - start_pose_.x, in.pose->y - start_pose_.y) >= target_;
     if (far_enough || in.time - phase_start_ > max_time_) return startTurn(in, cmd);
     *cmd = follower_.retrace(opening_params_.geometry, *in.pose, speed_, max_turn_rate_);
     if (in.safe && !in.safe(*cmd)) {
