@@ -111,6 +111,7 @@ if(CATKIN_ENABLE_TESTING)
     test/sim/sensors_test.cpp
     test/sim/physics_test.cpp
     test/sim/simulator_test.cpp
+    test/sim/multi_robot_test.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test/sim)
   target_compile_definitions(${PROJECT_NAME}_sim_test PRIVATE
     RUGBOT_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds"

@@ -96,23 +96,38 @@ void triangulate(const Shape& shape, const Eigen::Isometry3d& pose, std::vector<
   }
 }
 
+namespace {
+// Another Rugbot as cameras see it: dark grey, and at ambient temperature so that no heat
+// detector takes it for a victim.
+const Surface kRobotSurface{Eigen::Vector3f(0.25f, 0.25f, 0.22f), 20.0, 1.0};
+}  // namespace
+
+const Surface& surfaceOf(const World& world, const RayHit& hit) {
+  return hit.body >= 0 ? world.bodies[hit.body].surface : kRobotSurface;
+}
+
 struct RayCaster::Impl {
   RTCDevice device = nullptr;
-  RTCScene top = nullptr;
+  // tops[0] sees every part; tops[1 + k] all but robot k's box.
+  std::vector<RTCScene> tops;
+  int viewer = -1;
   struct Part {
     RTCScene scene = nullptr;
-    unsigned instance = 0;  // geometry id in the top scene
+    std::vector<unsigned> instance;  // geometry id in each top scene (RTC_INVALID_GEOMETRY_ID: absent)
     std::vector<int> body_of_triangle;
-    Eigen::Vector3f base = Eigen::Vector3f::Zero();  // no offset: identity
+    int robot = -1;
+    Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  // of the instance, for the normals
   };
   std::vector<Part> parts;              // parts[0]: everything that never moves
   std::map<int, size_t> part_of_victim;  // moving victims only
+  std::vector<size_t> part_of_robot;
+  std::vector<std::vector<size_t>> part_of_instance;  // per top scene: geometry id -> part
   size_t triangles = 0;
 
   ~Impl() {
     for (auto& p : parts)
       if (p.scene) rtcReleaseScene(p.scene);
-    if (top) rtcReleaseScene(top);
+    for (RTCScene t : tops) rtcReleaseScene(t);
     if (device) rtcReleaseDevice(device);
   }
 
@@ -121,16 +136,11 @@ struct RayCaster::Impl {
     if (e != RTC_ERROR_NONE) throw std::runtime_error(std::string("Embree: ") + what + " failed (" + std::to_string(e) + ")");
   }
 
-  void build(Part* part, const World& world, const std::vector<int>& bodies) {
-    std::vector<Eigen::Vector3f> v;
-    std::vector<Eigen::Vector3i> t;
-    for (int b : bodies) {
-      const size_t before = t.size();
-      triangulate(world.bodies[b].shape, world.bodies[b].pose, &v, &t);
-      part->body_of_triangle.insert(part->body_of_triangle.end(), t.size() - before, b);
-    }
-    part->scene = rtcNewScene(device);
-    rtcSetSceneBuildQuality(part->scene, RTC_BUILD_QUALITY_HIGH);
+  /** Builds a part from triangles; `hidden_from` is the top scene it is absent from (0: none). */
+  void build(const std::vector<Eigen::Vector3f>& v, const std::vector<Eigen::Vector3i>& t, size_t hidden_from) {
+    Part& part = parts.back();
+    part.scene = rtcNewScene(device);
+    rtcSetSceneBuildQuality(part.scene, RTC_BUILD_QUALITY_HIGH);
     if (!t.empty()) {
       RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
       auto* vb = static_cast<float*>(
@@ -142,31 +152,63 @@ struct RayCaster::Impl {
       for (size_t i = 0; i < t.size(); ++i)
         for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(t[i][k]);
       rtcCommitGeometry(g);
-      rtcAttachGeometry(part->scene, g);
+      rtcAttachGeometry(part.scene, g);
       rtcReleaseGeometry(g);
     }
-    rtcCommitScene(part->scene);
+    rtcCommitScene(part.scene);
     triangles += t.size();
-    RTCGeometry inst = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
-    rtcSetGeometryInstancedScene(inst, part->scene);
-    setOffset(inst, Eigen::Vector3f::Zero());
-    part->instance = rtcAttachGeometry(top, inst);
-    rtcReleaseGeometry(inst);
+    part.instance.assign(tops.size(), RTC_INVALID_GEOMETRY_ID);
+    for (size_t k = 0; k < tops.size(); ++k) {
+      if (hidden_from != 0 && k == hidden_from) continue;
+      RTCGeometry inst = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+      rtcSetGeometryInstancedScene(inst, part.scene);
+      setTransform(inst, Eigen::Isometry3f::Identity());
+      part.instance[k] = rtcAttachGeometry(tops[k], inst);
+      rtcReleaseGeometry(inst);
+      if (part_of_instance[k].size() <= part.instance[k]) part_of_instance[k].resize(part.instance[k] + 1);
+      part_of_instance[k][part.instance[k]] = parts.size() - 1;
+    }
     check("building the scene");
   }
 
-  static void setOffset(RTCGeometry inst, const Eigen::Vector3f& o) {
-    const float xfm[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, o.x(), o.y(), o.z()};
+  void buildBodies(const World& world, const std::vector<int>& bodies) {
+    parts.emplace_back();
+    std::vector<Eigen::Vector3f> v;
+    std::vector<Eigen::Vector3i> t;
+    for (int b : bodies) {
+      const size_t before = t.size();
+      triangulate(world.bodies[b].shape, world.bodies[b].pose, &v, &t);
+      parts.back().body_of_triangle.insert(parts.back().body_of_triangle.end(), t.size() - before, b);
+    }
+    build(v, t, 0);
+  }
+
+  void setPartTransform(size_t part, const Eigen::Isometry3f& pose) {
+    parts[part].rotation = pose.linear();
+    for (size_t k = 0; k < tops.size(); ++k)
+      if (parts[part].instance[k] != RTC_INVALID_GEOMETRY_ID)
+        setTransform(rtcGetGeometry(tops[k], parts[part].instance[k]), pose);
+  }
+
+  static void setTransform(RTCGeometry inst, const Eigen::Isometry3f& pose) {
+    const Eigen::Matrix3f r = pose.linear();
+    const Eigen::Vector3f o = pose.translation();
+    const float xfm[12] = {r(0, 0), r(1, 0), r(2, 0), r(0, 1), r(1, 1), r(2, 1), r(0, 2), r(1, 2), r(2, 2),
+                           o.x(), o.y(), o.z()};
     rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
     rtcCommitGeometry(inst);
   }
 };
 
-RayCaster::RayCaster(const World& world) : impl_(std::make_unique<Impl>()) {
+RayCaster::RayCaster(const World& world, size_t robots, const Eigen::Vector3d& robot_size)
+    : impl_(std::make_unique<Impl>()) {
   // Sensor rays are not a render farm: the two-core robot runs other work beside the sim.
   impl_->device = rtcNewDevice("threads=1,set_affinity=0");
   if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
-  impl_->top = rtcNewScene(impl_->device);
+  // With one robot its own box is never seen: one scene does.
+  const size_t scenes = robots > 1 ? robots + 1 : 1;
+  for (size_t k = 0; k < scenes; ++k) impl_->tops.push_back(rtcNewScene(impl_->device));
+  impl_->part_of_instance.resize(scenes);
   std::vector<int> still;
   std::map<int, std::vector<int>> moving;
   for (size_t b = 0; b < world.bodies.size(); ++b) {
@@ -176,15 +218,29 @@ RayCaster::RayCaster(const World& world) : impl_(std::make_unique<Impl>()) {
     else
       still.push_back(static_cast<int>(b));
   }
-  impl_->parts.reserve(1 + moving.size());
-  impl_->parts.emplace_back();
-  impl_->build(&impl_->parts.back(), world, still);
+  impl_->parts.reserve(1 + moving.size() + robots);
+  impl_->buildBodies(world, still);
   for (const auto& [victim, bodies] : moving) {
-    impl_->parts.emplace_back();
-    impl_->build(&impl_->parts.back(), world, bodies);
+    impl_->buildBodies(world, bodies);
     impl_->part_of_victim[victim] = impl_->parts.size() - 1;
   }
-  rtcCommitScene(impl_->top);
+  if (robots > 1) {
+    Shape box;
+    box.type = Shape::Type::Box;
+    box.size = robot_size;
+    Eigen::Isometry3d centre = Eigen::Isometry3d::Identity();
+    centre.translation().z() = 0.5 * robot_size.z();
+    for (size_t r = 0; r < robots; ++r) {
+      impl_->parts.emplace_back();
+      impl_->parts.back().robot = static_cast<int>(r);
+      std::vector<Eigen::Vector3f> v;
+      std::vector<Eigen::Vector3i> t;
+      triangulate(box, centre, &v, &t);
+      impl_->build(v, t, 1 + r);
+      impl_->part_of_robot.push_back(impl_->parts.size() - 1);
+    }
+  }
+  commit();
   impl_->check("committing the scene");
 }
 
@@ -193,10 +249,21 @@ RayCaster::~RayCaster() = default;
 void RayCaster::setVictimOffset(int victim, const Eigen::Vector3f& offset) {
   const auto it = impl_->part_of_victim.find(victim);
   if (it == impl_->part_of_victim.end()) return;  // a still victim never moves
-  Impl::setOffset(rtcGetGeometry(impl_->top, impl_->parts[it->second].instance), offset);
+  impl_->setPartTransform(it->second, Eigen::Isometry3f(Eigen::Translation3f(offset)));
 }
 
-void RayCaster::commit() { rtcCommitScene(impl_->top); }
+void RayCaster::setRobotPose(size_t robot, const Eigen::Isometry3d& pose) {
+  if (robot >= impl_->part_of_robot.size()) return;  // a lone robot never sees itself
+  impl_->setPartTransform(impl_->part_of_robot[robot], pose.cast<float>());
+}
+
+void RayCaster::lookFrom(int robot) {
+  impl_->viewer = robot >= 0 && static_cast<size_t>(robot) < impl_->part_of_robot.size() ? robot : -1;
+}
+
+void RayCaster::commit() {
+  for (RTCScene t : impl_->tops) rtcCommitScene(t);
+}
 
 size_t RayCaster::triangleCount() const { return impl_->triangles; }
 
@@ -226,7 +293,8 @@ void RayCaster::cast(const Ray* rays, RayHit* hits, size_t count) const {
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     }
-    rtcIntersect1M(impl_->top, &context, batch, static_cast<unsigned>(n), sizeof(RTCRayHit));
+    const size_t scene = impl_->viewer < 0 ? 0 : 1 + static_cast<size_t>(impl_->viewer);
+    rtcIntersect1M(impl_->tops[scene], &context, batch, static_cast<unsigned>(n), sizeof(RTCRayHit));
     for (size_t i = 0; i < n; ++i) {
       const RTCRayHit& rh = batch[i];
       RayHit& out = hits[start + i];
@@ -234,10 +302,12 @@ void RayCaster::cast(const Ray* rays, RayHit* hits, size_t count) const {
         out = RayHit();
         continue;
       }
-      const Impl::Part& part = impl_->parts[rh.hit.instID[0]];
+      const Impl::Part& part = impl_->parts[impl_->part_of_instance[scene][rh.hit.instID[0]]];
       out.distance = rh.ray.tfar;
-      out.body = part.body_of_triangle[rh.hit.primID];
-      Eigen::Vector3f n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);  // instances only translate
+      out.robot = part.robot;
+      out.body = part.robot >= 0 ? -1 : part.body_of_triangle[rh.hit.primID];
+      // Embree reports the normal in the instanced scene's frame.
+      Eigen::Vector3f n = part.rotation * Eigen::Vector3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
       n.normalize();
       if (n.dot(rays[start + i].direction) > 0.0f) n = -n;
       out.normal = n;

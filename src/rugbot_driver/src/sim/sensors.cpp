@@ -197,7 +197,7 @@ void ImageCamera::capture(const RayCaster& caster, const World& world, const Eig
     frame->celsius.resize(rays_.size());
     for (size_t i = 0; i < rays_.size(); ++i) {
       const float n = unit(rng_);
-      const double t = hits_[i].hit() ? world.bodies[hits_[i].body].surface.temperature : world.ambient_temperature;
+      const double t = hits_[i].hit() ? surfaceOf(world, hits_[i]).temperature : world.ambient_temperature;
       frame->celsius[i] = static_cast<float>(t) + sigma * n;
     }
     return;
@@ -209,7 +209,7 @@ void ImageCamera::capture(const RayCaster& caster, const World& world, const Eig
     if (hits_[i].hit()) {
       const float lambert = std::abs(hits_[i].normal.dot(rays_[i].direction));
       const float falloff = 1.0f / (1.0f + 0.05f * hits_[i].distance * hits_[i].distance);
-      c = world.bodies[hits_[i].body].surface.color * ((0.25f + 0.75f * lambert) * falloff);
+      c = surfaceOf(world, hits_[i]).color * ((0.25f + 0.75f * lambert) * falloff);
     }
     for (int k = 0; k < 3; ++k) {
       const float v = 255.0f * c[k] + sigma * unit(rng_);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rugbot_driver/sim/simulator.h"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "rugbot_driver/sim/ray_caster.h"
@@ -75,25 +77,18 @@ uint64_t periodTicks(double physics_rate, double rate) {
 // unchanged.
 uint32_t streamSeed(uint32_t seed, uint32_t stream) { return seed * 7919u + stream * 104729u + 1u; }
 
-}  // namespace
+/** One robot's sensors, odometry and command state; stream seeds differ per robot. */
+struct RobotUnit {
+  RobotUnit(const SimulatorParams& p, uint32_t stream_base)
+      : front(p.front_laser, streamSeed(p.seed, stream_base + 1)),
+        down(p.down_laser, streamSeed(p.seed, stream_base + 2)),
+        imu(p.imu, streamSeed(p.seed, stream_base + 3)),
+        swissranger(p.swissranger, streamSeed(p.seed, stream_base + 4)),
+        stereo(p.stereo, streamSeed(p.seed, stream_base + 5)),
+        webcam(p.webcam, streamSeed(p.seed, stream_base + 6)),
+        thermal(p.thermal, streamSeed(p.seed, stream_base + 7)),
+        co2(p.co2, streamSeed(p.seed, stream_base + 8)) {}
 
-struct Simulator::Impl {
-  Impl(const World& world, const SimulatorParams& p)
-      : caster(world),
-        physics(world, p.robot, world.robot_start),
-        drive(driveParams(p.robot)),
-        front(p.front_laser, streamSeed(p.seed, 1)),
-        down(p.down_laser, streamSeed(p.seed, 2)),
-        imu(p.imu, streamSeed(p.seed, 3)),
-        swissranger(p.swissranger, streamSeed(p.seed, 4)),
-        stereo(p.stereo, streamSeed(p.seed, 5)),
-        webcam(p.webcam, streamSeed(p.seed, 6)),
-        thermal(p.thermal, streamSeed(p.seed, 7)),
-        co2(p.co2, streamSeed(p.seed, 8)) {}
-
-  RayCaster caster;
-  Physics physics;
-  TrackDrive drive;
   LaserSensor front, down;
   ImuSensor imu;
   DepthCamera swissranger, stereo;
@@ -109,13 +104,46 @@ struct Simulator::Impl {
   ImuSample last_imu;
 };
 
-Simulator::Simulator(World world, const SimulatorParams& params) : world_(std::move(world)), params_(params) {
+/** What other robots' sensors see of a Rugbot: its base's footprint, up to its sensor head. */
+Eigen::Vector3d robotBox(const SimulatorParams& p) {
+  const RobotParams& r = p.robot;
+  double top = r.chassis_clearance + r.chassis_height;
+  for (const Eigen::Isometry3d* m : {&p.mounts.laser_front, &p.mounts.laser_down, &p.mounts.swissranger,
+                                     &p.mounts.stereo, &p.mounts.camera, &p.mounts.thermal})
+    top = std::max(top, m->translation().z() + 0.05);
+  return Eigen::Vector3d(r.track_length, r.track_separation + r.track_width, top);
+}
+
+}  // namespace
+
+struct Simulator::Impl {
+  Impl(const World& world, const SimulatorParams& p, const std::vector<Eigen::Isometry3d>& starts)
+      : caster(world, starts.size(), robotBox(p)), physics(world, p.robot, starts), drive(driveParams(p.robot)) {
+    // Robot 0's streams are those of the one-robot simulator, so its runs do not change.
+    for (size_t r = 0; r < starts.size(); ++r) units.push_back(std::make_unique<RobotUnit>(p, 16u * r));
+  }
+
+  RayCaster caster;
+  Physics physics;
+  TrackDrive drive;
+  std::vector<std::unique_ptr<RobotUnit>> units;
+};
+
+Simulator::Simulator(World world, const SimulatorParams& params)
+    : Simulator(world, params, std::vector<Eigen::Isometry3d>{world.robot_start}) {}
+
+Simulator::Simulator(World world, const SimulatorParams& params, const std::vector<Eigen::Isometry3d>& starts)
+    : world_(std::move(world)), params_(params) {
   params_.validate();
-  impl_ = std::make_unique<Impl>(world_, params_);
-  out_.robot = impl_->physics.state();
+  if (starts.empty()) throw std::invalid_argument("the simulator needs at least one robot");
+  impl_ = std::make_unique<Impl>(world_, params_, starts);
+  outs_.resize(starts.size());
+  for (size_t r = 0; r < starts.size(); ++r) outs_[r].robot = impl_->physics.state(r);
 }
 
 Simulator::~Simulator() = default;
+
+size_t Simulator::robots() const { return outs_.size(); }
 
 const TrackDrive& Simulator::drive() const { return impl_->drive; }
 
@@ -123,31 +151,35 @@ double Simulator::effectiveRate(double rate) const {
   return params_.physics_rate / static_cast<double>(periodTicks(params_.physics_rate, rate));
 }
 
-bool Simulator::command(const TrackSpeeds& speeds) {
+bool Simulator::command(size_t robot, const TrackSpeeds& speeds) {
+  RobotUnit& u = *impl_->units.at(robot);
   TrackSpeeds s = speeds;
-  const bool clamped = impl_->drive.clamp(&s, impl_->physics.state().flipper);
-  impl_->command = s;
-  impl_->last_command_time = time();
-  impl_->commanded = true;
-  impl_->physics.command(s.left, s.right, s.flipper);
+  const bool clamped = impl_->drive.clamp(&s, impl_->physics.state(robot).flipper);
+  u.command = s;
+  u.last_command_time = time();
+  u.commanded = true;
+  impl_->physics.command(robot, s.left, s.right, s.flipper);
   return clamped;
 }
 
 const SimOutput& Simulator::step() {
   Impl& s = *impl_;
   const double dt = 1.0 / params_.physics_rate;
-  if (s.commanded && time() - s.last_command_time > params_.cmd_timeout) {
-    // Deadman: a silent commander must not leave the robot driving.
-    s.command.left = s.command.right = 0.0;
-    s.physics.command(0.0, 0.0, s.command.flipper);
-    s.commanded = false;
+  for (size_t r = 0; r < robots(); ++r) {
+    RobotUnit& u = *s.units[r];
+    if (u.commanded && time() - u.last_command_time > params_.cmd_timeout) {
+      // Deadman: a silent commander must not leave the robot driving.
+      u.command.left = u.command.right = 0.0;
+      s.physics.command(r, 0.0, 0.0, u.command.flipper);
+      u.commanded = false;
+    }
   }
 
   // Moving victims move before the physics step so every sensor of this step sees one world.
   ++tick_;
   const double t = time();
-  out_.victims.resize(world_.victims.size());
-  bool moved = false;
+  std::vector<Eigen::Vector3d> victims(world_.victims.size());
+  bool moved = robots() > 1;
   for (size_t i = 0; i < world_.victims.size(); ++i) {
     const Victim& v = world_.victims[i];
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
@@ -156,62 +188,75 @@ const SimOutput& Simulator::step() {
       s.caster.setVictimOffset(static_cast<int>(i), offset.cast<float>());
       moved = true;
     }
-    out_.victims[i] = v.position + offset;
+    victims[i] = v.position + offset;
   }
-  if (moved) s.caster.commit();
 
   s.physics.step(dt);
-  out_.time = t;
-  out_.robot = s.physics.state();
-  out_.events.clear();
-  s.events.update(t, out_.robot, &out_.events);
+  for (size_t r = 0; r < robots(); ++r) s.caster.setRobotPose(r, s.physics.state(r).pose);
+  if (moved) s.caster.commit();
+  for (size_t r = 0; r < robots(); ++r) {
+    outs_[r].victims = victims;
+    sense(r, t, dt);
+  }
+  s.caster.lookFrom(-1);
+  return outs_[0];
+}
 
-  const Eigen::Isometry3d& base = out_.robot.pose;
+void Simulator::sense(size_t robot, double t, double dt) {
+  Impl& s = *impl_;
+  RobotUnit& u = *s.units[robot];
+  SimOutput& out = outs_[robot];
+  s.caster.lookFrom(static_cast<int>(robot));
+  out.time = t;
+  out.robot = s.physics.state(robot);
+  out.events.clear();
+  u.events.update(t, out.robot, &out.events);
+
+  const Eigen::Isometry3d& base = out.robot.pose;
   auto due = [&](double rate) { return tick_ % periodTicks(params_.physics_rate, rate) == 0; };
 
-  out_.imu = due(params_.imu.rate);
-  const Eigen::Vector3d accel = (out_.robot.linear_velocity - s.last_velocity) / dt;
-  s.last_velocity = out_.robot.linear_velocity;
-  if (out_.imu) {
+  out.imu = due(params_.imu.rate);
+  const Eigen::Vector3d accel = (out.robot.linear_velocity - u.last_velocity) / dt;
+  u.last_velocity = out.robot.linear_velocity;
+  if (out.imu) {
     const Eigen::Quaterniond q((base * params_.mounts.imu).rotation());
-    out_.imu_sample = s.imu.sample(q, out_.robot.angular_velocity, accel, t - s.last_imu_time);
-    s.last_imu_time = t;
-    s.last_imu = out_.imu_sample;
+    out.imu_sample = u.imu.sample(q, out.robot.angular_velocity, accel, t - u.last_imu_time);
+    u.last_imu_time = t;
+    u.last_imu = out.imu_sample;
   }
-  out_.odom = due(params_.odom_rate);
+  out.odom = due(params_.odom_rate);
   {
     // The odometry integrates every step, with the latest gyro reading (as the Cube does).
-    const Eigen::Matrix3d r = s.last_imu.orientation.toRotationMatrix() * params_.mounts.imu.rotation().transpose();
+    const Eigen::Matrix3d r = u.last_imu.orientation.toRotationMatrix() * params_.mounts.imu.rotation().transpose();
     const double yaw = std::atan2(r(1, 0), r(0, 0));
     const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-    s.odometry.update(out_.robot.left.belt_speed, out_.robot.right.belt_speed, yaw, pitch, dt);
-    out_.odometry = OdometrySample{s.odometry.x(), s.odometry.y(), s.odometry.yaw(), s.odometry.linear(),
-                                   s.odometry.angular()};
+    u.odometry.update(out.robot.left.belt_speed, out.robot.right.belt_speed, yaw, pitch, dt);
+    out.odometry = OdometrySample{u.odometry.x(), u.odometry.y(), u.odometry.yaw(), u.odometry.linear(),
+                                  u.odometry.angular()};
   }
-  out_.motor = due(params_.motor_rate);
-  if (out_.motor) {
-    out_.motors.left = out_.robot.left;
-    out_.motors.right = out_.robot.right;
-    out_.motors.flipper = out_.robot.flipper;
-    out_.motors.flipper_current = out_.robot.flipper_current;
-    out_.motors.battery_voltage = params_.robot.battery_voltage;
+  out.motor = due(params_.motor_rate);
+  if (out.motor) {
+    out.motors.left = out.robot.left;
+    out.motors.right = out.robot.right;
+    out.motors.flipper = out.robot.flipper;
+    out.motors.flipper_current = out.robot.flipper_current;
+    out.motors.battery_voltage = params_.robot.battery_voltage;
   }
-  out_.front_scan = due(params_.front_laser.rate);
-  if (out_.front_scan) s.front.scan(s.caster, base * params_.mounts.laser_front, &out_.front_ranges);
-  out_.down_scan = due(params_.down_laser.rate);
-  if (out_.down_scan) s.down.scan(s.caster, base * params_.mounts.laser_down, &out_.down_ranges);
-  out_.co2 = due(params_.co2.rate);
-  if (out_.co2) out_.co2_ppm = s.co2.measure(world_, (base * params_.mounts.co2).translation());
+  out.front_scan = due(params_.front_laser.rate);
+  if (out.front_scan) u.front.scan(s.caster, base * params_.mounts.laser_front, &out.front_ranges);
+  out.down_scan = due(params_.down_laser.rate);
+  if (out.down_scan) u.down.scan(s.caster, base * params_.mounts.laser_down, &out.down_ranges);
+  out.co2 = due(params_.co2.rate);
+  if (out.co2) out.co2_ppm = u.co2.measure(world_, (base * params_.mounts.co2).translation());
 
-  out_.swissranger = params_.cameras && due(params_.swissranger.rate);
-  if (out_.swissranger) s.swissranger.capture(s.caster, base * params_.mounts.swissranger, &out_.swissranger_frame);
-  out_.stereo = params_.cameras && due(params_.stereo.rate);
-  if (out_.stereo) s.stereo.capture(s.caster, base * params_.mounts.stereo, &out_.stereo_frame);
-  out_.webcam = params_.cameras && due(params_.webcam.rate);
-  if (out_.webcam) s.webcam.capture(s.caster, world_, base * params_.mounts.camera, &out_.webcam_frame);
-  out_.thermal = params_.cameras && due(params_.thermal.rate);
-  if (out_.thermal) s.thermal.capture(s.caster, world_, base * params_.mounts.thermal, &out_.thermal_frame);
-  return out_;
+  out.swissranger = params_.cameras && due(params_.swissranger.rate);
+  if (out.swissranger) u.swissranger.capture(s.caster, base * params_.mounts.swissranger, &out.swissranger_frame);
+  out.stereo = params_.cameras && due(params_.stereo.rate);
+  if (out.stereo) u.stereo.capture(s.caster, base * params_.mounts.stereo, &out.stereo_frame);
+  out.webcam = params_.cameras && due(params_.webcam.rate);
+  if (out.webcam) u.webcam.capture(s.caster, world_, base * params_.mounts.camera, &out.webcam_frame);
+  out.thermal = params_.cameras && due(params_.thermal.rate);
+  if (out.thermal) u.thermal.capture(s.caster, world_, base * params_.mounts.thermal, &out.thermal_frame);
 }
 
 void Simulator::run(double seconds) {

@@ -34,35 +34,42 @@ struct RobotState {
 };
 
 /**
- * Bullet rigid-body dynamics of the tracked Rugbot in a static world. The robot is one rigid body
+ * Bullet rigid-body dynamics of tracked Rugbots in a static world. A robot is one rigid body
  * (chassis, two tracks with round end wheels, two front flippers whose pose follows the flipper
  * angle). The tracks drive through Bullet's contact friction: every contact on a track or
  * flipper gets a friction direction along the belt and a target relative speed (the belt speed),
  * so traction, slip, climbing and skid-steer turning come out of the contact solver. A motor's
  * force limit caps the friction of its contacts, which is how a track pushing a wall stalls.
+ * Several robots share one world and collide with each other; robot i is named "robot <i+1>" in
+ * the others' collision lists. The calls without a robot index mean robot 0.
  */
 class Physics {
  public:
   Physics(const World& world, const RobotParams& params, const Eigen::Isometry3d& start);
+  /** @brief One robot per start pose (base_link in the world); throws if `starts` is empty. */
+  Physics(const World& world, const RobotParams& params, const std::vector<Eigen::Isometry3d>& starts);
   ~Physics();
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;
 
+  size_t robots() const;
   /** @brief Belt speeds [m/s] and flipper angle [rad], already clamped to the limits. */
-  void command(double left, double right, double flipper);
+  void command(size_t robot, double left, double right, double flipper);
+  void command(double left, double right, double flipper) { command(0, left, right, flipper); }
   /** @brief Advances the world by dt [s] (the simulator calls it at a fixed rate). */
   void step(double dt);
-  /** @brief Places the robot at rest at `pose` (base_link in the world). */
-  void reset(const Eigen::Isometry3d& pose);
+  /** @brief Places a robot at rest at `pose` (base_link in the world). */
+  void reset(size_t robot, const Eigen::Isometry3d& pose);
+  void reset(const Eigen::Isometry3d& pose) { reset(0, pose); }
 
-  const RobotState& state() const { return state_; }
+  const RobotState& state(size_t robot) const;
+  const RobotState& state() const { return state(0); }
   const RobotParams& params() const { return params_; }
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   RobotParams params_;
-  RobotState state_;
 };
 
 }  // namespace sim

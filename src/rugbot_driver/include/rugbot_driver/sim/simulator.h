@@ -78,27 +78,34 @@ struct SimOutput {
 };
 
 /**
- * The Rugbot simulator: Bullet physics of the robot in a static SDF world, and every sensor of
+ * The Rugbot simulator: Bullet physics of the robots in a static SDF world, and every sensor of
  * the paper's robot ray-cast at its own rate, all on one fixed-step clock. Deterministic: the
  * same world, parameters, seed and command sequence give the same outputs, bit for bit.
+ * Several robots share the world: they collide, and each one's sensors see the others (as boxes
+ * of the base's size). The calls without a robot index mean robot 0.
  */
 class Simulator {
  public:
+  /** @brief One robot, at the world's start pose. */
   Simulator(World world, const SimulatorParams& params);
+  /** @brief One robot per start pose (base_link in the world); throws if `starts` is empty. */
+  Simulator(World world, const SimulatorParams& params, const std::vector<Eigen::Isometry3d>& starts);
   ~Simulator();
 
   /**
    * @brief Sets the track command. NaN, infinite and out-of-limit values are clamped to safe
    * ones (see TrackDrive::clamp). @return true if the command was changed by clamping.
    */
-  bool command(const TrackSpeeds& speeds);
-  /** @brief Advances one physics step and takes the readings that fall due. */
+  bool command(size_t robot, const TrackSpeeds& speeds);
+  bool command(const TrackSpeeds& speeds) { return command(0, speeds); }
+  /** @brief Advances one physics step and takes the readings that fall due; returns robot 0's. */
   const SimOutput& step();
   /** @brief Steps until `seconds` of sim time have passed. */
   void run(double seconds);
 
   double time() const { return static_cast<double>(tick_) / params_.physics_rate; }
-  const SimOutput& output() const { return out_; }
+  size_t robots() const;
+  const SimOutput& output(size_t robot = 0) const { return outs_.at(robot); }
   const World& world() const { return world_; }
   const SimulatorParams& params() const { return params_; }
   /** @brief The robot's kinematics and limits (twist <-> track speeds). */
@@ -107,12 +114,15 @@ class Simulator {
   double effectiveRate(double rate) const;
 
  private:
+  /** Takes robot `robot`'s readings that fall due at this step. */
+  void sense(size_t robot, double t, double dt);
+
   struct Impl;
   World world_;
   SimulatorParams params_;
   std::unique_ptr<Impl> impl_;
   uint64_t tick_ = 0;
-  SimOutput out_;
+  std::vector<SimOutput> outs_;
 };
 
 }  // namespace sim
