@@ -4,6 +4,26 @@
   <arg name="bond" default="--no-bond"/>
   <!-- autonomy:=false leaves the behaviours out (replay: nothing to drive). -->
   <arg name="autonomy" default="true"/>
+  <!-- frame_prefix:=robot2/ : one of several robots, whose tf frames all carry its prefix
+       (robot2/base_link, robot2/odom, robot2/map ...). The nodelets' frames below are those of
+       config/rugbot.yaml, prefixed. -->
+  <arg name="frame_prefix" default=""/>
+  <group if="$(eval frame_prefix != '')">
+    <param name="situation/base_frame" value="$(arg frame_prefix)base_link"/>
+    <param name="swissranger_filter/target_frame" value="$(arg frame_prefix)odom"/>
+    <param name="swissranger_filter/base_frame" value="$(arg frame_prefix)base_link"/>
+    <param name="stereo_filter/target_frame" value="$(arg frame_prefix)odom"/>
+    <param name="stereo_filter/base_frame" value="$(arg frame_prefix)base_link"/>
+    <param name="octomap/frame" value="$(arg frame_prefix)odom"/>
+    <rosparam param="octomap/sensor_frames" subst_value="true">[$(arg frame_prefix)swissranger_link, $(arg frame_prefix)stereo_link]</rosparam>
+    <param name="slam/map_frame" value="$(arg frame_prefix)map"/>
+    <param name="slam/odom_frame" value="$(arg frame_prefix)odom"/>
+    <param name="slam/base_frame" value="$(arg frame_prefix)base_link"/>
+    <param name="autonomy/odom_frame" value="$(arg frame_prefix)odom"/>
+    <param name="autonomy/base_frame" value="$(arg frame_prefix)base_link"/>
+    <param name="co2_monitor/base_frame" value="$(arg frame_prefix)base_link"/>
+    <param name="victim_tracker/map_frame" value="$(arg frame_prefix)map"/>
+  </group>
   <node pkg="nodelet" type="nodelet" name="situation"
         args="load rugbot_perception/situation $(arg manager) $(arg bond)"/>
   <!-- 3D: each depth sensor's filter chain, then the OctoMap of both. -->

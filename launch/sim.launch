@@ -13,7 +13,13 @@
        profile:=arena     a speed profile from config/profiles/ over Table I's values (default: none)
        rviz:=true         an rviz window (needs a display; use the screenshot tool off-screen)
        record:=FILE.bag   record the sensor topics (lz4) for replay.launch (default: no bag)
-       victims_report:=DIR  the victims report's folder (default: $ROS_HOME/rugbot/victims/<time>) -->
+       victims_report:=DIR  the victims report's folder (default: $ROS_HOME/rugbot/victims/<time>)
+       robots:=2          two Rugbots in one world, in namespaces robot1 and robot2 with their
+                          frames prefixed (launch/robot_stack.launch each), tied by world ->
+                          robotN/map at their start poses; victim_merger publishes the merged
+                          victims (one victim seen by both is one) on /victims in `world`.
+                          start_x.. place robot1, start2_x start2_y start2_yaw robot2 (default:
+                          0.8 m to robot1's right). Not with driver:=kinematic or cube, record:=. -->
   <arg name="world" default="$(dirname)/../worlds/orange_arena.world"/>
   <arg name="driver" default="bullet"/>
   <arg name="real_time_factor" default="1.0"/>
@@ -25,6 +31,10 @@
   <arg name="start_y" default=""/>
   <arg name="start_yaw" default=""/>
   <arg name="record" default=""/>
+  <arg name="robots" default="1"/>
+  <arg name="start2_x" default=""/>
+  <arg name="start2_y" default=""/>
+  <arg name="start2_yaw" default=""/>
   <arg name="victims_report" default=""/>
   <arg name="manager" default="rugbot_manager"/>
   <arg name="cube_port" default="/tmp/rugbot_$(anon cube_pty)"/>
@@ -32,7 +42,8 @@
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
   <rosparam if="$(eval profile != '')" command="load" file="$(dirname)/../config/profiles/$(arg profile).yaml"/>
-  <include file="$(dirname)/robot_model.launch"/>
+  <include if="$(eval robots == 1)" file="$(dirname)/robot_model.launch"/>
+  <param if="$(eval robots != 1)" name="robot_description" textfile="$(dirname)/../urdf/rugbot.urdf"/>
 
   <!-- The base driver runs in a process of its own, so a failing processing nodelet cannot
        leave the base driving. -->
@@ -53,22 +64,48 @@
     <param if="$(eval start_y != '')" name="start_y" value="$(arg start_y)"/>
     <param if="$(eval start_yaw != '')" name="start_yaw" value="$(arg start_yaw)"/>
     <param if="$(eval driver == 'cube')" name="cube_link" value="$(arg cube_port)"/>
+    <param name="robots" value="$(arg robots)"/>
+    <param if="$(eval start2_x != '')" name="robot2/start_x" value="$(arg start2_x)"/>
+    <param if="$(eval start2_y != '')" name="robot2/start_y" value="$(arg start2_y)"/>
+    <param if="$(eval start2_yaw != '')" name="robot2/start_yaw" value="$(arg start2_yaw)"/>
   </node>
   <node if="$(eval driver == 'cube')" pkg="nodelet" type="nodelet" name="cube"
         args="load rugbot_driver/cube base_manager" output="screen">
     <param name="port" value="$(arg cube_port)"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
-  <include file="$(dirname)/processing.launch">
-    <arg name="manager" value="$(arg manager)"/>
-  </include>
+  <group if="$(eval robots == 1)">
+    <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+    <include file="$(dirname)/processing.launch">
+      <arg name="manager" value="$(arg manager)"/>
+    </include>
 
-  <param if="$(eval victims_report != '')" name="/victim_tracker/report_directory" value="$(arg victims_report)"/>
-  <include if="$(eval record != '')" file="$(dirname)/record.launch">
-    <arg name="bag" value="$(arg record)"/>
-  </include>
+    <param if="$(eval victims_report != '')" name="/victim_tracker/report_directory" value="$(arg victims_report)"/>
+    <include if="$(eval record != '')" file="$(dirname)/record.launch">
+      <arg name="bag" value="$(arg record)"/>
+    </include>
 
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
-        args="-d $(dirname)/../rviz/rugbot.rviz --disable-anti-aliasing --no-stereo"/>
+    <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+          args="-d $(dirname)/../rviz/rugbot.rviz --disable-anti-aliasing --no-stereo"/>
+  </group>
+
+  <group if="$(eval robots == 2)">
+    <include ns="robot1" file="$(dirname)/robot_stack.launch">
+      <arg name="name" value="robot1"/>
+      <arg name="profile" value="$(arg profile)"/>
+      <arg name="victims_report" value="$(eval victims_report + '/robot1' if victims_report else '')"/>
+    </include>
+    <include ns="robot2" file="$(dirname)/robot_stack.launch">
+      <arg name="name" value="robot2"/>
+      <arg name="profile" value="$(arg profile)"/>
+      <arg name="victims_report" value="$(eval victims_report + '/robot2' if victims_report else '')"/>
+    </include>
+    <node pkg="nodelet" type="nodelet" name="victim_merger" args="standalone rugbot_victims/victim_merger" output="screen">
+      <rosparam param="robots">[robot1, robot2]</rosparam>
+      <param name="frame" value="world"/>
+      <param if="$(eval victims_report != '')" name="report_directory" value="$(arg victims_report)/merged"/>
+    </node>
+    <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+          args="-d $(dirname)/../rviz/two_robots.rviz --disable-anti-aliasing --no-stereo"/>
+  </group>
 </launch>

@@ -25,6 +25,7 @@ find_package(Eigen3 REQUIRED)
 # ROS-free core: detectors (OpenCV), locating blobs, CO2 evidence, the tracker.
 add_library(${PROJECT_NAME}_core
   src/victim_tracker.cpp
+  src/victim_merger.cpp
   src/motion_detector.cpp
   src/thermal_detector.cpp
   src/blob_locator.cpp
@@ -40,6 +41,7 @@ add_library(${PROJECT_NAME}_nodelets
   src/nodelets/motion_detector_nodelet.cpp
   src/nodelets/thermal_detector_nodelet.cpp
   src/nodelets/co2_monitor_nodelet.cpp
+  src/nodelets/victim_merger_nodelet.cpp
 )
 target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
@@ -51,7 +53,7 @@ add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  catkin_add_gtest(${PROJECT_NAME}_core_test test/victim_tracker_test.cpp test/detectors_test.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_core_test test/victim_tracker_test.cpp test/victim_merger_test.cpp test/detectors_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
   add_rostest_gtest(${PROJECT_NAME}_tracker_rostest test/victim_tracker.test test/victim_tracker_rostest.cpp)

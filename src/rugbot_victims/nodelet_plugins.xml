@@ -15,4 +15,8 @@
          base_class_type="nodelet::Nodelet">
     <description>CO2 above the background as supporting evidence at the robot.</description>
   </class>
+  <class name="rugbot_victims/victim_merger" type="rugbot_victims::VictimMergerNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Several robots' victim lists as one, in a shared frame: one victim seen by two robots is one victim.</description>
+  </class>
 </library>

@@ -132,6 +132,41 @@ class Scorecard(unittest.TestCase):
             img = np.asarray(Image.open(p).convert("RGB"))
             self.assertGreater(len(np.unique(img.reshape(-1, 3), axis=0)), 10, name)
 
+    def test_the_team_scorecard_counts_a_victim_two_robots_saw_once(self):
+        def card(found, collisions=0):
+            return {"sim_time_s": 240.0, "victims": {"found": found}, "falls": 0, "collisions": collisions,
+                    "operator_interventions": 1}
+        truth = [(1, "victim_1", 1.5, -0.5), (2, "victim_2", -1.5, 0.5), (3, "victim_3", 0.0, 3.0)]
+        # Victim 1 seen by both and merged; victim 2 by robot 2 alone, and left twice by the merging.
+        merged = [(1, "confirmed", 1.4, -0.4), (2, "confirmed", -1.4, 0.5), (3, "pending", -1.7, 0.6), (4, "pending", 5.0, 5.0)]
+        team = scorecard.team_compute({"robot1": card(1), "robot2": card(2, collisions=1)}, merged, truth, 0.9,
+                                      {"robot1": 0.5, "robot2": 0.6})
+        v = team["victims"]
+        self.assertEqual((v["found"], v["duplicates"], v["false_reports"]), (2, 1, 2))
+        self.assertEqual(v["found_by_robot"], {"robot1": 1, "robot2": 2})
+        self.assertEqual(v["missed"], ["victim_3"])
+        self.assertEqual([r["matched"] for r in v["reports"]], ["victim_1", "victim_2", None, None])
+        self.assertEqual(team["coverage"], {"team": 0.9, "by_robot": {"robot1": 0.5, "robot2": 0.6}})
+        self.assertEqual((team["collisions"], team["operator_interventions"]), (1, 2))
+        text = scorecard.team_summary(team)
+        self.assertIn("victims found 2 of 3", text)
+        self.assertIn("alone: robot1 1, robot2 2", text)
+        self.assertIn("duplicates 1", text)
+
+    def test_a_teams_coverage_is_the_union_of_what_its_maps_saw(self):
+        r = ReachableArea(self.room, (-1.0, 0.0), radius=0.3)
+        res, w, h = 0.05, 160, 160
+        jj, ii = np.meshgrid(np.arange(w), np.arange(h))
+        x = -4.0 + (jj + 0.5) * res
+        left, right = np.full((h, w), -1, dtype=np.int16), np.full((h, w), -1, dtype=np.int16)
+        left[x < 0.0], right[x >= 0.0] = 0, 0
+        ident = Pose2D().apply
+        a = r.seen(MapGrid(left.ravel().tolist(), w, h, res, (-4.0, -4.0)), ident)
+        b = r.seen(MapGrid(right.ravel().tolist(), w, h, res, (-4.0, -4.0)), ident)
+        self.assertLess(r.share(a), 0.7)
+        self.assertLess(r.share(b), 0.7)
+        self.assertAlmostEqual(r.share(a | b), 1.0, places=6)
+
 
 if __name__ == "__main__":
     import rostest

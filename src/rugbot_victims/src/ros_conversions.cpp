@@ -12,6 +12,65 @@ namespace rugbot_victims {
 
 namespace enc = sensor_msgs::image_encodings;
 
+rugbot_msgs::Victim toMsg(const Victim& v) {
+  rugbot_msgs::Victim m;
+  m.id = v.id;
+  m.state = static_cast<uint8_t>(v.state);
+  m.position.x = v.x;
+  m.position.y = v.y;
+  m.position.z = v.z;
+  m.motion_evidence = v.evidence[0];
+  m.thermal_evidence = v.evidence[1];
+  m.co2_evidence = v.evidence[2];
+  m.detections = v.detections;
+  m.temperature = v.temperature;
+  m.first_seen = ros::Time(v.first_seen);
+  m.last_seen = ros::Time(v.last_seen);
+  return m;
+}
+
+Victim fromMsg(const rugbot_msgs::Victim& m) {
+  Victim v;
+  v.id = m.id;
+  v.state = m.state <= 2 ? static_cast<VictimState>(m.state) : VictimState::kPending;
+  v.x = m.position.x;
+  v.y = m.position.y;
+  v.z = m.position.z;
+  v.evidence = {m.motion_evidence, m.thermal_evidence, m.co2_evidence};
+  v.detections = m.detections;
+  v.temperature = m.temperature;
+  v.first_seen = m.first_seen.toSec();
+  v.last_seen = m.last_seen.toSec();
+  return v;
+}
+
+void appendMarkers(const rugbot_msgs::Victim& v, const std::string& label, const std_msgs::Header& header,
+                   visualization_msgs::MarkerArray* markers) {
+  visualization_msgs::Marker sphere;
+  sphere.header = header;
+  sphere.ns = "victims";
+  sphere.id = static_cast<int>(v.id);
+  sphere.type = visualization_msgs::Marker::SPHERE;
+  sphere.pose.position = v.position;
+  sphere.pose.orientation.w = 1.0;
+  sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.3;
+  sphere.color.a = 0.9f;
+  const bool discarded = v.state == rugbot_msgs::Victim::DISCARDED, confirmed = v.state == rugbot_msgs::Victim::CONFIRMED;
+  sphere.color.r = discarded ? 0.5f : 1.0f;
+  sphere.color.g = confirmed ? 0.9f : (discarded ? 0.5f : 0.1f);
+  sphere.color.b = discarded ? 0.5f : 0.1f;
+  visualization_msgs::Marker text = sphere;
+  text.ns = "victim_ids";
+  text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  text.text = label;
+  text.pose.position.z += 0.4;
+  text.scale.x = text.scale.y = 0.0;
+  text.scale.z = 0.35;
+  text.color.r = text.color.g = text.color.b = 1.0f;
+  markers->markers.push_back(sphere);
+  markers->markers.push_back(text);
+}
+
 std::string imageProblem(const sensor_msgs::Image& m) {
   if (m.width == 0 || m.height == 0 || m.data.empty()) return "empty image";
   int channels = 0, depth = 0;

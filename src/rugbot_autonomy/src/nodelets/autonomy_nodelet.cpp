@@ -111,7 +111,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
 
   // Parameters
   double rate_ = 10.0, stale_timeout_ = 0.5, planner_period_ = 3.0;
-  std::string odom_frame_ = "odom";
+  std::string odom_frame_ = "odom", base_frame_ = "base_link";
   FrontierPlannerParams planner_params_;
   CollisionGuardParams guard_params_;
   TrackGeometry geometry_;
@@ -154,6 +154,7 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("stale_timeout", stale_timeout_, stale_timeout_);
   pnh.param("default_behaviour", *default_name, *default_name);
   pnh.param("odom_frame", odom_frame_, odom_frame_);
+  pnh.param("base_frame", base_frame_, base_frame_);
   pnh.param("planner/period", planner_period_, planner_period_);
   pnh.param("planner/occupied_threshold", planner_params_.occupied_threshold, planner_params_.occupied_threshold);
   pnh.param("planner/inscribed_radius", planner_params_.inscribed_radius, planner_params_.inscribed_radius);
@@ -274,12 +275,12 @@ void AutonomyNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
   if (!have_mount_) {
     // The laser's mount, once, from the URDF through tf: turns in place check their sweep with it.
     try {
-      const auto t = tf_buffer_->lookupTransform("base_link", msg->header.frame_id, ros::Time(0));
+      const auto t = tf_buffer_->lookupTransform(base_frame_, msg->header.frame_id, ros::Time(0));
       std::lock_guard<std::mutex> lock(mutex_);
       laser_mount_ = Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
       have_mount_ = true;
     } catch (const tf2::TransformException& e) {
-      NODELET_WARN_THROTTLE(10.0, "autonomy: no tf base_link <- %s yet: %s", msg->header.frame_id.c_str(), e.what());
+      NODELET_WARN_THROTTLE(10.0, "autonomy: no tf %s <- %s yet: %s", base_frame_.c_str(), msg->header.frame_id.c_str(), e.what());
     }
   }
   std::lock_guard<std::mutex> lock(mutex_);

@@ -21,6 +21,7 @@
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -76,6 +77,20 @@ void readImage(const ros::NodeHandle& nh, const std::string& ns, sim::ImageCamer
 
 }  // namespace
 
+/** One simulated robot's ROS side: its namespace, frames, publishers and pending command. */
+struct RobotIo {
+  std::string prefix;  // of its frames: "" for a lone robot, "robot2/" for the second of several
+  std::string frame(const std::string& f) const { return prefix + f; }
+
+  TrackSpeeds pending;  // guarded by SimulatorNodelet::mutex_
+  double flipper = 0.0;  // the flipper angle after the last step
+  bool have_pending = false;
+
+  ros::Subscriber track_cmd_sub, cmd_vel_sub;
+  ros::Publisher scan_front, scan_down, imu, odom, joints, motors, swissranger, stereo, camera, thermal, co2, truth,
+      events;
+};
+
 class SimulatorNodelet : public nodelet::Nodelet {
  public:
   ~SimulatorNodelet() override {
@@ -86,27 +101,28 @@ class SimulatorNodelet : public nodelet::Nodelet {
  private:
   void onInit() override;
   void loop();
-  void publish(const sim::SimOutput& o);
+  void publish(size_t robot, const sim::SimOutput& o);
+  void publishVictims(const sim::SimOutput& o);
   void publishScan(ros::Publisher& pub, const std::string& frame, const sim::LaserParams& p,
                    const std::vector<float>& ranges, const ros::Time& stamp);
   void publishCloud(ros::Publisher& pub, const std::string& frame, const sim::DepthFrame& f, const ros::Time& stamp);
-  void setCommand(const TrackSpeeds& s);
+  void setCommand(size_t robot, const TrackSpeeds& s);
+  void advertise(ros::NodeHandle nh, size_t robot);
   void publishWorldMarkers();
+  void publishStarts(const std::string& anchor_frame);
   ros::Time stamp(double sim_time) const { return ros::Time(1.0 + sim_time); }  // 0 means "no time" in ROS
 
   std::unique_ptr<sim::Simulator> sim_;
   double real_time_factor_ = 1.0;
   std::string odom_frame_ = "odom", base_frame_ = "base_link", world_frame_ = "world";
 
-  std::mutex mutex_;  // guards the pending command and flipper_
-  TrackSpeeds pending_;
-  double flipper_ = 0.0;  // the flipper angle after the last step
-  bool have_pending_ = false;
+  std::mutex mutex_;  // guards the robots' pending commands and flipper angles
+  std::vector<RobotIo> robots_;
+  std::vector<Eigen::Isometry3d> starts_;  // each robot's, base_link in the world
 
-  ros::Subscriber track_cmd_sub_, cmd_vel_sub_;
-  ros::Publisher clock_pub_, scan_front_pub_, scan_down_pub_, imu_pub_, odom_pub_, joint_pub_, motor_pub_,
-      swissranger_pub_, stereo_pub_, camera_pub_, thermal_pub_, co2_pub_, truth_pub_, victims_pub_, events_pub_, world_markers_pub_;
+  ros::Publisher clock_pub_, victims_pub_, world_markers_pub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_pub_;
+  std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_tf_pub_;
   std::unique_ptr<sim::CubeBridge> bridge_;  // hardware in the loop: commands come through the Cube
   std::thread thread_;
   std::atomic<bool> running_{false};
@@ -152,39 +168,54 @@ void SimulatorNodelet::onInit() {
     std::vector<std::string> warnings;
     sim::World world = sim::loadWorld(world_file, &warnings);
     for (const auto& w : warnings) NODELET_WARN("simulator: %s", w.c_str());
-    double x, y, yaw;
-    if (pnh.getParam("start_x", x) && pnh.getParam("start_y", y)) {
-      pnh.param("start_yaw", yaw, 0.0);
-      world.robot_start = Eigen::Translation3d(x, y, world.robot_start.translation().z()) *
-                          Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+    int robots = 1;
+    pnh.param("robots", robots, robots);
+    if (robots < 1 || robots > 8) throw std::invalid_argument("robots must be in [1, 8]");
+    // Robot k of several lives in namespace robot<k+1>, its frames prefixed "robot<k+1>/"; a lone
+    // robot in the node's namespace with plain frames. Start poses: ~<ns>/start_x, start_y,
+    // start_yaw (the first robot also takes ~start_x...), else the world's, the others beside it.
+    std::vector<Eigen::Isometry3d>& starts = starts_;
+    for (int k = 0; k < robots; ++k) {
+      robots_.emplace_back();
+      const std::string ns = robots > 1 ? "robot" + std::to_string(k + 1) : "";
+      robots_.back().prefix = ns.empty() ? "" : ns + "/";
+      double x, y, yaw = 0.0;
+      const std::string key = ns.empty() ? "" : ns + "/";
+      Eigen::Isometry3d start = world.robot_start;
+      if (pnh.getParam(key + "start_x", x) && pnh.getParam(key + "start_y", y)) {
+        pnh.param(key + "start_yaw", yaw, 0.0);
+        start = Eigen::Translation3d(x, y, world.robot_start.translation().z()) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+      } else if (k == 0 && pnh.getParam("start_x", x) && pnh.getParam("start_y", y)) {
+        pnh.param("start_yaw", yaw, 0.0);
+        start = Eigen::Translation3d(x, y, world.robot_start.translation().z()) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+      } else if (k > 0) {
+        start = starts[0] * Eigen::Translation3d(0.0, -0.8 * k, 0.0);  // in a row to the first one's right
+        NODELET_WARN("simulator: no ~%sstart_x/start_y: %s starts 0.8 m to the right of the one before", key.c_str(), ns.c_str());
+      }
+      starts.push_back(start);
     }
-    NODELET_INFO("simulator: world '%s' (%zu bodies, %zu victims) from %s, seed %u, real-time factor %g%s",
-                 world.name.c_str(), world.bodies.size(), world.victims.size(), world_file.c_str(), p.seed,
-                 real_time_factor_, p.cameras ? "" : ", cameras off");
-    sim_ = std::make_unique<sim::Simulator>(std::move(world), p);
+    if (robots > 1 && pnh.hasParam("cube_link")) throw std::invalid_argument("hardware in the loop (cube_link) drives one robot only");
+    NODELET_INFO("simulator: world '%s' (%zu bodies, %zu victims) from %s, %d robot%s, seed %u, real-time factor %g%s",
+                 world.name.c_str(), world.bodies.size(), world.victims.size(), world_file.c_str(), robots,
+                 robots > 1 ? "s" : "", p.seed, real_time_factor_, p.cameras ? "" : ", cameras off");
+    sim_ = std::make_unique<sim::Simulator>(std::move(world), p, starts);
   } catch (const std::exception& e) {
     NODELET_FATAL("simulator: %s; nothing is simulated", e.what());
     return;
   }
 
   clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  scan_front_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan_front", 10);
-  scan_down_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan_down", 10);
-  imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu/data", 50);
-  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 20);
-  joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 20);
-  motor_pub_ = nh.advertise<rugbot_msgs::MotorStatus>("motor_status", 20);
-  swissranger_pub_ = nh.advertise<sensor_msgs::PointCloud2>("swissranger/points", 2);
-  stereo_pub_ = nh.advertise<sensor_msgs::PointCloud2>("stereo/points", 2);
-  camera_pub_ = nh.advertise<sensor_msgs::Image>("camera/image_raw", 2);
-  thermal_pub_ = nh.advertise<sensor_msgs::Image>("thermal/image_raw", 2);
-  co2_pub_ = nh.advertise<rugbot_msgs::Co2>("co2", 5);
-  truth_pub_ = nh.advertise<nav_msgs::Odometry>("sim/ground_truth", 20);
   victims_pub_ = nh.advertise<rugbot_msgs::SimVictimArray>("sim/victims", 1, true);
-  events_pub_ = nh.advertise<rugbot_msgs::SimEvent>("sim/events", 50);
   world_markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/world_markers", 1, true);
+  for (size_t k = 0; k < robots_.size(); ++k)
+    advertise(robots_.size() > 1 ? ros::NodeHandle(nh, "robot" + std::to_string(k + 1)) : nh, k);
   publishWorldMarkers();
   tf_pub_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+  if (robots_.size() > 1) {
+    std::string anchor;
+    pnh.param<std::string>("start_frame", anchor, "map");
+    publishStarts(anchor);
+  }
   std::string cube_link;
   pnh.param<std::string>("cube_link", cube_link, "");
   if (!cube_link.empty()) {
@@ -200,29 +231,52 @@ void SimulatorNodelet::onInit() {
     thread_ = std::thread(&SimulatorNodelet::loop, this);
     return;
   }
-  track_cmd_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>(
-      "track_cmd", 1, [this](const rugbot_msgs::TrackCommand::ConstPtr& m) {
-        setCommand(TrackSpeeds{m->left, m->right, m->flipper});
-      });
-  cmd_vel_sub_ = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [this](const geometry_msgs::Twist::ConstPtr& m) {
-    // A Twist says nothing of the flippers: they stay where they are.
-    std::lock_guard<std::mutex> lock(mutex_);
-    pending_ = sim_->drive().fromTwist(BodyTwist{m->linear.x, m->angular.z}, flipper_);
-    have_pending_ = true;
-  });
+  for (size_t k = 0; k < robots_.size(); ++k) {
+    ros::NodeHandle rnh = robots_.size() > 1 ? ros::NodeHandle(nh, "robot" + std::to_string(k + 1)) : nh;
+    RobotIo& r = robots_[k];
+    r.track_cmd_sub = rnh.subscribe<rugbot_msgs::TrackCommand>(
+        "track_cmd", 1, [this, k](const rugbot_msgs::TrackCommand::ConstPtr& m) {
+          setCommand(k, TrackSpeeds{m->left, m->right, m->flipper});
+        });
+    r.cmd_vel_sub = rnh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [this, k](const geometry_msgs::Twist::ConstPtr& m) {
+      // A Twist says nothing of the flippers: they stay where they are.
+      std::lock_guard<std::mutex> lock(mutex_);
+      robots_[k].pending = sim_->drive().fromTwist(BodyTwist{m->linear.x, m->angular.z}, robots_[k].flipper);
+      robots_[k].have_pending = true;
+    });
+  }
   running_ = true;
   thread_ = std::thread(&SimulatorNodelet::loop, this);
+}
+
+void SimulatorNodelet::advertise(ros::NodeHandle nh, size_t robot) {
+  RobotIo& r = robots_[robot];
+  r.scan_front = nh.advertise<sensor_msgs::LaserScan>("scan_front", 10);
+  r.scan_down = nh.advertise<sensor_msgs::LaserScan>("scan_down", 10);
+  r.imu = nh.advertise<sensor_msgs::Imu>("imu/data", 50);
+  r.odom = nh.advertise<nav_msgs::Odometry>("odom", 20);
+  r.joints = nh.advertise<sensor_msgs::JointState>("joint_states", 20);
+  r.motors = nh.advertise<rugbot_msgs::MotorStatus>("motor_status", 20);
+  r.swissranger = nh.advertise<sensor_msgs::PointCloud2>("swissranger/points", 2);
+  r.stereo = nh.advertise<sensor_msgs::PointCloud2>("stereo/points", 2);
+  r.camera = nh.advertise<sensor_msgs::Image>("camera/image_raw", 2);
+  r.thermal = nh.advertise<sensor_msgs::Image>("thermal/image_raw", 2);
+  r.co2 = nh.advertise<rugbot_msgs::Co2>("co2", 5);
+  r.truth = nh.advertise<nav_msgs::Odometry>("sim/ground_truth", 20);
+  r.events = nh.advertise<rugbot_msgs::SimEvent>("sim/events", 50);
 }
 
 void SimulatorNodelet::publishWorldMarkers() {
   // The arena for rviz, drawn in the odom frame as if odometry were perfect: odom starts at the
   // robot's start pose, and odometry drift shows as the scans sliding off the walls.
+  // Several robots: in the world frame, which tf ties to each robot's map.
   visualization_msgs::MarkerArray array;
-  const Eigen::Isometry3d start_inv = sim_->world().robot_start.inverse();
+  const bool several = robots_.size() > 1;
+  const Eigen::Isometry3d start_inv = several ? Eigen::Isometry3d::Identity() : starts_[0].inverse();
   int id = 0;
   for (const sim::Body& b : sim_->world().bodies) {
     visualization_msgs::Marker m;
-    m.header.frame_id = odom_frame_;
+    m.header.frame_id = several ? world_frame_ : odom_frame_;
     m.ns = "arena";
     m.id = id++;
     m.action = visualization_msgs::Marker::ADD;
@@ -271,10 +325,30 @@ void SimulatorNodelet::publishWorldMarkers() {
   world_markers_pub_.publish(array);
 }
 
-void SimulatorNodelet::setCommand(const TrackSpeeds& s) {
+void SimulatorNodelet::publishStarts(const std::string& anchor_frame) {
+  // Several robots need one frame to share what they find: the operator knows where each one was
+  // put down, so world -> <robot>/map (each SLAM's map starts at its robot's start pose) is static.
+  static_tf_pub_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
+  std::vector<geometry_msgs::TransformStamped> starts;
+  for (size_t k = 0; k < robots_.size(); ++k) {
+    const Eigen::Isometry3d& pose = starts_[k];
+    const double yaw = std::atan2(pose.linear()(1, 0), pose.linear()(0, 0));
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = stamp(0.0);
+    t.header.frame_id = world_frame_;
+    t.child_frame_id = robots_[k].frame(anchor_frame);
+    t.transform.translation.x = pose.translation().x();
+    t.transform.translation.y = pose.translation().y();
+    t.transform.rotation = toMsg(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())));
+    starts.push_back(t);
+  }
+  static_tf_pub_->sendTransform(starts);
+}
+
+void SimulatorNodelet::setCommand(size_t robot, const TrackSpeeds& s) {
   std::lock_guard<std::mutex> lock(mutex_);
-  pending_ = s;
-  have_pending_ = true;
+  robots_[robot].pending = s;
+  robots_[robot].have_pending = true;
 }
 
 void SimulatorNodelet::loop() {
@@ -285,11 +359,13 @@ void SimulatorNodelet::loop() {
     if (bridge_) sim_->command(bridge_->beforeStep());  // the firmware drives the motors
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (have_pending_) {
-        if (sim_->command(pending_))
-          NODELET_WARN_THROTTLE(5.0, "simulator: command (%g, %g, %g) clamped to the robot's limits",
-                                pending_.left, pending_.right, pending_.flipper);
-        have_pending_ = false;
+      for (size_t k = 0; k < robots_.size(); ++k) {
+        RobotIo& r = robots_[k];
+        if (!r.have_pending) continue;
+        if (sim_->command(k, r.pending))
+          NODELET_WARN_THROTTLE(5.0, "simulator: %scommand (%g, %g, %g) clamped to the robot's limits", r.prefix.c_str(),
+                                r.pending.left, r.pending.right, r.pending.flipper);
+        r.have_pending = false;
       }
     }
     try {
@@ -297,12 +373,13 @@ void SimulatorNodelet::loop() {
       if (bridge_) bridge_->afterStep(o.robot, dt, o.time);
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        flipper_ = o.robot.flipper;
+        for (size_t k = 0; k < robots_.size(); ++k) robots_[k].flipper = sim_->output(k).robot.flipper;
       }
       rosgraph_msgs::Clock clock;
       clock.clock = stamp(o.time);
       clock_pub_.publish(clock);
-      publish(o);
+      for (size_t k = 0; k < robots_.size(); ++k) publish(k, sim_->output(k));
+      if (o.odom) publishVictims(o);
     } catch (const std::exception& e) {
       NODELET_ERROR_THROTTLE(5.0, "simulator: step failed: %s", e.what());
     }
@@ -355,59 +432,60 @@ void SimulatorNodelet::publishCloud(ros::Publisher& pub, const std::string& fram
   pub.publish(msg);
 }
 
-void SimulatorNodelet::publish(const sim::SimOutput& o) {
+void SimulatorNodelet::publish(size_t robot, const sim::SimOutput& o) {
+  RobotIo& r = robots_[robot];
   const ros::Time now = stamp(o.time);
   // In hardware-in-the-loop mode the Cube driver publishes odometry, tf, joints and motors.
   const bool base_topics = !bridge_;
   if (o.odom && base_topics) {
     geometry_msgs::TransformStamped tf;
     tf.header.stamp = now;
-    tf.header.frame_id = odom_frame_;
-    tf.child_frame_id = base_frame_;
+    tf.header.frame_id = r.frame(odom_frame_);
+    tf.child_frame_id = r.frame(base_frame_);
     tf.transform.translation.x = o.odometry.x;
     tf.transform.translation.y = o.odometry.y;
     tf.transform.rotation = toMsg(Eigen::Quaterniond(Eigen::AngleAxisd(o.odometry.yaw, Eigen::Vector3d::UnitZ())));
     tf_pub_->sendTransform(tf);
     nav_msgs::Odometry odom;
     odom.header = tf.header;
-    odom.child_frame_id = base_frame_;
+    odom.child_frame_id = r.frame(base_frame_);
     odom.pose.pose.position.x = o.odometry.x;
     odom.pose.pose.position.y = o.odometry.y;
     odom.pose.pose.orientation = tf.transform.rotation;
     odom.twist.twist.linear.x = o.odometry.linear;
     odom.twist.twist.angular.z = o.odometry.angular;
-    odom_pub_.publish(odom);
+    r.odom.publish(odom);
 
     sensor_msgs::JointState js;
     js.header.stamp = now;
     js.name = {"flipper_left_joint", "flipper_right_joint"};
     js.position = {o.robot.flipper, o.robot.flipper};
-    joint_pub_.publish(js);
+    r.joints.publish(js);
   }
   if (o.odom) {
     nav_msgs::Odometry truth;
     truth.header.stamp = now;
     truth.header.frame_id = world_frame_;
-    truth.child_frame_id = base_frame_;
+    truth.child_frame_id = r.frame(base_frame_);
     const Eigen::Vector3d t = o.robot.pose.translation();
     truth.pose.pose.position.x = t.x();
     truth.pose.pose.position.y = t.y();
     truth.pose.pose.position.z = t.z();
     truth.pose.pose.orientation = toMsg(Eigen::Quaterniond(o.robot.pose.rotation()));
-    const Eigen::Matrix3d r = o.robot.pose.rotation();
-    const Eigen::Vector3d v = r.transpose() * o.robot.linear_velocity, w = r.transpose() * o.robot.angular_velocity;
+    const Eigen::Matrix3d rot = o.robot.pose.rotation();
+    const Eigen::Vector3d v = rot.transpose() * o.robot.linear_velocity, w = rot.transpose() * o.robot.angular_velocity;
     truth.twist.twist.linear.x = v.x();
     truth.twist.twist.linear.y = v.y();
     truth.twist.twist.linear.z = v.z();
     truth.twist.twist.angular.x = w.x();
     truth.twist.twist.angular.y = w.y();
     truth.twist.twist.angular.z = w.z();
-    truth_pub_.publish(truth);
+    r.truth.publish(truth);
   }
   if (o.imu) {
     sensor_msgs::Imu imu;
     imu.header.stamp = now;
-    imu.header.frame_id = "imu_link";
+    imu.header.frame_id = r.frame("imu_link");
     imu.orientation = toMsg(o.imu_sample.orientation);
     imu.angular_velocity.x = o.imu_sample.angular_velocity.x();
     imu.angular_velocity.y = o.imu_sample.angular_velocity.y();
@@ -422,7 +500,7 @@ void SimulatorNodelet::publish(const sim::SimOutput& o) {
       imu.angular_velocity_covariance[i] = ip.gyro_noise * ip.gyro_noise;
       imu.linear_acceleration_covariance[i] = ip.accel_noise * ip.accel_noise;
     }
-    imu_pub_.publish(imu);
+    r.imu.publish(imu);
   }
   if (o.motor && base_topics) {
     rugbot_msgs::MotorStatus m;
@@ -434,42 +512,42 @@ void SimulatorNodelet::publish(const sim::SimOutput& o) {
     m.right_stalled = o.motors.right.stalled;
     m.flipper_stalled = false;
     m.battery_voltage = static_cast<float>(o.motors.battery_voltage);
-    motor_pub_.publish(m);
+    r.motors.publish(m);
   }
-  if (o.front_scan) publishScan(scan_front_pub_, "laser_front", sim_->params().front_laser, o.front_ranges, now);
-  if (o.down_scan) publishScan(scan_down_pub_, "laser_down", sim_->params().down_laser, o.down_ranges, now);
-  if (o.swissranger && swissranger_pub_.getNumSubscribers())
-    publishCloud(swissranger_pub_, "swissranger_link", o.swissranger_frame, now);
-  if (o.stereo && stereo_pub_.getNumSubscribers()) publishCloud(stereo_pub_, "stereo_link", o.stereo_frame, now);
+  if (o.front_scan) publishScan(r.scan_front, r.frame("laser_front"), sim_->params().front_laser, o.front_ranges, now);
+  if (o.down_scan) publishScan(r.scan_down, r.frame("laser_down"), sim_->params().down_laser, o.down_ranges, now);
+  if (o.swissranger && r.swissranger.getNumSubscribers())
+    publishCloud(r.swissranger, r.frame("swissranger_link"), o.swissranger_frame, now);
+  if (o.stereo && r.stereo.getNumSubscribers()) publishCloud(r.stereo, r.frame("stereo_link"), o.stereo_frame, now);
   if (o.webcam) {
     sensor_msgs::ImagePtr img(new sensor_msgs::Image);
     img->header.stamp = now;
-    img->header.frame_id = "camera_link";
+    img->header.frame_id = r.frame("camera_link");
     img->width = o.webcam_frame.width;
     img->height = o.webcam_frame.height;
     img->encoding = "rgb8";
     img->step = 3 * img->width;
     img->data = o.webcam_frame.rgb;
-    camera_pub_.publish(img);
+    r.camera.publish(img);
   }
   if (o.thermal) {
     sensor_msgs::ImagePtr img(new sensor_msgs::Image);
     img->header.stamp = now;
-    img->header.frame_id = "thermal_link";
+    img->header.frame_id = r.frame("thermal_link");
     img->width = o.thermal_frame.width;
     img->height = o.thermal_frame.height;
     img->encoding = "32FC1";
     img->step = 4 * img->width;
     img->data.resize(img->step * img->height);
     std::memcpy(img->data.data(), o.thermal_frame.celsius.data(), img->data.size());
-    thermal_pub_.publish(img);
+    r.thermal.publish(img);
   }
   if (o.co2) {
     rugbot_msgs::Co2 c;
     c.header.stamp = now;
-    c.header.frame_id = "co2_link";
+    c.header.frame_id = r.frame("co2_link");
     c.ppm = static_cast<float>(o.co2_ppm);
-    co2_pub_.publish(c);
+    r.co2.publish(c);
   }
   for (const auto& e : o.events) {
     rugbot_msgs::SimEvent m;
@@ -478,30 +556,32 @@ void SimulatorNodelet::publish(const sim::SimOutput& o) {
     m.type = static_cast<uint8_t>(e.type);
     m.what = e.what;
     m.height = static_cast<float>(e.height);
-    events_pub_.publish(m);
-    NODELET_INFO("simulator: %s %s at t = %.2f s%s", sim::eventName(e.type), e.what.c_str(), e.time,
+    r.events.publish(m);
+    NODELET_INFO("simulator: %s%s %s at t = %.2f s%s", r.prefix.c_str(), sim::eventName(e.type), e.what.c_str(), e.time,
                  e.type == sim::SimEvent::Type::Fall ? (" of " + std::to_string(e.height) + " m").c_str() : "");
   }
-  if (o.odom) {
-    // Victims move; the latched list is refreshed at the odometry rate.
-    rugbot_msgs::SimVictimArray va;
-    va.header.stamp = now;
-    va.header.frame_id = world_frame_;
-    for (size_t i = 0; i < sim_->world().victims.size(); ++i) {
-      const sim::Victim& v = sim_->world().victims[i];
-      rugbot_msgs::SimVictim m;
-      m.id = static_cast<uint32_t>(v.id);
-      m.name = v.name;
-      m.position.x = o.victims[i].x();
-      m.position.y = o.victims[i].y();
-      m.position.z = o.victims[i].z();
-      m.temperature = static_cast<float>(v.temperature);
-      m.motion = static_cast<float>(v.motion);
-      m.co2 = static_cast<float>(v.co2);
-      va.victims.push_back(m);
-    }
-    victims_pub_.publish(va);
+}
+
+void SimulatorNodelet::publishVictims(const sim::SimOutput& o) {
+  const ros::Time now = stamp(o.time);
+  // Victims move; the latched list is refreshed at the odometry rate.
+  rugbot_msgs::SimVictimArray va;
+  va.header.stamp = now;
+  va.header.frame_id = world_frame_;
+  for (size_t i = 0; i < sim_->world().victims.size(); ++i) {
+    const sim::Victim& v = sim_->world().victims[i];
+    rugbot_msgs::SimVictim m;
+    m.id = static_cast<uint32_t>(v.id);
+    m.name = v.name;
+    m.position.x = o.victims[i].x();
+    m.position.y = o.victims[i].y();
+    m.position.z = o.victims[i].z();
+    m.temperature = static_cast<float>(v.temperature);
+    m.motion = static_cast<float>(v.motion);
+    m.co2 = static_cast<float>(v.co2);
+    va.victims.push_back(m);
   }
+  victims_pub_.publish(va);
 }
 
 }  // namespace rugbot_driver

@@ -56,18 +56,26 @@ class ReachableArea:
     def covered(self, grid, to_world):
         """The share [0..1] of the reachable cells that `grid` (a MapGrid) marks free, the grid's
         cells placed in the world by `to_world(x, y) -> (wx, wy)` (arrays)."""
+        return self.share(self.seen(grid, to_world))
+
+    def share(self, seen):
+        """The share [0..1] of the reachable cells that a mask of seen cells (seen()) covers."""
+        return float((seen & self.mask).sum()) / max(self.cells, 1)
+
+    def seen(self, grid, to_world):
+        """This raster's cells that `grid` marks free (bool array; OR several for a team)."""
+        seen = np.zeros(self.mask.shape, dtype=bool)
         rows, cols = np.nonzero(grid.free)
         if rows.size == 0:
-            return 0.0
+            return seen
         mx = grid.origin[0] + (cols + 0.5) * grid.resolution
         my = grid.origin[1] + (rows + 0.5) * grid.resolution
         wx, wy = to_world(mx, my)
         c = np.floor((wx - self.origin[0]) / self.resolution).astype(int)
         r = np.floor((wy - self.origin[1]) / self.resolution).astype(int)
         inside = (r >= 0) & (r < self.mask.shape[0]) & (c >= 0) & (c < self.mask.shape[1])
-        seen = np.zeros(self.mask.shape, dtype=bool)
         seen[r[inside], c[inside]] = True
-        return float((seen & self.mask).sum()) / max(self.cells, 1)
+        return seen
 
 
 class MapGrid:

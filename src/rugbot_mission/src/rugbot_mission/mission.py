@@ -44,13 +44,19 @@ class Mission:
     s], progress_period [sim s], screenshot_period [sim s, 0: the final one only], rviz_config,
     look_time [sim s the operator looks at a victim before answering], end_early (stop once every
     true victim is found and coverage reaches `target_coverage`), max_help (restarts after help
-    requests before the mission gives up; -1: no limit)."""
+    requests before the mission gives up; -1: no limit).
 
-    def __init__(self):
+    `robot` names one robot of several (its namespace, "robot1"): its topics, services and map
+    frame are under it, its mission folder is out/<robot>, and the simulator's victims list stays
+    shared."""
+
+    def __init__(self, robot=""):
         g = rospy.get_param
+        self.robot = robot
+        self.ns = robot + "/" if robot else ""
         if not rospy.has_param("~world"):
             raise MissionError("~world: the SDF world the simulator runs is needed for the reachable area")
-        self.out = os.path.abspath(g("~out", "mission"))
+        self.out = os.path.abspath(os.path.join(g("~out", "mission"), robot))
         self.world = g("~world")
         self.duration = float(g("~duration", 600.0))
         self.progress_period = float(g("~progress_period", 15.0))
@@ -75,13 +81,13 @@ class Mission:
         self.tf = tf2_ros.Buffer(rospy.Duration(30.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf)
         self.subs = [
-            rospy.Subscriber("sim/ground_truth", Odometry, self._on_truth, queue_size=50),
-            rospy.Subscriber("sim/events", SimEvent, self._on_event, queue_size=50),
+            rospy.Subscriber(self.ns + "sim/ground_truth", Odometry, self._on_truth, queue_size=50),
+            rospy.Subscriber(self.ns + "sim/events", SimEvent, self._on_event, queue_size=50),
             rospy.Subscriber("sim/victims", SimVictimArray, self._keep("sim_victims")),
-            rospy.Subscriber("autonomy/state", AutonomyState, self._keep("state")),
-            rospy.Subscriber("autonomy/trace", AutonomyTrace, self._on_trace, queue_size=50),
-            rospy.Subscriber("victims", VictimArray, self._keep("victims")),
-            rospy.Subscriber("map", OccupancyGrid, self._keep("map_msg")),
+            rospy.Subscriber(self.ns + "autonomy/state", AutonomyState, self._keep("state")),
+            rospy.Subscriber(self.ns + "autonomy/trace", AutonomyTrace, self._on_trace, queue_size=50),
+            rospy.Subscriber(self.ns + "victims", VictimArray, self._keep("victims")),
+            rospy.Subscriber(self.ns + "map", OccupancyGrid, self._keep("map_msg")),
         ]
 
     # --- subscriptions (under the lock)
@@ -139,23 +145,23 @@ class Mission:
         raise MissionError("timed out waiting for " + what)
 
     def progress(self, text):
-        print("mission: " + text, flush=True)
+        print("mission%s: %s" % (" " + self.robot if self.robot else "", text), flush=True)
 
     def world_from_map_now(self):
         """Where the map frame lies in the world: the true pose times the inverse of the map's pose
         of the robot, both now (at the start, before the robot moves)."""
         truth = pose_of(self.truth)
         try:
-            map_base = self.to_map(self.truth.child_frame_id or "base_link", timeout=5.0)
+            map_base = self.to_map(self.truth.child_frame_id or self.ns + "base_link", timeout=5.0)
         except tf2_ros.TransformException as e:
             raise MissionError("no tf map -> base_link to place the map in the world: %s" % e)
         return truth.compose(map_base.inverse())
 
     def to_map(self, frame, timeout=2.0):
         """The 2D transform map <- frame (latest)."""
-        if frame in ("", "map"):
+        if frame in ("", self.ns + "map"):
             return Pose2D()
-        tr = self.tf.lookup_transform("map", frame, rospy.Time(0), rospy.Duration(timeout)).transform
+        tr = self.tf.lookup_transform(self.ns + "map", frame, rospy.Time(0), rospy.Duration(timeout)).transform
         return Pose2D(tr.translation.x, tr.translation.y, yaw_of(tr.rotation))
 
     def reports(self):
@@ -183,6 +189,14 @@ class Mission:
         c = self.reachable.covered(MapGrid.from_msg(msg), self.log.world_from_map.apply)
         self.log.coverage.append((self.now(), c))
         return c
+
+    def final_seen(self):
+        """The reachable raster's cells this robot's last map marks free (for a team's union)."""
+        with self.lock:
+            msg = self.map_msg
+        if msg is None:
+            return self.reachable.seen(MapGrid([-1], 1, 1, 1.0, (0.0, 0.0)), self.log.world_from_map.apply)
+        return self.reachable.seen(MapGrid.from_msg(msg), self.log.world_from_map.apply)
 
     def found(self):
         card = scorecard.compute(self._log_with_reports())
@@ -229,10 +243,10 @@ class Mission:
         log.world_from_map = self.world_from_map_now()
         log.reachable_area = self.reachable.area()
         log.truth_victims = [(v.id, v.name, v.position.x, v.position.y) for v in self.sim_victims.victims]
-        rospy.wait_for_service("autonomy/start", 60)
-        start_srv = rospy.ServiceProxy("autonomy/start", Trigger)
-        stop_srv = rospy.ServiceProxy("autonomy/stop", Trigger)
-        confirm = rospy.ServiceProxy("victims/confirm", ConfirmVictim)
+        rospy.wait_for_service(self.ns + "autonomy/start", 60)
+        start_srv = rospy.ServiceProxy(self.ns + "autonomy/start", Trigger)
+        stop_srv = rospy.ServiceProxy(self.ns + "autonomy/stop", Trigger)
+        confirm = rospy.ServiceProxy(self.ns + "victims/confirm", ConfirmVictim)
         with self.lock:
             self.log = log
         log.t_start = self.now()
@@ -311,7 +325,7 @@ class Mission:
     def finish(self):
         """Saves the maps, the last screenshot and the scorecard into the mission folder."""
         log = self._log_with_reports()
-        for srv, path in (("slam/save", self.out), ("octomap/save", os.path.join(self.out, "octomap.bt"))):
+        for srv, path in ((self.ns + "slam/save", self.out), (self.ns + "octomap/save", os.path.join(self.out, "octomap.bt"))):
             try:
                 rospy.wait_for_service(srv, 10)
                 r = rospy.ServiceProxy(srv, SaveMap)(path=path)

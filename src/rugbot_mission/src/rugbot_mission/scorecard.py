@@ -106,6 +106,53 @@ def compute(log, max_error=0.5):
     }
 
 
+def team_compute(cards, merged, truth_victims, coverage, coverage_by_robot, max_error=0.5):
+    """The team's scorecard from each robot's (compute()), the merged victims list [(id, state,
+    world x, world y)] and the team's coverage (the union of the robots' maps). A merged report
+    that is unmatched but within `max_error` of a victim another report matched is a duplicate:
+    one victim seen by two robots that the merging left as two."""
+    matched = match([(vid, x, y) for vid, _, x, y in merged], truth_victims, max_error)
+    matched_truth = {m[0] for m in matched.values()}
+    reports, duplicates = [], 0
+    for vid, state, x, y in merged:
+        m = matched.get(vid)
+        if m is None and any(math.hypot(x - tx, y - ty) <= max_error for tid, _, tx, ty in truth_victims if tid in matched_truth):
+            duplicates += 1
+        reports.append({"id": int(vid), "state": state, "world": [round(float(x), 3), round(float(y), 3)],
+                        "matched": m[1] if m else None, "error_m": round(m[2], 3) if m else None})
+    return {
+        "robots": sorted(cards),
+        "sim_time_s": max(c["sim_time_s"] for c in cards.values()),
+        "victims": {
+            "true": len(truth_victims),
+            "found": len(matched),
+            "found_by_robot": {r: c["victims"]["found"] for r, c in sorted(cards.items())},
+            "duplicates": duplicates,
+            "false_reports": len(merged) - len(matched),
+            "within_m": max_error,
+            "missed": sorted(name for tid, name, _, _ in truth_victims if tid not in matched_truth),
+            "reports": reports,
+        },
+        "coverage": {"team": round(coverage, 3), "by_robot": {r: round(c, 3) for r, c in sorted(coverage_by_robot.items())}},
+        "falls": sum(c["falls"] for c in cards.values()),
+        "collisions": sum(c["collisions"] for c in cards.values()),
+        "operator_interventions": sum(c["operator_interventions"] for c in cards.values()),
+    }
+
+
+def team_summary(card):
+    v, c = card["victims"], card["coverage"]
+    by = ", ".join("%s %d" % (r, n) for r, n in v["found_by_robot"].items())
+    return "\n".join([
+        "team scorecard: %s, %.0f sim s" % (" + ".join(card["robots"]), card["sim_time_s"]),
+        "  victims found %d of %d within %.1f m (alone: %s), duplicates %d, false reports %d%s" % (
+            v["found"], v["true"], v["within_m"], by, v["duplicates"], v["false_reports"],
+            ", missed " + ", ".join(v["missed"]) if v["missed"] else ""),
+        "  coverage %.0f %% together (%s)" % (100 * c["team"], ", ".join("%s %.0f %%" % (r, 100 * x) for r, x in c["by_robot"].items())),
+        "  falls %d, collisions %d, operator interventions %d" % (card["falls"], card["collisions"], card["operator_interventions"]),
+    ])
+
+
 def summary(card):
     """The scorecard in a few lines for the terminal."""
     v, c = card["victims"], card["coverage"]

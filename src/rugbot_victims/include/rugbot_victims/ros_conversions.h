@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Images and clouds for the detector nodelets: validation first, so a bad message is refused
-// with a reason instead of being read out of bounds.
+// Images and clouds for the detector nodelets (validation first, so a bad message is refused
+// with a reason instead of being read out of bounds), and victims for the tracker and merger.
 #pragma once
 
 #include <memory>
@@ -11,8 +11,12 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <sensor_msgs/Image.h>
+#include <rugbot_msgs/Victim.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "rugbot_victims/victim_tracker.h"
 
 namespace rugbot_victims {
 
@@ -24,6 +28,16 @@ std::string imageProblem(const sensor_msgs::Image& msg);
  * grey (`grey_or_bgr`), or 32FC1. Call imageProblem() first; throws on a wrong encoding.
  */
 cv::Mat toMat(const sensor_msgs::ImageConstPtr& msg, bool thermal);
+
+rugbot_msgs::Victim toMsg(const Victim& v);
+Victim fromMsg(const rugbot_msgs::Victim& m);
+
+/**
+ * @brief A victim for rviz (paper Fig. 2): a sphere coloured by state (red pending, yellow
+ * confirmed, grey discarded) and `label` above it, in `header`'s frame.
+ */
+void appendMarkers(const rugbot_msgs::Victim& v, const std::string& label, const std_msgs::Header& header,
+                   visualization_msgs::MarkerArray* markers);
 
 /** The latest depth cloud, handed out as points in a camera's frame (for locating blobs). */
 class DepthCloud {

@@ -168,44 +168,8 @@ void VictimTrackerNodelet::publish(const ros::Time& stamp) {
   array.header.frame_id = map_frame_;
   visualization_msgs::MarkerArray markers;
   for (const Victim& v : tracker_->victims()) {
-    rugbot_msgs::Victim m;
-    m.id = v.id;
-    m.state = static_cast<uint8_t>(v.state);
-    m.position.x = v.x;
-    m.position.y = v.y;
-    m.position.z = v.z;
-    m.motion_evidence = v.evidence[0];
-    m.thermal_evidence = v.evidence[1];
-    m.co2_evidence = v.evidence[2];
-    m.detections = v.detections;
-    m.temperature = v.temperature;
-    m.first_seen = ros::Time(v.first_seen);
-    m.last_seen = ros::Time(v.last_seen);
-    array.victims.push_back(m);
-
-    // A sphere coloured by state and the victim's number above it (paper Fig. 2).
-    visualization_msgs::Marker sphere;
-    sphere.header = array.header;
-    sphere.ns = "victims";
-    sphere.id = static_cast<int>(v.id);
-    sphere.type = visualization_msgs::Marker::SPHERE;
-    sphere.pose.position = m.position;
-    sphere.pose.orientation.w = 1.0;
-    sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.3;
-    sphere.color.a = 0.9f;
-    sphere.color.r = v.state == VictimState::kDiscarded ? 0.5f : 1.0f;
-    sphere.color.g = v.state == VictimState::kConfirmed ? 0.9f : (v.state == VictimState::kDiscarded ? 0.5f : 0.1f);
-    sphere.color.b = v.state == VictimState::kDiscarded ? 0.5f : 0.1f;
-    visualization_msgs::Marker label = sphere;
-    label.ns = "victim_ids";
-    label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-    label.text = std::to_string(v.id);
-    label.pose.position.z += 0.4;
-    label.scale.x = label.scale.y = 0.0;
-    label.scale.z = 0.35;
-    label.color.r = label.color.g = label.color.b = 1.0f;
-    markers.markers.push_back(sphere);
-    markers.markers.push_back(label);
+    array.victims.push_back(toMsg(v));
+    appendMarkers(array.victims.back(), std::to_string(v.id), array.header, &markers);
   }
   victims_pub_.publish(array);
   markers_pub_.publish(markers);

@@ -1,0 +1,25 @@
+<launch>
+  <!-- One Rugbot of several (sim.launch robots:=2), in the namespace it is included in: its
+       description and tf with its frames prefixed ("robot2/base_link"), and its processing
+       nodelets in a manager of its own. The simulator, shared by all, drives it.
+       name:=robot2        the namespace, and the prefix of its frames
+       profile:=arena      a speed profile from config/profiles/ (default: none)
+       victims_report:=DIR its victims report's folder (default: $ROS_HOME/rugbot/victims/<time>) -->
+  <arg name="name"/>
+  <arg name="profile" default=""/>
+  <arg name="victims_report" default=""/>
+
+  <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
+  <rosparam if="$(eval profile != '')" command="load" file="$(dirname)/../config/profiles/$(arg profile).yaml"/>
+  <param name="robot_description" textfile="$(dirname)/../urdf/rugbot.urdf"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <param name="publish_frequency" value="20.0"/>
+    <param name="tf_prefix" value="$(arg name)"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
+  <include file="$(dirname)/processing.launch">
+    <arg name="manager" value="manager"/>
+    <arg name="frame_prefix" value="$(arg name)/"/>
+  </include>
+  <param if="$(eval victims_report != '')" name="victim_tracker/report_directory" value="$(arg victims_report)"/>
+</launch>

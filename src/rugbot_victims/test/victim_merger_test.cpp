@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <gtest/gtest.h>
+
+#include "rugbot_victims/victim_merger.h"
+
+namespace rugbot_victims {
+namespace {
+
+Victim at(std::uint32_t id, double x, double y, VictimState state = VictimState::kPending, std::uint32_t detections = 1) {
+  Victim v;
+  v.id = id;
+  v.x = x;
+  v.y = y;
+  v.state = state;
+  v.detections = detections;
+  return v;
+}
+
+TEST(VictimMerger, OneVictimSeenByTwoRobotsIsOneVictim) {
+  VictimMerger m(2);
+  m.update(0, {at(1, 1.0, 1.0), at(2, 4.0, 0.0)});
+  m.update(1, {at(1, 1.3, 1.1), at(2, -2.0, 3.0)});
+  ASSERT_EQ(m.victims().size(), 3u);
+  const MergedVictim& both = m.victims()[0];
+  EXPECT_EQ(both.id, 1u);
+  EXPECT_EQ(both.robots, (std::vector<std::size_t>{0, 1}));
+  EXPECT_NEAR(both.x, 1.15, 1e-9);
+  EXPECT_NEAR(both.y, 1.05, 1e-9);
+  EXPECT_EQ(m.victims()[1].robots, std::vector<std::size_t>{0});
+  EXPECT_EQ(m.victims()[2].robots, std::vector<std::size_t>{1});
+  EXPECT_EQ(m.victims()[2].id, 3u);
+}
+
+TEST(VictimMerger, TwoVictimsOfOneRobotStayTwoHoweverClose) {
+  // Its tracker had already decided they are two (further apart than its merge distance when
+  // they were made); only another robot's report may join a merged victim.
+  VictimMerger m(2);
+  m.update(0, {at(1, 0.0, 0.0), at(2, 0.45, 0.0)});
+  EXPECT_EQ(m.victims().size(), 2u);
+  // The other robot sees one of them: it joins the nearer.
+  m.update(1, {at(7, 0.4, 0.05)});
+  ASSERT_EQ(m.victims().size(), 2u);
+  EXPECT_EQ(m.victims()[1].robots, (std::vector<std::size_t>{0, 1}));
+}
+
+TEST(VictimMerger, IdsAreStableAsReportsMoveAndStatesFollowTheOperators) {
+  VictimMerger m(2);
+  m.update(0, {at(1, 2.0, 2.0)});
+  m.update(1, {at(4, 2.3, 2.0)});
+  ASSERT_EQ(m.victims().size(), 1u);
+  // Robot 0's estimate drifts 0.6 m away: it stays in victim 1 (a link is kept, not re-decided).
+  m.update(0, {at(1, 2.9, 2.0, VictimState::kConfirmed, 5)});
+  ASSERT_EQ(m.victims().size(), 1u);
+  EXPECT_EQ(m.victims()[0].state, VictimState::kConfirmed) << "one operator's yes is enough";
+  EXPECT_EQ(m.victims()[0].best.detections, 5u);
+  // Both discard: discarded. Only one discards: still pending.
+  m.update(0, {at(1, 2.9, 2.0, VictimState::kDiscarded)});
+  EXPECT_EQ(m.victims()[0].state, VictimState::kPending);
+  m.update(1, {at(4, 2.3, 2.0, VictimState::kDiscarded)});
+  EXPECT_EQ(m.victims()[0].state, VictimState::kDiscarded);
+  // A robot's list empties (its tracker restarted): the merged victim keeps its place.
+  m.update(0, {});
+  EXPECT_NEAR(m.victims()[0].x, 2.3, 1e-9) << "where the robot still reporting it puts it";
+  m.update(1, {});
+  ASSERT_EQ(m.victims().size(), 1u);
+  EXPECT_NEAR(m.victims()[0].x, 2.3, 1e-9);
+}
+
+TEST(VictimMerger, FarApartReportsStaySeparateAndBadInputIsRefused) {
+  VictimMerger m(2);
+  m.update(0, {at(1, 0.0, 0.0)});
+  m.update(1, {at(1, 0.51, 0.0)});
+  EXPECT_EQ(m.victims().size(), 2u) << "beyond merge_distance 0.5 m";
+  EXPECT_THROW(m.update(2, {}), std::out_of_range);
+  EXPECT_THROW(VictimMerger(0), std::invalid_argument);
+  TrackerParams bad;
+  bad.merge_distance = -1.0;
+  EXPECT_THROW(VictimMerger(2, bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rugbot_victims
