@@ -4,10 +4,14 @@
        nodelets in a manager of its own. The simulator, shared by all, drives it.
        name:=robot2        the namespace, and the prefix of its frames
        profile:=arena      a speed profile from config/profiles/ (default: none)
-       victims_report:=DIR its victims report's folder (default: $ROS_HOME/rugbot/victims/<time>) -->
+       victims_report:=DIR its victims report's folder (default: $ROS_HOME/rugbot/victims/<time>)
+       teammates:="[robot1/base_link]"  the other robots' base frames: the collision guard keeps
+                           them off (behind the robot no laser sees one come), and the victim
+                           tracker drops detections on one (a moving teammate is motion) -->
   <arg name="name"/>
   <arg name="profile" default=""/>
   <arg name="victims_report" default=""/>
+  <arg name="teammates" default="[]"/>
 
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
   <rosparam if="$(eval profile != '')" command="load" file="$(dirname)/../config/profiles/$(arg profile).yaml"/>
@@ -22,4 +26,6 @@
     <arg name="frame_prefix" value="$(arg name)/"/>
   </include>
   <param if="$(eval victims_report != '')" name="victim_tracker/report_directory" value="$(arg victims_report)"/>
+  <rosparam param="victim_tracker/teammate_frames" subst_value="true">$(arg teammates)</rosparam>
+  <rosparam param="autonomy/teammate_frames" subst_value="true">$(arg teammates)</rosparam>
 </launch>

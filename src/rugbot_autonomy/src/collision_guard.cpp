@@ -10,9 +10,10 @@ namespace rugbot_autonomy {
 void CollisionGuardParams::validate() const {
   if (!(min_x < max_x && min_y < max_y && margin >= 0.0 && horizon > 0.0 && step > 0.0 && step <= horizon &&
         memory > 0.0 && memory_distance > 0.0 && max_range > 0.0 && drift >= 0.0 && relearn_distance >= 0.0 &&
-        relearn_radius > 0.0 && relearn_speed > 0.0))
-    throw std::invalid_argument("guard: footprint min < max, margin >= 0, drift >= 0, 0 < step <= horizon, "
-                                "relearn_distance >= 0, memory, memory_distance, max_range, relearn_radius and relearn_speed > 0");
+        relearn_radius > 0.0 && relearn_speed > 0.0 && teammate_margin >= 0.0))
+    throw std::invalid_argument("guard: footprint min < max, margin >= 0, drift >= 0, teammate_margin >= 0, "
+                                "0 < step <= horizon, relearn_distance >= 0, memory, memory_distance, max_range, "
+                                "relearn_radius and relearn_speed > 0");
 }
 
 CollisionGuard::CollisionGuard(const CollisionGuardParams& params, const TrackGeometry& geometry)
@@ -112,22 +113,24 @@ std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, dou
   // corner counts against the side with the larger gap: that side shrinks least.
   double front = m, back = m, left = m, right = m;
   std::vector<Near> pts;
+  auto consider = [&](double x, double y, double extra) {
+    double lx, ly;
+    toLocal(pose, x, y, &lx, &ly);
+    if (lx * lx + ly * ly > reach * reach) return;
+    const double gx = std::max(lx - p.max_x, p.min_x - lx), gy = std::max(ly - p.max_y, p.min_y - ly);
+    if (gx <= 0.0 && gy <= 0.0) return;  // inside the body now
+    pts.push_back(Near{lx, ly, extra});
+    if (gx >= m || gy >= m) return;  // outside the grown box
+    if (gx > gy)
+      (lx > 0.0 ? front : back) = std::min(lx > 0.0 ? front : back, gx);
+    else
+      (ly > 0.0 ? left : right) = std::min(ly > 0.0 ? left : right, gy);
+  };
   for (const Memory& mem : scans_) {
     const double drift = p.drift * (odometer_ - mem.odometer);
-    for (std::size_t k = 0; k < mem.x.size(); ++k) {
-      double lx, ly;
-      toLocal(pose, mem.x[k], mem.y[k], &lx, &ly);
-      if (lx * lx + ly * ly > reach * reach) continue;
-      const double gx = std::max(lx - p.max_x, p.min_x - lx), gy = std::max(ly - p.max_y, p.min_y - ly);
-      if (gx <= 0.0 && gy <= 0.0) continue;  // inside the body now
-      pts.push_back(Near{lx, ly, drift});
-      if (gx >= m || gy >= m) continue;  // outside the grown box
-      if (gx > gy)
-        (lx > 0.0 ? front : back) = std::min(lx > 0.0 ? front : back, gx);
-      else
-        (ly > 0.0 ? left : right) = std::min(ly > 0.0 ? left : right, gy);
-    }
+    for (std::size_t k = 0; k < mem.x.size(); ++k) consider(mem.x[k], mem.y[k], drift);
   }
+  for (std::size_t k = 0; k < mate_x_.size(); ++k) consider(mate_x_[k], mate_y_[k], p.teammate_margin);
   // A hair less than the gap, so that the pose itself is clear and keeping the distance is too.
   constexpr double kHair = 1e-3;
   auto shrink = [](double g) { return std::max(0.0, g - kHair); };
@@ -139,6 +142,33 @@ std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, dou
     n.extra = std::clamp(std::min(n.extra, gap - kHair), 0.0, n.extra);
   }
   return pts;
+}
+
+void CollisionGuard::setTeammates(const std::vector<Pose2D>& poses) {
+  const CollisionGuardParams& p = params_;
+  mate_x_.clear();
+  mate_y_.clear();
+  // Each one's outline every 5 cm: the body's box is what the arc is checked against.
+  constexpr double kSpacing = 0.05;
+  const double lx = p.max_x - p.min_x, ly = p.max_y - p.min_y;
+  const int nx = static_cast<int>(std::ceil(lx / kSpacing)), ny = static_cast<int>(std::ceil(ly / kSpacing));
+  for (const Pose2D& o : poses) {
+    const double c = std::cos(o.yaw), s = std::sin(o.yaw);
+    auto add = [&](double x, double y) {
+      mate_x_.push_back(o.x + c * x - s * y);
+      mate_y_.push_back(o.y + s * x + c * y);
+    };
+    for (int i = 0; i <= nx; ++i) {
+      const double x = p.min_x + lx * i / nx;
+      add(x, p.min_y);
+      add(x, p.max_y);
+    }
+    for (int j = 1; j < ny; ++j) {
+      const double y = p.min_y + ly * j / ny;
+      add(p.min_x, y);
+      add(p.max_x, y);
+    }
+  }
 }
 
 bool CollisionGuard::withinTrail(const Trail& trail, const Pose2D& pose, double v, double w) const {

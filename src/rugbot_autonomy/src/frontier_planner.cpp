@@ -14,10 +14,11 @@ namespace rugbot_autonomy {
 void FrontierPlannerParams::validate() const {
   if (!(occupied_threshold > 0 && occupied_threshold <= 100 && inscribed_radius >= 0.0 &&
         inflation_radius >= inscribed_radius && inflation_cost >= 0.0 && escape_radius >= 0.0 &&
-        min_frontier_cells >= 1 && min_goal_distance >= 0.0 && blacklist_radius >= 0.0 && blacklist_time >= 0.0))
+        min_frontier_cells >= 1 && min_goal_distance >= 0.0 && blacklist_radius >= 0.0 && blacklist_time >= 0.0 &&
+        teammate_radius > 0.0 && teammate_cost >= 0.0))
     throw std::invalid_argument(
         "planner: occupied_threshold in (0, 100], inflation_radius >= inscribed_radius >= 0, "
-        "min_frontier_cells >= 1, the other values >= 0");
+        "min_frontier_cells >= 1, teammate_radius > 0, the other values >= 0");
 }
 
 FrontierPlanner::FrontierPlanner(const FrontierPlannerParams& params) : params_(params) { params_.validate(); }
@@ -62,7 +63,8 @@ constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
 
-FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robot_y, double time) const {
+FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robot_y, double time,
+                                   const std::vector<Pose2D>& teammates) const {
   FrontierPlan result;
   if (g.width <= 0 || g.height <= 0 || g.cells.size() != static_cast<std::size_t>(g.width) * g.height ||
       !(g.resolution > 0.0))
@@ -161,7 +163,11 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
         ++result.blacklisted;
         continue;
       }
-      const double c = cost[static_cast<std::size_t>(goal)];
+      double c = cost[static_cast<std::size_t>(goal)];
+      for (const Pose2D& mate : teammates) {
+        const double d = std::hypot(gx - mate.x, gy - mate.y);
+        if (d < params_.teammate_radius) c += params_.teammate_cost * (1.0 - d / params_.teammate_radius);
+      }
       if (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size))
         best_cost = c, best_goal = goal, best_size = size;
     }

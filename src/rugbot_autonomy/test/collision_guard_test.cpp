@@ -71,6 +71,32 @@ TEST(CollisionGuard, ARearCornerSwingingIntoAWallSeenEarlierIsStopped) {
   EXPECT_FALSE(guard.safe(g.command(0.0, 1.0), Pose2D{0.5, 0.0, 0.0}));
 }
 
+TEST(CollisionGuard, ATeammateBehindStopsReversingAndOneAlongsideATurnUntilItLeaves) {
+  CollisionGuard guard;  // nothing remembered: only the teammate
+  TrackGeometry g;
+  const Pose2D pose{0.0, 0.0, 0.0};
+  const TrackCommand back = g.command(-0.25, 0.0), ahead = g.command(0.25, 0.0), turn = g.command(0.0, 1.0);
+  EXPECT_TRUE(guard.safe(back, pose));
+  // Another Rugbot 0.95 m behind, facing the same way: its front is 0.09 m from this one's back,
+  // within 0.6 s of reversing plus its 0.15 m margin.
+  guard.setTeammates({Pose2D{-0.95, 0.0, 0.0}});
+  EXPECT_FALSE(guard.safe(back, pose)) << "reversed into the teammate";
+  EXPECT_TRUE(guard.safe(ahead, pose));
+  EXPECT_EQ(guard.points(), 0u) << "a teammate is not memory";
+  // Beside it, 0.7 m to the left (0.06 m between the bodies): no turn on the spot, straight on is fine.
+  guard.setTeammates({Pose2D{0.0, 0.7, 0.0}});
+  EXPECT_FALSE(guard.safe(turn, pose));
+  EXPECT_TRUE(guard.safe(ahead, pose));
+  bool blocked = false;
+  const TrackCommand out = guard.guard(turn, pose, &blocked);
+  EXPECT_TRUE(blocked) << "turning on the spot has no safe alternative that keeps turning";
+  EXPECT_EQ(out.left + out.right, 0.0);
+  // It left: every command is free again.
+  guard.setTeammates({});
+  EXPECT_TRUE(guard.safe(turn, pose));
+  EXPECT_TRUE(guard.safe(back, pose));
+}
+
 TEST(CollisionGuard, BoxedInEverythingThatMovesIsBlockedAndOldScansAreForgotten) {
   CollisionGuardParams p;
   p.memory = 10.0;

@@ -124,6 +124,23 @@ TEST(FrontierPlanner, AFailedGoalIsLeftOutForBlacklistTimeThenTriedAgain) {
   EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
 }
 
+TEST(FrontierPlanner, AFrontierNearATeammateIsLeftToIt) {
+  // The robot nearer the right frontier; a teammate stands beside it: the far side is cheaper now.
+  const GridMap g = roomWithTwoFrontiers();
+  FrontierPlannerParams params = small();
+  params.teammate_radius = 0.5;
+  params.teammate_cost = 2.0;
+  FrontierPlanner planner(params);
+  EXPECT_GT(planner.plan(g, 0.85, 0.25).goal.x, 0.8);
+  const FrontierPlan p = planner.plan(g, 0.85, 0.25, 0.0, {Pose2D{1.05, 0.25, 0.0}});
+  ASSERT_TRUE(p.found);
+  EXPECT_LT(p.goal.x, 0.3) << "the teammate's side was chosen";
+  // A teammate far from both frontiers changes nothing.
+  EXPECT_GT(planner.plan(g, 0.85, 0.25, 0.0, {Pose2D{0.6, 0.25, 0.0}}).goal.x, 0.8);
+  params.teammate_radius = 0.0;
+  EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
+}
+
 TEST(FrontierPlanner, NothingToExploreOrNoGridGivesNoPlan) {
   FrontierPlanner planner(small());
   const GridMap closed = draw({"#####", "#...#", "#...#", "#...#", "#####"});

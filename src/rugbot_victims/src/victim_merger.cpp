@@ -20,12 +20,11 @@ void VictimMerger::update(std::size_t robot, const std::vector<Victim>& victims)
   auto& links = links_[robot];
   for (const Victim& v : victims) {
     if (std::any_of(links.begin(), links.end(), [&](const Link& l) { return l.robot_id == v.id; })) continue;
-    // A new victim of this robot: the nearest merged one this robot is not already in.
+    // A new victim of this robot: the nearest merged one. Its own tracker made it apart from its
+    // other victims, but its map drifts: seen again from elsewhere, one victim can become two.
     std::size_t best = merged_.size();
     double best_d = params_.merge_distance;
     for (std::size_t m = 0; m < merged_.size(); ++m) {
-      const auto& in = merged_[m].robots;
-      if (std::find(in.begin(), in.end(), robot) != in.end()) continue;
       const double d = std::hypot(merged_[m].x - v.x, merged_[m].y - v.y);
       if (d <= best_d) best_d = d, best = m;
     }
@@ -35,7 +34,8 @@ void VictimMerger::update(std::size_t robot, const std::vector<Victim>& victims)
       m.x = v.x, m.y = v.y, m.z = v.z;
       merged_.push_back(m);
     }
-    merged_[best].robots.push_back(robot);
+    auto& in = merged_[best].robots;
+    if (std::find(in.begin(), in.end(), robot) == in.end()) in.push_back(robot);
     links.push_back(Link{v.id, best});
   }
   rebuild();

@@ -31,16 +31,19 @@ TEST(VictimMerger, OneVictimSeenByTwoRobotsIsOneVictim) {
   EXPECT_EQ(m.victims()[2].id, 3u);
 }
 
-TEST(VictimMerger, TwoVictimsOfOneRobotStayTwoHoweverClose) {
-  // Its tracker had already decided they are two (further apart than its merge distance when
-  // they were made); only another robot's report may join a merged victim.
+TEST(VictimMerger, OneRobotsTwoReportsOfOneVictimAreOne) {
+  // Its map drifted: seen again from elsewhere, its tracker made a second victim 0.45 m from the
+  // first. The operator wants one marker.
   VictimMerger m(2);
+  m.update(0, {at(1, 0.0, 0.0)});
   m.update(0, {at(1, 0.0, 0.0), at(2, 0.45, 0.0)});
-  EXPECT_EQ(m.victims().size(), 2u);
-  // The other robot sees one of them: it joins the nearer.
-  m.update(1, {at(7, 0.4, 0.05)});
-  ASSERT_EQ(m.victims().size(), 2u);
-  EXPECT_EQ(m.victims()[1].robots, (std::vector<std::size_t>{0, 1}));
+  ASSERT_EQ(m.victims().size(), 1u);
+  EXPECT_EQ(m.victims()[0].robots, std::vector<std::size_t>{0}) << "robot 0 once";
+  EXPECT_NEAR(m.victims()[0].x, 0.225, 1e-9);
+  // The other robot's report of it joins too.
+  m.update(1, {at(7, 0.3, 0.05)});
+  ASSERT_EQ(m.victims().size(), 1u);
+  EXPECT_EQ(m.victims()[0].robots, (std::vector<std::size_t>{0, 1}));
 }
 
 TEST(VictimMerger, IdsAreStableAsReportsMoveAndStatesFollowTheOperators) {

@@ -24,6 +24,7 @@ struct CollisionGuardParams {
   double relearn_distance = 0.3;  ///< [m] after forget(), only forward until the laser has driven this far ahead
   double relearn_radius = 1.0;    ///< [m] and on arcs no tighter than this: the tail swings out little
   double relearn_speed = 0.1;     ///< [m/s] the creep forward that relearns when nothing else may move
+  double teammate_margin = 0.15;  ///< [m] another robot's box is grown by this: it moves too
   void validate() const;
 };
 
@@ -59,6 +60,13 @@ class CollisionGuard {
    */
   TrackCommand guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked = nullptr,
                      const Trail* trail = nullptr) const;
+  /**
+   * @brief The other robots now (odom frame), a box of this robot's size each. They are kept off
+   * like remembered points, grown by `teammate_margin`, and replaced at every call: a teammate
+   * moves, and behind the robot (Back Off's trail) no laser sees it come.
+   */
+  void setTeammates(const std::vector<Pose2D>& poses_in_odom);
+  /** @brief Remembered scan points (teammates not counted). */
   std::size_t points() const;
   /**
    * @brief Forgets every remembered scan (after slip the memory may hold the world shifted). Until
@@ -110,6 +118,7 @@ class CollisionGuard {
   CollisionGuardParams params_;
   TrackGeometry geometry_;
   std::deque<Memory> scans_;
+  std::vector<double> mate_x_, mate_y_;  ///< the teammates' outlines, odom frame
 };
 
 }  // namespace rugbot_autonomy

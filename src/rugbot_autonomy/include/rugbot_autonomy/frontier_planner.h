@@ -18,6 +18,8 @@ struct FrontierPlannerParams {
   double min_goal_distance = 0.5; ///< [m] frontiers this near the robot are its own blind spot
   double blacklist_radius = 0.5;  ///< [m] around a failed goal no frontier is chosen
   double blacklist_time = 120.0;  ///< [s] for this long (0: for ever): the map, the robot's place and the way there change
+  double teammate_radius = 3.0;   ///< [m] a frontier this near another robot is its to explore...
+  double teammate_cost = 6.0;     ///< [m] ...and costs up to this much more (linearly less farther out)
   void validate() const;
 };
 
@@ -36,14 +38,20 @@ struct FrontierPlan {
  * ones; Dijkstra from the robot over free cells (unknown is never entered, obstacles grown by the
  * robot's inscribed radius, an inflation cost beyond) reaches some of them; of the reachable
  * frontiers the cheapest to get to wins. Unreachable frontiers are never chosen; a goal the robot
- * failed to reach is blacklisted and nothing near it is chosen for `blacklist_time`.
+ * failed to reach is blacklisted and nothing near it is chosen for `blacklist_time`. With other
+ * robots, a frontier near one costs more (up to `teammate_cost` within `teammate_radius`), so that
+ * the robots spread out instead of all exploring the same rooms.
  */
 class FrontierPlanner {
  public:
   explicit FrontierPlanner(const FrontierPlannerParams& params = {});
 
-  /** @brief The cheapest reachable frontier at `time` [s] (for the blacklist's expiry). */
-  FrontierPlan plan(const GridMap& grid, double robot_x, double robot_y, double time = 0.0) const;
+  /**
+   * @brief The cheapest reachable frontier at `time` [s] (for the blacklist's expiry); `teammates`
+   * are the other robots, in the grid's frame.
+   */
+  FrontierPlan plan(const GridMap& grid, double robot_x, double robot_y, double time = 0.0,
+                    const std::vector<Pose2D>& teammates = {}) const;
   /** @brief Leaves frontiers near `goal` out from `time` [s] for blacklist_time. */
   void blacklist(const Pose2D& goal, double time = 0.0) { blacklist_.push_back({goal, time}); }
   std::size_t blacklisted(double time) const;

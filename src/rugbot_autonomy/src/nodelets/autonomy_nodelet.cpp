@@ -98,6 +98,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   void watchdog(const ros::TimerEvent& e);
   /** One cycle of selection at `now`; the callers guard it. */
   void cycle(const ros::Time& now);
+  /** The teammates' poses in the odometry frame now (those tf knows). */
+  std::vector<Pose2D> teammatePoses() const;
   void publishCommand(const TrackCommand& cmd, const ros::Time& stamp);
   void plannerLoop();
 
@@ -116,6 +118,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   CollisionGuardParams guard_params_;
   TrackGeometry geometry_;
   double guard_stuck_after_ = 2.0;  ///< [s] blocked by the guard this long raises Stuck
+  std::vector<std::string> teammate_frames_;  ///< other robots' base frames, for the guard
 
   // Processing state, guarded by mutex_ (the manager may run callbacks on several threads)
   std::mutex mutex_;
@@ -165,6 +168,8 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("planner/min_goal_distance", planner_params_.min_goal_distance, planner_params_.min_goal_distance);
   pnh.param("planner/blacklist_radius", planner_params_.blacklist_radius, planner_params_.blacklist_radius);
   pnh.param("planner/blacklist_time", planner_params_.blacklist_time, planner_params_.blacklist_time);
+  pnh.param("planner/teammate_radius", planner_params_.teammate_radius, planner_params_.teammate_radius);
+  pnh.param("planner/teammate_cost", planner_params_.teammate_cost, planner_params_.teammate_cost);
   pnh.param("guard/min_x", guard_params_.min_x, guard_params_.min_x);
   pnh.param("guard/max_x", guard_params_.max_x, guard_params_.max_x);
   pnh.param("guard/min_y", guard_params_.min_y, guard_params_.min_y);
@@ -177,6 +182,8 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("guard/relearn_distance", guard_params_.relearn_distance, guard_params_.relearn_distance);
   pnh.param("guard/relearn_radius", guard_params_.relearn_radius, guard_params_.relearn_radius);
   pnh.param("guard/relearn_speed", guard_params_.relearn_speed, guard_params_.relearn_speed);
+  pnh.param("guard/teammate_margin", guard_params_.teammate_margin, guard_params_.teammate_margin);
+  pnh.param("teammate_frames", teammate_frames_, teammate_frames_);
   pnh.param("guard/stuck_after", guard_stuck_after_, guard_stuck_after_);
   pnh.param("track_width", geometry_.track_width, geometry_.track_width);
   guard_params_.validate();
@@ -342,10 +349,12 @@ void AutonomyNodelet::plannerLoop() {
       grid.origin_x = map->info.origin.position.x;
       grid.origin_y = map->info.origin.position.y;
       grid.cells = map->data;
+      std::vector<Pose2D> teammates = teammatePoses();
+      for (Pose2D& m : teammates) m = odom_from_map.inverse().apply(m);
       FrontierPlan fp;
       {
         std::lock_guard<std::mutex> lock(planner_mutex_);
-        fp = planner_->plan(grid, robot.x, robot.y, ros::Time::now().toSec());
+        fp = planner_->plan(grid, robot.x, robot.y, ros::Time::now().toSec(), teammates);
         odom_from_map_ = odom_from_map;
       }
       Plan plan;
@@ -439,6 +448,19 @@ void AutonomyNodelet::watchdog(const ros::TimerEvent& e) {
   }
 }
 
+std::vector<Pose2D> AutonomyNodelet::teammatePoses() const {
+  std::vector<Pose2D> poses;
+  for (const std::string& frame : teammate_frames_) {
+    try {
+      const auto t = tf_buffer_->lookupTransform(odom_frame_, frame, ros::Time(0));
+      poses.push_back(Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)});
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(10.0, "autonomy: teammate %s not placed (%s); the guard does not see it", frame.c_str(), e.what());
+    }
+  }
+  return poses;
+}
+
 void AutonomyNodelet::cycle(const ros::Time& stamp) {
   rugbot_msgs::AutonomyState::Ptr state(new rugbot_msgs::AutonomyState);
   rugbot_msgs::AutonomyTrace::Ptr trace(new rugbot_msgs::AutonomyTrace);
@@ -480,6 +502,7 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     in.trail = &trail_;
     in.plan = &plan_;
     in.planner = this;
+    if (!teammate_frames_.empty()) guard_->setTeammates(teammatePoses());
     if (have_pose_) in.safe = [this](const TrackCommand& c) { return guard_->safe(c, pose_, &trail_); };
     const Selection sel = selector_->cycle(in);
     drive = true;

@@ -79,7 +79,8 @@ void readImage(const ros::NodeHandle& nh, const std::string& ns, sim::ImageCamer
 
 /** One simulated robot's ROS side: its namespace, frames, publishers and pending command. */
 struct RobotIo {
-  std::string prefix;  // of its frames: "" for a lone robot, "robot2/" for the second of several
+  std::string ns;      // its namespace: "" for a lone robot, "robot2" for the second of several
+  std::string prefix;  // of its frames: "" or "robot2/"
   std::string frame(const std::string& f) const { return prefix + f; }
 
   TrackSpeeds pending;  // guarded by SimulatorNodelet::mutex_
@@ -174,31 +175,31 @@ void SimulatorNodelet::onInit() {
     // Robot k of several lives in namespace robot<k+1>, its frames prefixed "robot<k+1>/"; a lone
     // robot in the node's namespace with plain frames. Start poses: ~<ns>/start_x, start_y,
     // start_yaw (the first robot also takes ~start_x...), else the world's, the others beside it.
-    std::vector<Eigen::Isometry3d>& starts = starts_;
+    auto given = [&](const std::string& key, Eigen::Isometry3d* start) {
+      double x, y, yaw;
+      if (!pnh.getParam(key + "start_x", x) || !pnh.getParam(key + "start_y", y)) return false;
+      pnh.param(key + "start_yaw", yaw, 0.0);
+      *start = Eigen::Translation3d(x, y, world.robot_start.translation().z()) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+      return true;
+    };
     for (int k = 0; k < robots; ++k) {
-      robots_.emplace_back();
-      const std::string ns = robots > 1 ? "robot" + std::to_string(k + 1) : "";
-      robots_.back().prefix = ns.empty() ? "" : ns + "/";
-      double x, y, yaw = 0.0;
-      const std::string key = ns.empty() ? "" : ns + "/";
+      RobotIo io;
+      io.ns = robots > 1 ? "robot" + std::to_string(k + 1) : "";
+      io.prefix = io.ns.empty() ? "" : io.ns + "/";
       Eigen::Isometry3d start = world.robot_start;
-      if (pnh.getParam(key + "start_x", x) && pnh.getParam(key + "start_y", y)) {
-        pnh.param(key + "start_yaw", yaw, 0.0);
-        start = Eigen::Translation3d(x, y, world.robot_start.translation().z()) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
-      } else if (k == 0 && pnh.getParam("start_x", x) && pnh.getParam("start_y", y)) {
-        pnh.param("start_yaw", yaw, 0.0);
-        start = Eigen::Translation3d(x, y, world.robot_start.translation().z()) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
-      } else if (k > 0) {
-        start = starts[0] * Eigen::Translation3d(0.0, -0.8 * k, 0.0);  // in a row to the first one's right
-        NODELET_WARN("simulator: no ~%sstart_x/start_y: %s starts 0.8 m to the right of the one before", key.c_str(), ns.c_str());
+      if (!given(io.prefix, &start) && !(k == 0 && given("", &start)) && k > 0) {
+        start = starts_[0] * Eigen::Translation3d(0.0, -0.8 * k, 0.0);  // in a row to the first one's right
+        NODELET_WARN("simulator: no ~%sstart_x/start_y: %s starts 0.8 m to the right of the one before",
+                     io.prefix.c_str(), io.ns.c_str());
       }
-      starts.push_back(start);
+      starts_.push_back(start);
+      robots_.push_back(io);
     }
     if (robots > 1 && pnh.hasParam("cube_link")) throw std::invalid_argument("hardware in the loop (cube_link) drives one robot only");
     NODELET_INFO("simulator: world '%s' (%zu bodies, %zu victims) from %s, %d robot%s, seed %u, real-time factor %g%s",
                  world.name.c_str(), world.bodies.size(), world.victims.size(), world_file.c_str(), robots,
                  robots > 1 ? "s" : "", p.seed, real_time_factor_, p.cameras ? "" : ", cameras off");
-    sim_ = std::make_unique<sim::Simulator>(std::move(world), p, starts);
+    sim_ = std::make_unique<sim::Simulator>(std::move(world), p, starts_);
   } catch (const std::exception& e) {
     NODELET_FATAL("simulator: %s; nothing is simulated", e.what());
     return;
@@ -207,8 +208,7 @@ void SimulatorNodelet::onInit() {
   clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   victims_pub_ = nh.advertise<rugbot_msgs::SimVictimArray>("sim/victims", 1, true);
   world_markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("sim/world_markers", 1, true);
-  for (size_t k = 0; k < robots_.size(); ++k)
-    advertise(robots_.size() > 1 ? ros::NodeHandle(nh, "robot" + std::to_string(k + 1)) : nh, k);
+  for (size_t k = 0; k < robots_.size(); ++k) advertise(ros::NodeHandle(nh, robots_[k].ns), k);
   publishWorldMarkers();
   tf_pub_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   if (robots_.size() > 1) {
@@ -232,7 +232,7 @@ void SimulatorNodelet::onInit() {
     return;
   }
   for (size_t k = 0; k < robots_.size(); ++k) {
-    ros::NodeHandle rnh = robots_.size() > 1 ? ros::NodeHandle(nh, "robot" + std::to_string(k + 1)) : nh;
+    ros::NodeHandle rnh(nh, robots_[k].ns);
     RobotIo& r = robots_[k];
     r.track_cmd_sub = rnh.subscribe<rugbot_msgs::TrackCommand>(
         "track_cmd", 1, [this, k](const rugbot_msgs::TrackCommand::ConstPtr& m) {

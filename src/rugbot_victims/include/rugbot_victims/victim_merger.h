@@ -23,8 +23,8 @@ struct MergedVictim {
  * which a victim seen by two robots is one victim (the paper's point of autonomy: one operator
  * for many robots). Each robot's victim keeps the merged victim it first joined, so merged ids
  * are as stable as the trackers' own; a robot's new victim joins the nearest merged victim within
- * merge_distance that no report of the same robot is in (a tracker never splits one victim
- * in two), else starts a new one.
+ * merge_distance, whoever reported it (a robot's own map drifts, and one victim seen again from
+ * elsewhere can become two of its tracker's), else starts a new one.
  */
 class VictimMerger {
  public:

@@ -34,8 +34,14 @@ class VictimTrackerNodelet : public nodelet::Nodelet {
   /** The detection's image beside the report, the first time a victim is seen by that sensor. */
   void saveImage(std::uint32_t id, const rugbot_msgs::VictimDetection& msg);  // caller holds mutex_
 
+  /** A located detection on or behind a teammate robot, seen from `sensor_frame`, is that robot (it moves: motion). */
+  bool onTeammate(const geometry_msgs::PointStamped& in_map, const std::string& sensor_frame) const;
+
   std::string map_frame_ = "map";
   double co2_radius_ = 1.5;  // [m] CO2 at the robot supports the victims this close to it
+  std::vector<std::string> teammate_frames_;  // other robots' base frames (several robots)
+  double teammate_radius_ = 0.7;              // [m]
+  std::size_t teammate_drops_ = 0;
   ros::Subscriber detection_sub_;
   ros::Publisher victims_pub_, markers_pub_;
   ros::ServiceServer confirm_srv_;
@@ -68,11 +74,14 @@ void VictimTrackerNodelet::onInit() {
   pnh.param("map_frame", map_frame_, map_frame_);
   pnh.param("merge_distance", p.merge_distance, p.merge_distance);
   pnh.param("co2_radius", co2_radius_, co2_radius_);
+  pnh.param("teammate_frames", teammate_frames_, teammate_frames_);
+  pnh.param("teammate_radius", teammate_radius_, teammate_radius_);
   std::string report_dir;
   pnh.param<std::string>("report_directory", report_dir, "");
   try {
     tracker_ = std::make_unique<VictimTracker>(p);
     if (!(co2_radius_ > 0.0)) throw std::invalid_argument("co2_radius must be > 0");
+    if (!(teammate_radius_ > 0.0)) throw std::invalid_argument("teammate_radius must be > 0");
   } catch (const std::exception& e) {
     NODELET_FATAL("victim_tracker: bad parameter in %s: %s", pnh.getNamespace().c_str(), e.what());
     return;
@@ -116,6 +125,12 @@ void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::Const
       publish(msg->header.stamp);
     return;
   }
+  // A teammate is at ambient temperature: only its motion is mistaken for a victim.
+  if (msg->source == rugbot_msgs::VictimDetection::MOTION && onTeammate(out, in.header.frame_id)) {
+    if (++teammate_drops_ % 20 == 1)
+      NODELET_INFO("victim_tracker: %zu detections dropped so far: on a teammate robot", teammate_drops_);
+    return;
+  }
   Detection d;
   d.source = static_cast<Source>(msg->source);
   d.x = out.point.x;
@@ -127,6 +142,38 @@ void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::Const
   const std::uint32_t id = tracker_->add(d);
   saveImage(id, *msg);
   publish(msg->header.stamp);
+}
+
+bool VictimTrackerNodelet::onTeammate(const geometry_msgs::PointStamped& p, const std::string& sensor_frame) const {
+  if (teammate_frames_.empty()) return false;
+  // Where the sensor was: a blob is located by the depth points behind it, so motion of a
+  // teammate may be placed on the teammate or on the wall beyond it, along the line of sight.
+  auto lookup = [this, &p](const std::string& frame, geometry_msgs::TransformStamped* t) {
+    try {
+      *t = tf_buffer_->canTransform(map_frame_, frame, p.header.stamp)
+               ? tf_buffer_->lookupTransform(map_frame_, frame, p.header.stamp)
+               : tf_buffer_->lookupTransform(map_frame_, frame, ros::Time(0));
+      return true;
+    } catch (const tf2::TransformException&) {
+      return false;  // a teammate tf does not know yet is nowhere near
+    }
+  };
+  geometry_msgs::TransformStamped sensor;
+  const bool have_sensor = lookup(sensor_frame, &sensor);
+  const double sx = sensor.transform.translation.x, sy = sensor.transform.translation.y;
+  for (const std::string& frame : teammate_frames_) {
+    geometry_msgs::TransformStamped t;
+    if (!lookup(frame, &t)) continue;
+    const double tx = t.transform.translation.x, ty = t.transform.translation.y;
+    if (std::hypot(p.point.x - tx, p.point.y - ty) < teammate_radius_) return true;
+    if (!have_sensor) continue;
+    // Within teammate_radius of the segment from the sensor to the detection.
+    const double dx = p.point.x - sx, dy = p.point.y - sy, len2 = dx * dx + dy * dy;
+    if (len2 < 1e-9) continue;
+    const double u = std::clamp(((tx - sx) * dx + (ty - sy) * dy) / len2, 0.0, 1.0);
+    if (std::hypot(sx + u * dx - tx, sy + u * dy - ty) < teammate_radius_) return true;
+  }
+  return false;
 }
 
 void VictimTrackerNodelet::saveImage(std::uint32_t id, const rugbot_msgs::VictimDetection& msg) {
