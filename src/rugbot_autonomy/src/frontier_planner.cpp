@@ -163,11 +163,9 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
         ++result.blacklisted;
         continue;
       }
-      double c = cost[static_cast<std::size_t>(goal)];
-      for (const Pose2D& mate : teammates) {
-        const double d = std::hypot(gx - mate.x, gy - mate.y);
-        if (d < params_.teammate_radius) c += params_.teammate_cost * (1.0 - d / params_.teammate_radius);
-      }
+      double c = cost[static_cast<std::size_t>(goal)], nearest = params_.teammate_radius;
+      for (const Pose2D& mate : teammates) nearest = std::min(nearest, std::hypot(gx - mate.x, gy - mate.y));
+      c += params_.teammate_cost * (1.0 - nearest / params_.teammate_radius);
       if (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size))
         best_cost = c, best_goal = goal, best_size = size;
     }

@@ -125,7 +125,7 @@ TEST(FrontierPlanner, AFailedGoalIsLeftOutForBlacklistTimeThenTriedAgain) {
 }
 
 TEST(FrontierPlanner, AFrontierNearATeammateIsLeftToIt) {
-  // The robot nearer the right frontier; a teammate stands beside it: the far side is cheaper now.
+  // The robot nearer the right frontier; a teammate is (or was) beside it: the far side is cheaper now.
   const GridMap g = roomWithTwoFrontiers();
   FrontierPlannerParams params = small();
   params.teammate_radius = 0.5;
@@ -135,8 +135,9 @@ TEST(FrontierPlanner, AFrontierNearATeammateIsLeftToIt) {
   const FrontierPlan p = planner.plan(g, 0.85, 0.25, 0.0, {Pose2D{1.05, 0.25, 0.0}});
   ASSERT_TRUE(p.found);
   EXPECT_LT(p.goal.x, 0.3) << "the teammate's side was chosen";
-  // A teammate far from both frontiers changes nothing.
+  // A teammate far from both frontiers changes nothing; the nearest place counts, not their number.
   EXPECT_GT(planner.plan(g, 0.85, 0.25, 0.0, {Pose2D{0.6, 0.25, 0.0}}).goal.x, 0.8);
+  EXPECT_LT(planner.plan(g, 0.85, 0.25, 0.0, {Pose2D{1.05, 0.25, 0.0}, Pose2D{1.05, 0.3, 0.0}}).goal.x, 0.3);
   params.teammate_radius = 0.0;
   EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
 }

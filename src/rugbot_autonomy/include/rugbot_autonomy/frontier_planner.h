@@ -39,8 +39,9 @@ struct FrontierPlan {
  * robot's inscribed radius, an inflation cost beyond) reaches some of them; of the reachable
  * frontiers the cheapest to get to wins. Unreachable frontiers are never chosen; a goal the robot
  * failed to reach is blacklisted and nothing near it is chosen for `blacklist_time`. With other
- * robots, a frontier near one costs more (up to `teammate_cost` within `teammate_radius`), so that
- * the robots spread out instead of all exploring the same rooms.
+ * robots, a frontier near where one is or has been costs more (up to `teammate_cost` within
+ * `teammate_radius` of the nearest such place): each robot maps alone, and a frontier of its own
+ * map that a teammate has driven past is already explored.
  */
 class FrontierPlanner {
  public:
@@ -48,7 +49,7 @@ class FrontierPlanner {
 
   /**
    * @brief The cheapest reachable frontier at `time` [s] (for the blacklist's expiry); `teammates`
-   * are the other robots, in the grid's frame.
+   * are where the other robots are and have been, in the grid's frame.
    */
   FrontierPlan plan(const GridMap& grid, double robot_x, double robot_y, double time = 0.0,
                     const std::vector<Pose2D>& teammates = {}) const;

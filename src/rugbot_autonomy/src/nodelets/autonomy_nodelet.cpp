@@ -118,7 +118,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   CollisionGuardParams guard_params_;
   TrackGeometry geometry_;
   double guard_stuck_after_ = 2.0;  ///< [s] blocked by the guard this long raises Stuck
-  std::vector<std::string> teammate_frames_;  ///< other robots' base frames, for the guard
+  std::vector<std::string> teammate_frames_;  ///< other robots' base frames, for the guard and planner
+  std::vector<Pose2D> teammate_trail_;        ///< where they have been (odom frame), 0.5 m apart; planner thread
 
   // Processing state, guarded by mutex_ (the manager may run callbacks on several threads)
   std::mutex mutex_;
@@ -349,7 +350,14 @@ void AutonomyNodelet::plannerLoop() {
       grid.origin_x = map->info.origin.position.x;
       grid.origin_y = map->info.origin.position.y;
       grid.cells = map->data;
+      // Where the teammates are and have been: what they drove past is explored already.
       std::vector<Pose2D> teammates = teammatePoses();
+      for (const Pose2D& m : teammates) {
+        const bool known = std::any_of(teammate_trail_.begin(), teammate_trail_.end(),
+                                       [&m](const Pose2D& t) { return std::hypot(t.x - m.x, t.y - m.y) < 0.5; });
+        if (!known) teammate_trail_.push_back(m);
+      }
+      teammates = teammate_trail_;
       for (Pose2D& m : teammates) m = odom_from_map.inverse().apply(m);
       FrontierPlan fp;
       {

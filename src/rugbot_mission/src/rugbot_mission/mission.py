@@ -78,6 +78,7 @@ class Mission:
         self._prev_trace = None
         self._shot = None  # the screenshot running in the background: (thread, path)
         self.shots = []
+        self.shot_displays = "RobotModel,Map"  # the rviz displays a screenshot waits for
         self.tf = tf2_ros.Buffer(rospy.Duration(30.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf)
         self.subs = [
@@ -220,7 +221,7 @@ class Mission:
 
         def render():
             r = subprocess.run(["/usr/bin/python3", tool, "--config", self.rviz_config, "--output", path,
-                                "--wait-for", "RobotModel,Map", "--timeout", "90"],
+                                "--wait-for", self.shot_displays, "--timeout", "90"],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
             if r.returncode == 0 and os.path.exists(path):
                 self.shots.append(path)
