@@ -99,25 +99,44 @@ class World:
             f.write("\n".join(text))
 
 
+def yellow_maze(w, dx=0.0, first_victim=1, decoy="heater_decoy"):
+    """The yellow arena's walls, victims and decoy inside an 8 x 6 m box centred at (dx, 0)."""
+    # NIST's arenas are built on a 1.2 m grid: every gap between walls is 1.2 m clear, so the
+    # 0.64 m wide robot has 28 cm each side (walls are 10 cm thick; wall() adds 5 cm at each end).
+    w.wall(dx - 2, -3, dx - 2, 1)
+    w.wall(dx - 2, 1, dx - 1.3, 1)
+    w.wall(dx + 0, -1, dx + 0, 3)
+    w.wall(dx + 0, -1, dx + 0.7, -1)
+    w.wall(dx + 2, -3, dx + 2, 0.2)
+    w.wall(dx + 2, 1.5, dx + 4, 1.5)
+    w.wall(dx - 4, 1.8, dx - 3, 1.8)
+    w.wall(dx - 3, 1.8, dx - 3, 2.3)
+    # Voids: victims behind short walls, seen through the gaps.
+    n = first_victim
+    w.victim("victim_%d" % n, dx - 3.5, 2.45, 0.0, 36.5, 0.04, 1500)
+    w.victim("victim_%d" % (n + 1), dx + 1.0, 2.5, math.pi, 34.0, 0.0, 0)
+    w.victim("victim_%d" % (n + 2), dx + 3.4, -2.5, math.pi / 2, 37.5, 0.08, 800, period=1.2)
+    w.include("heater", decoy, (dx - 1.0, -2.8, 0, 0, 0, 0))
+
+
 def yellow():
     w = World("yellow_arena", "Yellow arena: a maze of walls, victims in voids, a heater decoy (8 x 6 m).",
               (0.85, 0.75, 0.20), (-3.3, -2.3, 0, 0, 0, 0))
     w.outer(4, 3)
-    # NIST's arenas are built on a 1.2 m grid: every gap between walls is 1.2 m clear, so the
-    # 0.64 m wide robot has 28 cm each side (walls are 10 cm thick; wall() adds 5 cm at each end).
-    w.wall(-2, -3, -2, 1)
-    w.wall(-2, 1, -1.3, 1)
-    w.wall(0, -1, 0, 3)
-    w.wall(0, -1, 0.7, -1)
-    w.wall(2, -3, 2, 0.2)
-    w.wall(2, 1.5, 4, 1.5)
-    w.wall(-4, 1.8, -3, 1.8)
-    w.wall(-3, 1.8, -3, 2.3)
-    # Voids: victims behind short walls, seen through the gaps.
-    w.victim("victim_1", -3.5, 2.45, 0.0, 36.5, 0.04, 1500)
-    w.victim("victim_2", 1.0, 2.5, math.pi, 34.0, 0.0, 0)
-    w.victim("victim_3", 3.4, -2.5, math.pi / 2, 37.5, 0.08, 800, period=1.2)
-    w.include("heater", "heater_decoy", (-1.0, -2.8, 0, 0, 0, 0))
+    yellow_maze(w)
+    return w
+
+
+def team():
+    """Two yellow arenas side by side, joined by a 1.2 m door: more than one robot covers in a
+    few minutes, for the two-robot mission (a robot per half, one start in each)."""
+    w = World("team_arena", "Team arena: two yellow arenas side by side, joined by a door (16 x 6 m, 6 victims).",
+              (0.85, 0.75, 0.20), (-7.3, -2.3, 0, 0, 0, 0))
+    w.outer(8, 3)
+    w.wall(0, -3, 0, -0.65)  # the door: 1.2 m clear between the walls' ends
+    w.wall(0, 0.65, 0, 3)
+    yellow_maze(w, -4.0, 1, "heater_decoy_west")
+    yellow_maze(w, 4.0, 4, "heater_decoy_east")
     return w
 
 
@@ -202,7 +221,7 @@ def tests():
 
 
 def main():
-    for w in (yellow(), orange(), red()):
+    for w in (yellow(), orange(), red(), team()):
         w.write(os.path.join(HERE, w.name + ".world"))
     for w in tests():
         w.write(os.path.join(HERE, "test", w.name + ".world"))
