@@ -15,11 +15,9 @@
 
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
   <rosparam if="$(eval profile != '')" command="load" file="$(dirname)/../config/profiles/$(arg profile).yaml"/>
-  <param name="robot_description" textfile="$(dirname)/../urdf/rugbot.urdf"/>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
-    <param name="publish_frequency" value="20.0"/>
-    <param name="tf_prefix" value="$(arg name)"/>
-  </node>
+  <include file="$(dirname)/robot_model.launch">
+    <arg name="tf_prefix" value="$(arg name)"/>
+  </include>
   <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
   <include file="$(dirname)/processing.launch">
     <arg name="manager" value="manager"/>
