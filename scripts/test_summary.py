@@ -7,7 +7,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 
-def first_lines(text, count=2, limit=240):
+def first_lines(text, count=4, limit=600):
     lines = [l.strip() for l in (text or "").strip().splitlines() if l.strip()]
     return " | ".join(lines[:count])[:limit]
 

@@ -5,6 +5,7 @@
 // free space above it.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -13,6 +14,7 @@
 #include <ros/ros.h>
 #include <rugbot_msgs/SaveMap.h>
 #include <rugbot_msgs/TrackCommand.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
 
 namespace {
@@ -30,6 +32,21 @@ void drive(double speed, double seconds) {
     pub.publish(c);
     ros::WallDuration(0.05).sleep();
   }
+}
+
+/** Waits (wall time) until both filtered clouds have come once: the map is fed before the drive.
+ *  Without it, a manager that loads the filters late (a loaded CI machine) maps only the last
+ *  place, from where the floor just ahead of the robot is out of view. */
+bool waitForClouds(double wall_seconds) {
+  ros::NodeHandle nh;
+  std::atomic<int> seen{0};
+  auto sub = [&](const char* topic, int bit) {
+    return nh.subscribe<sensor_msgs::PointCloud2>(topic, 1, [&seen, bit](const sensor_msgs::PointCloud2::ConstPtr&) { seen |= bit; });
+  };
+  ros::Subscriber a = sub("swissranger/points_filtered", 1), b = sub("stereo/points_filtered", 2);
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(wall_seconds);
+  while (seen != 3 && ros::WallTime::now() < give_up) ros::WallDuration(0.05).sleep();
+  return seen == 3;
 }
 
 /** Whether a voxel within +-`dz` of (x, y, z) is occupied, and the one `above` higher is known free. */
@@ -52,9 +69,10 @@ TEST(OctomapInTheSimulator, TheFeatureAppearsAndTheSavedMapLoadsBack) {
   pnh.getParam("scenario", scenario);
   pnh.getParam("start_x", start_x);
   pnh.getParam("start_y", start_y);
+  ASSERT_TRUE(ros::service::waitForService("octomap/save", ros::Duration(30.0)));
+  ASSERT_TRUE(waitForClouds(60.0)) << "no filtered cloud from both cameras";
   drive(0.2, 3.0);
   drive(0.0, 1.5);  // standing: the last frames go in
-  ASSERT_TRUE(ros::service::waitForService("octomap/save", ros::Duration(30.0)));
   rugbot_msgs::SaveMap save;
   save.request.path = std::string(std::getenv("ROS_LOG_DIR") ? std::getenv("ROS_LOG_DIR") : "/tmp") + "/octomap_sim_" + scenario + ".bt";
   ASSERT_TRUE(ros::service::call("octomap/save", save));
