@@ -7,11 +7,14 @@
        victims_report:=DIR its victims report's folder (default: $ROS_HOME/rugbot/victims/<time>)
        teammates:="[robot1/base_link]"  the other robots' base frames: the collision guard keeps
                            them off (behind the robot no laser sees one come), and the victim
-                           tracker drops detections on one (a moving teammate is motion) -->
+                           tracker drops detections on one (a moving teammate is motion)
+       teammate_maps:="[/robot1/map]"  their maps: the frontier planner leaves what they have
+                           mapped alone (frontiers only; each robot plans its way on its own map) -->
   <arg name="name"/>
   <arg name="profile" default=""/>
   <arg name="victims_report" default=""/>
   <arg name="teammates" default="[]"/>
+  <arg name="teammate_maps" default="[]"/>
 
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
   <rosparam if="$(eval profile != '')" command="load" file="$(dirname)/../config/profiles/$(arg profile).yaml"/>
@@ -26,4 +29,5 @@
   <param if="$(eval victims_report != '')" name="victim_tracker/report_directory" value="$(arg victims_report)"/>
   <rosparam param="victim_tracker/teammate_frames" subst_value="true">$(arg teammates)</rosparam>
   <rosparam param="autonomy/teammate_frames" subst_value="true">$(arg teammates)</rosparam>
+  <rosparam param="autonomy/teammate_maps" subst_value="true">$(arg teammate_maps)</rosparam>
 </launch>

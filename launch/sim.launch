@@ -93,12 +93,14 @@
     <include ns="robot1" file="$(dirname)/robot_stack.launch">
       <arg name="name" value="robot1"/>
       <arg name="teammates" value="[robot2/base_link]"/>
+      <arg name="teammate_maps" value="[/robot2/map]"/>
       <arg name="profile" value="$(arg profile)"/>
       <arg name="victims_report" value="$(eval victims_report + '/robot1' if victims_report else '')"/>
     </include>
     <include ns="robot2" file="$(dirname)/robot_stack.launch">
       <arg name="name" value="robot2"/>
       <arg name="teammates" value="[robot1/base_link]"/>
+      <arg name="teammate_maps" value="[/robot1/map]"/>
       <arg name="profile" value="$(arg profile)"/>
       <arg name="victims_report" value="$(eval victims_report + '/robot2' if victims_report else '')"/>
     </include>

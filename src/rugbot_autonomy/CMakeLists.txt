@@ -27,6 +27,7 @@ add_library(${PROJECT_NAME}_core
   src/track_drive.cpp
   src/collision_guard.cpp
   src/frontier_planner.cpp
+  src/shared_map.cpp
   src/behaviours/obstacle_avoidance.cpp
   src/behaviours/largest_opening.cpp
   src/behaviours/back_off.cpp
@@ -59,6 +60,7 @@ if(CATKIN_ENABLE_TESTING)
     test/behaviours_test.cpp
     test/frontier_planner_test.cpp
     test/collision_guard_test.cpp
+    test/shared_map_test.cpp
   )
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 

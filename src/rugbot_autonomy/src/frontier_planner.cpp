@@ -64,11 +64,16 @@ constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
 
 FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robot_y, double time,
-                                   const std::vector<Pose2D>& teammates) const {
+                                   const std::vector<Pose2D>& teammates, const GridMap* explored) const {
   FrontierPlan result;
   if (g.width <= 0 || g.height <= 0 || g.cells.size() != static_cast<std::size_t>(g.width) * g.height ||
       !(g.resolution > 0.0))
     return result;
+  if (explored && (explored->width != g.width || explored->height != g.height ||
+                   explored->cells.size() != g.cells.size() || explored->resolution != g.resolution ||
+                   explored->origin_x != g.origin_x || explored->origin_y != g.origin_y))
+    throw std::invalid_argument("planner: the team's map is not in the grid's cells");
+  const GridMap& known = explored ? *explored : g;
   int si = 0, sj = 0;
   g.cellOf(robot_x, robot_y, &si, &sj);
   if (!g.contains(si, sj)) return result;
@@ -125,7 +130,7 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
   auto isFrontier = [&](int i, int j) {
     if (!std::isfinite(cost[static_cast<std::size_t>(g.index(i, j))])) return false;
     for (int m = 0; m < 4; ++m)
-      if (g.contains(i + kDi[m], j + kDj[m]) && g.at(i + kDi[m], j + kDj[m]) < 0) return true;
+      if (g.contains(i + kDi[m], j + kDj[m]) && known.at(i + kDi[m], j + kDj[m]) < 0) return true;
     return false;
   };
   std::vector<char> seen(n, 0);

@@ -41,7 +41,9 @@ struct FrontierPlan {
  * failed to reach is blacklisted and nothing near it is chosen for `blacklist_time`. With other
  * robots, a frontier near where one is or has been costs more (up to `teammate_cost` within
  * `teammate_radius` of the nearest such place): each robot maps alone, and a frontier of its own
- * map that a teammate has driven past is already explored.
+ * map that a teammate has driven past is already explored. Where the teammates' maps come in too,
+ * `explored` (the own map with its unknown cells filled from theirs, fillUnknownFrom) decides
+ * what a frontier is: a frontier whose unknown side a teammate has mapped is none.
  */
 class FrontierPlanner {
  public:
@@ -49,10 +51,11 @@ class FrontierPlanner {
 
   /**
    * @brief The cheapest reachable frontier at `time` [s] (for the blacklist's expiry); `teammates`
-   * are where the other robots are and have been, in the grid's frame.
+   * are where the other robots are and have been, in the grid's frame; `explored`, if given, is
+   * what the team knows in `grid`'s cells (same geometry, else std::invalid_argument).
    */
   FrontierPlan plan(const GridMap& grid, double robot_x, double robot_y, double time = 0.0,
-                    const std::vector<Pose2D>& teammates = {}) const;
+                    const std::vector<Pose2D>& teammates = {}, const GridMap* explored = nullptr) const;
   /** @brief Leaves frontiers near `goal` out from `time` [s] for blacklist_time. */
   void blacklist(const Pose2D& goal, double time = 0.0) { blacklist_.push_back({goal, time}); }
   std::size_t blacklisted(double time) const;

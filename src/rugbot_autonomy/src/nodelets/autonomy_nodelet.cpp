@@ -4,6 +4,7 @@
 // motion planner thread plans to frontiers on the occupancy grid beside it (paper Fig. 7).
 #include <algorithm>
 #include <atomic>
+#include <map>
 #include <cmath>
 #include <condition_variable>
 #include <memory>
@@ -32,6 +33,7 @@
 #include "rugbot_autonomy/behaviour_selector.h"
 #include "rugbot_autonomy/collision_guard.h"
 #include "rugbot_autonomy/frontier_planner.h"
+#include "rugbot_autonomy/shared_map.h"
 #include "rugbot_autonomy/supervisor.h"
 #include "rugbot_perception/conversions.h"
 
@@ -100,6 +102,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   void cycle(const ros::Time& now);
   /** The teammates' poses in the odometry frame now (those tf knows). */
   std::vector<Pose2D> teammatePoses() const;
+  /** `grid` (in `frame`) with its unknown cells filled from the teammates' maps tf can place. */
+  GridMap teamMap(const GridMap& grid, const std::string& frame);
   void publishCommand(const TrackCommand& cmd, const ros::Time& stamp);
   void plannerLoop();
 
@@ -120,6 +124,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double guard_stuck_after_ = 2.0;  ///< [s] blocked by the guard this long raises Stuck
   std::vector<std::string> teammate_frames_;  ///< other robots' base frames, for the guard and planner
   std::vector<Pose2D> teammate_trail_;        ///< where they have been (odom frame), 0.5 m apart; planner thread
+  std::vector<ros::Subscriber> teammate_map_subs_;
+  std::map<std::string, nav_msgs::OccupancyGrid::ConstPtr> teammate_maps_;  ///< by topic, under planner_mutex_
 
   // Processing state, guarded by mutex_ (the manager may run callbacks on several threads)
   std::mutex mutex_;
@@ -256,6 +262,16 @@ void AutonomyNodelet::onInit() {
   odom_sub_ = nh.subscribe("odom", 5, &AutonomyNodelet::odomCb, this);
   map_sub_ = nh.subscribe("map", 1, &AutonomyNodelet::mapCb, this);
   teleop_sub_ = nh.subscribe("teleop/track_cmd", 1, &AutonomyNodelet::teleopCb, this);
+  // The teammates' maps: a frontier one of them has mapped past is explored (their maps decide
+  // frontiers only; the way is planned on this robot's own map).
+  std::vector<std::string> teammate_maps;
+  pnh.param("teammate_maps", teammate_maps, teammate_maps);
+  for (const std::string& topic : teammate_maps)
+    teammate_map_subs_.push_back(nh.subscribe<nav_msgs::OccupancyGrid>(
+        topic, 1, [this, topic](const nav_msgs::OccupancyGrid::ConstPtr& m) {
+          std::lock_guard<std::mutex> lock(planner_mutex_);
+          teammate_maps_[topic] = m;
+        }));
   start_srv_ = nh.advertiseService("autonomy/start", &AutonomyNodelet::startCb, this);
   stop_srv_ = nh.advertiseService("autonomy/stop", &AutonomyNodelet::stopCb, this);
   // Cycles run on each Situation; the watchdog runs them when Situations stop coming, so stale
@@ -362,7 +378,9 @@ void AutonomyNodelet::plannerLoop() {
       FrontierPlan fp;
       {
         std::lock_guard<std::mutex> lock(planner_mutex_);
-        fp = planner_->plan(grid, robot.x, robot.y, ros::Time::now().toSec(), teammates);
+        const GridMap team = teammate_maps_.empty() ? GridMap{} : teamMap(grid, map->header.frame_id);
+        fp = planner_->plan(grid, robot.x, robot.y, ros::Time::now().toSec(), teammates,
+                            teammate_maps_.empty() ? nullptr : &team);
         odom_from_map_ = odom_from_map;
       }
       Plan plan;
@@ -467,6 +485,27 @@ std::vector<Pose2D> AutonomyNodelet::teammatePoses() const {
     }
   }
   return poses;
+}
+
+GridMap AutonomyNodelet::teamMap(const GridMap& grid, const std::string& frame) {
+  GridMap team = grid;
+  for (const auto& [topic, m] : teammate_maps_) {
+    if (!m) continue;
+    try {
+      const auto t = tf_buffer_->lookupTransform(frame, m->header.frame_id, ros::Time(0));
+      GridMap other;
+      other.width = static_cast<int>(m->info.width);
+      other.height = static_cast<int>(m->info.height);
+      other.resolution = m->info.resolution;
+      other.origin_x = m->info.origin.position.x;  // SLAM grids are axis-aligned in their frame
+      other.origin_y = m->info.origin.position.y;
+      other.cells = m->data;
+      fillUnknownFrom(other, Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)}, &team);
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(10.0, "autonomy: teammate map %s not placed (%s); its frontiers count", topic.c_str(), e.what());
+    }
+  }
+  return team;
 }
 
 void AutonomyNodelet::cycle(const ros::Time& stamp) {
