@@ -18,6 +18,13 @@ void VictimMerger::update(std::size_t robot, const std::vector<Victim>& victims)
   if (robot >= reports_.size()) throw std::out_of_range("VictimMerger: no robot " + std::to_string(robot));
   reports_[robot] = victims;
   auto& links = links_[robot];
+  // A tracker never drops a victim, so an id gone from its list means it restarted and numbers
+  // from 1 again: none of its old ids names the same victim now (their merged victims keep their
+  // last places), and a new victim 1 must not be taken for the old one.
+  if (std::any_of(links.begin(), links.end(), [&](const Link& l) {
+        return std::none_of(victims.begin(), victims.end(), [&](const Victim& v) { return v.id == l.robot_id; });
+      }))
+    links.clear();
   for (const Victim& v : victims) {
     if (std::any_of(links.begin(), links.end(), [&](const Link& l) { return l.robot_id == v.id; })) continue;
     // A new victim of this robot: the nearest merged one. Its own tracker made it apart from its

@@ -46,6 +46,24 @@ TEST(VictimMerger, OneRobotsTwoReportsOfOneVictimAreOne) {
   EXPECT_EQ(m.victims()[0].robots, (std::vector<std::size_t>{0, 1}));
 }
 
+TEST(VictimMerger, ARestartedTrackersNewVictimOneIsNotItsOldOne) {
+  VictimMerger m(2);
+  m.update(0, {at(1, 0.0, 0.0, VictimState::kConfirmed), at(2, 3.0, 0.0)});
+  m.update(1, {at(1, 0.1, 0.0)});
+  // Robot 0's tracker restarts and finds, as its new victim 1, a victim far from its old one.
+  m.update(0, {at(1, 6.0, 2.0)});
+  ASSERT_EQ(m.victims().size(), 3u);
+  EXPECT_NEAR(m.victims()[0].x, 0.1, 1e-9) << "the old victim 1 keeps robot 1's report only";
+  EXPECT_EQ(m.victims()[0].state, VictimState::kPending) << "its confirmation went with the old list";
+  EXPECT_NEAR(m.victims()[1].x, 3.0, 1e-9) << "a victim no list holds keeps its last place";
+  EXPECT_EQ(m.victims()[2].id, 3u);
+  EXPECT_NEAR(m.victims()[2].x, 6.0, 1e-9);
+  // Seen again at the old place, its new victim 2 joins the old merged victim 1.
+  m.update(0, {at(1, 6.0, 2.0), at(2, 0.05, 0.0)});
+  ASSERT_EQ(m.victims().size(), 3u);
+  EXPECT_NEAR(m.victims()[0].x, 0.075, 1e-9);
+}
+
 TEST(VictimMerger, IdsAreStableAsReportsMoveAndStatesFollowTheOperators) {
   VictimMerger m(2);
   m.update(0, {at(1, 2.0, 2.0)});

@@ -24,7 +24,8 @@ struct MergedVictim {
  * for many robots). Each robot's victim keeps the merged victim it first joined, so merged ids
  * are as stable as the trackers' own; a robot's new victim joins the nearest merged victim within
  * merge_distance, whoever reported it (a robot's own map drifts, and one victim seen again from
- * elsewhere can become two of its tracker's), else starts a new one.
+ * elsewhere can become two of its tracker's), else starts a new one. A robot whose list loses an id
+ * has restarted its tracker: its ids are new from then on.
  */
 class VictimMerger {
  public:
