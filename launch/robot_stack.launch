@@ -9,12 +9,15 @@
                            them off (behind the robot no laser sees one come), and the victim
                            tracker drops detections on one (a moving teammate is motion)
        teammate_maps:="[/robot1/map]"  their maps: the frontier planner leaves what they have
-                           mapped alone (frontiers only; each robot plans its way on its own map) -->
+                           mapped alone (frontiers only; each robot plans its way on its own map)
+       search_area:="[-8, -3, 0, 3]"  the part of the site its operator gives it, a box in world
+                           [min_x, min_y, max_x, max_y]: it searches there first (default: all) -->
   <arg name="name"/>
   <arg name="profile" default=""/>
   <arg name="victims_report" default=""/>
   <arg name="teammates" default="[]"/>
   <arg name="teammate_maps" default="[]"/>
+  <arg name="search_area" default="[]"/>
 
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
   <rosparam if="$(eval profile != '')" command="load" file="$(dirname)/../config/profiles/$(arg profile).yaml"/>
@@ -30,4 +33,6 @@
   <rosparam param="victim_tracker/teammate_frames" subst_value="true">$(arg teammates)</rosparam>
   <rosparam param="autonomy/teammate_frames" subst_value="true">$(arg teammates)</rosparam>
   <rosparam param="autonomy/teammate_maps" subst_value="true">$(arg teammate_maps)</rosparam>
+  <rosparam param="autonomy/search_area" subst_value="true">$(arg search_area)</rosparam>
+  <param name="autonomy/search_area_frame" value="world"/>
 </launch>

@@ -19,7 +19,9 @@
                           robotN/map at their start poses; victim_merger publishes the merged
                           victims (one victim seen by both is one) on /victims in `world`.
                           start_x.. place robot1, start2_x start2_y start2_yaw robot2 (default:
-                          0.8 m to robot1's right). Not with driver:=kinematic or cube, record:=. -->
+                          0.8 m to robot1's right). Not with driver:=kinematic or cube, record:=.
+       area1:="[-8, -3, 0, 3]" area2:=..  with robots:=2, each robot's search area, a box in
+                          world [min_x, min_y, max_x, max_y]: it searches there first (default: all) -->
   <arg name="world" default="$(dirname)/../worlds/orange_arena.world"/>
   <arg name="driver" default="bullet"/>
   <arg name="real_time_factor" default="1.0"/>
@@ -35,6 +37,8 @@
   <arg name="start2_x" default=""/>
   <arg name="start2_y" default=""/>
   <arg name="start2_yaw" default=""/>
+  <arg name="area1" default="[]"/>
+  <arg name="area2" default="[]"/>
   <arg name="victims_report" default=""/>
   <arg name="manager" default="rugbot_manager"/>
   <arg name="cube_port" default="/tmp/rugbot_$(anon cube_pty)"/>
@@ -94,6 +98,7 @@
       <arg name="name" value="robot1"/>
       <arg name="teammates" value="[robot2/base_link]"/>
       <arg name="teammate_maps" value="[/robot2/map]"/>
+      <arg name="search_area" value="$(arg area1)"/>
       <arg name="profile" value="$(arg profile)"/>
       <arg name="victims_report" value="$(eval victims_report + '/robot1' if victims_report else '')"/>
     </include>
@@ -101,6 +106,7 @@
       <arg name="name" value="robot2"/>
       <arg name="teammates" value="[robot1/base_link]"/>
       <arg name="teammate_maps" value="[/robot1/map]"/>
+      <arg name="search_area" value="$(arg area2)"/>
       <arg name="profile" value="$(arg profile)"/>
       <arg name="victims_report" value="$(eval victims_report + '/robot2' if victims_report else '')"/>
     </include>

@@ -1,29 +1,47 @@
 #!/usr/bin/env python3
-"""rostest: a two-robot mission (rugbot_mission/team) and the team's goals: more victims found
-together than by either robot alone, none counted twice, no fall, no collision."""
+"""rostest: whether two robots under one operator find more than either robot alone. It runs
+scripts/team-vs-alone (three missions of the run command, each on its own ROS master: robot1
+alone, robot2 alone, the team, the same world, starts and sim time) and checks the team's goals:
+more victims found together than by either alone, none counted twice, no fall, no collision,
+more of the site mapped, and the team's picture shows the maps and a numbered victim."""
 import os
+import subprocess
 import unittest
 
 import rospy
 import rostest
+import yaml
 from screenshot_check import check_screenshot
 
-from rugbot_mission import scorecard
-from rugbot_mission.team import TeamMission
+ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 
 
 class TwoRobotMissionTest(unittest.TestCase):
-    def test_two_robot_mission(self):
-        card = TeamMission(rospy.get_param("~robots")).run()
-        text = scorecard.team_summary(card)
-        rospy.loginfo("\n%s", text)
-        v = card["victims"]
-        self.assertGreater(v["found"], max(v["found_by_robot"].values()), "the team found no more than one robot:\n" + text)
-        self.assertEqual(v["duplicates"], 0, "a victim both robots saw is in the merged list twice:\n" + text)
-        self.assertEqual(card["falls"], 0, text)
-        self.assertEqual(card["collisions"], 0, text)
-        self.assertGreater(card["coverage"]["team"], max(card["coverage"]["by_robot"].values()), text)
-        check_screenshot(self, os.path.join(rospy.get_param("~out"), "screenshots", "team.png"))
+    def test_team_finds_more_than_either_robot_alone(self):
+        out = rospy.get_param("~out")
+        env = dict(os.environ, OUT=out, MINUTES=str(rospy.get_param("~minutes", 2.5)))
+        rc = subprocess.call([os.path.join(ROOT, "scripts", "team-vs-alone")], env=env)
+        cards = {}
+        for name in ("robot1_alone", "robot2_alone", "team"):
+            path = os.path.join(out, name, "scorecard.yaml")
+            self.assertTrue(os.path.exists(path), "no scorecard of the %s mission (see %s.log)" % (name, os.path.join(out, name)))
+            with open(path) as f:
+                cards[name] = yaml.safe_load(f)
+        team = cards["team"]
+        found = {k: c["victims"]["found"] for k, c in cards.items()}
+        text = ", ".join("%s %d" % kv for kv in sorted(found.items()))
+        self.assertGreater(found["team"], max(found["robot1_alone"], found["robot2_alone"]),
+                           "the team found no more than one robot alone: " + text)
+        self.assertEqual(rc, 0, "team-vs-alone's verdict disagrees: " + text)
+        self.assertEqual(team["victims"]["duplicates"], 0, "a victim both robots saw is in the merged list twice")
+        for k, c in cards.items():
+            self.assertEqual(c["falls"], 0, k)
+            self.assertEqual(c["collisions"], 0, k)
+        self.assertGreater(team["coverage"]["team"], max(cards["robot1_alone"]["coverage"]["final"],
+                                                         cards["robot2_alone"]["coverage"]["final"]))
+        # The 16 m team arena fills the picture's width at half the one-robot picture's scale: its
+        # walls, two pixels wide, are 0.8-0.9 % of it (2.7 % in a one-robot picture).
+        check_screenshot(self, os.path.join(out, "team", "screenshots", "team.png"), min_walls=0.004)
 
 
 if __name__ == "__main__":

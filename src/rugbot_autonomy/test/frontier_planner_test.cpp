@@ -2,6 +2,7 @@
 // The frontier planner on small hand-drawn grids.
 #include "rugbot_autonomy/frontier_planner.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -140,6 +141,29 @@ TEST(FrontierPlanner, AFrontierNearATeammateIsLeftToIt) {
   EXPECT_LT(planner.plan(g, 0.85, 0.25, 0.0, {Pose2D{1.05, 0.25, 0.0}, Pose2D{1.05, 0.3, 0.0}}).goal.x, 0.3);
   params.teammate_radius = 0.0;
   EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
+}
+
+TEST(FrontierPlanner, TheRobotSearchesItsOwnAreaFirstThenTheRest) {
+  // The robot nearer the right frontier; its operator gave it the left part. The area's frame is
+  // turned 180 deg about (1.2, 0.6) in the grid: its box [0.6, 1.2] x [0, 0.6] is grid x 0 .. 0.6.
+  const GridMap g = roomWithTwoFrontiers();
+  FrontierPlanner planner(small());
+  SearchArea left{0.6, 0.0, 1.2, 0.6, Pose2D{1.2, 0.6, M_PI}};
+  EXPECT_TRUE(left.contains(0.1, 0.3));
+  EXPECT_FALSE(left.contains(1.1, 0.3));
+  EXPECT_FALSE(left.contains(0.1, -0.1));
+  const FrontierPlan p = planner.plan(g, 0.85, 0.25, 0.0, {}, nullptr, &left);
+  ASSERT_TRUE(p.found);
+  EXPECT_LT(p.goal.x, 0.3) << "the far frontier in its own area";
+  // Its area searched (no frontier in it), it goes on into the rest: the nearer frontier again.
+  SearchArea elsewhere{5.0, 5.0, 6.0, 6.0, Pose2D{}};
+  const FrontierPlan q = planner.plan(g, 0.85, 0.25, 0.0, {}, nullptr, &elsewhere);
+  ASSERT_TRUE(q.found);
+  EXPECT_GT(q.goal.x, 0.8);
+  EXPECT_GT(q.cost, small().outside_area_cost);
+  FrontierPlannerParams bad = small();
+  bad.outside_area_cost = -1.0;
+  EXPECT_THROW(FrontierPlanner{bad}, std::invalid_argument);
 }
 
 TEST(FrontierPlanner, NothingToExploreOrNoGridGivesNoPlan) {

@@ -5,6 +5,7 @@
 
 #include "rugbot_autonomy/grid_map.h"
 #include "rugbot_autonomy/plan.h"
+#include "rugbot_autonomy/search_area.h"
 
 namespace rugbot_autonomy {
 
@@ -20,6 +21,7 @@ struct FrontierPlannerParams {
   double blacklist_time = 120.0;  ///< [s] for this long (0: for ever): the map, the robot's place and the way there change
   double teammate_radius = 3.0;   ///< [m] a frontier this near another robot is its to explore...
   double teammate_cost = 6.0;     ///< [m] ...and costs up to this much more (linearly less farther out)
+  double outside_area_cost = 30.0;  ///< [m] a frontier outside the robot's search area costs this much more
   void validate() const;
 };
 
@@ -52,10 +54,13 @@ class FrontierPlanner {
   /**
    * @brief The cheapest reachable frontier at `time` [s] (for the blacklist's expiry); `teammates`
    * are where the other robots are and have been, in the grid's frame; `explored`, if given, is
-   * what the team knows in `grid`'s cells (same geometry, else std::invalid_argument).
+   * what the team knows in `grid`'s cells (same geometry, else std::invalid_argument); `area`, if
+   * given, is the robot's search area: frontiers outside it cost outside_area_cost more, so it
+   * searches there only when its own part is done.
    */
   FrontierPlan plan(const GridMap& grid, double robot_x, double robot_y, double time = 0.0,
-                    const std::vector<Pose2D>& teammates = {}, const GridMap* explored = nullptr) const;
+                    const std::vector<Pose2D>& teammates = {}, const GridMap* explored = nullptr,
+                    const SearchArea* area = nullptr) const;
   /** @brief Leaves frontiers near `goal` out from `time` [s] for blacklist_time. */
   void blacklist(const Pose2D& goal, double time = 0.0) { blacklist_.push_back({goal, time}); }
   std::size_t blacklisted(double time) const;

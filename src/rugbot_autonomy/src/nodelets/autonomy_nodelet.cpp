@@ -66,6 +66,18 @@ struct Transform2D {
     return Transform2D{-(c * x + s * y), s * x - c * y, -yaw};
   }
 };
+
+/** The grid's cells and geometry; SLAM grids are axis-aligned in their frame (no origin yaw). */
+GridMap gridOf(const nav_msgs::OccupancyGrid& m) {
+  GridMap g;
+  g.width = static_cast<int>(m.info.width);
+  g.height = static_cast<int>(m.info.height);
+  g.resolution = m.info.resolution;
+  g.origin_x = m.info.origin.position.x;
+  g.origin_y = m.info.origin.position.y;
+  g.cells = m.data;
+  return g;
+}
 }  // namespace
 
 class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
@@ -102,6 +114,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   void cycle(const ros::Time& now);
   /** The teammates' poses in the odometry frame now (those tf knows). */
   std::vector<Pose2D> teammatePoses() const;
+  /** The operator's search area in `frame`, if one is set and tf places it. */
+  bool searchArea(const std::string& frame, SearchArea* area) const;
   /** `grid` (in `frame`) with its unknown cells filled from the teammates' maps tf can place. */
   GridMap teamMap(const GridMap& grid, const std::string& frame);
   void publishCommand(const TrackCommand& cmd, const ros::Time& stamp);
@@ -125,6 +139,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   std::vector<std::string> teammate_frames_;  ///< other robots' base frames, for the guard and planner
   std::vector<Pose2D> teammate_trail_;        ///< where they have been (odom frame), 0.5 m apart; planner thread
   std::vector<ros::Subscriber> teammate_map_subs_;
+  std::vector<double> search_area_;  ///< [min_x, min_y, max_x, max_y] in search_area_frame_, or empty
+  std::string search_area_frame_;    ///< default: the map's frame
   std::map<std::string, nav_msgs::OccupancyGrid::ConstPtr> teammate_maps_;  ///< by topic, under planner_mutex_
 
   // Processing state, guarded by mutex_ (the manager may run callbacks on several threads)
@@ -177,6 +193,7 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("planner/blacklist_time", planner_params_.blacklist_time, planner_params_.blacklist_time);
   pnh.param("planner/teammate_radius", planner_params_.teammate_radius, planner_params_.teammate_radius);
   pnh.param("planner/teammate_cost", planner_params_.teammate_cost, planner_params_.teammate_cost);
+  pnh.param("planner/outside_area_cost", planner_params_.outside_area_cost, planner_params_.outside_area_cost);
   pnh.param("guard/min_x", guard_params_.min_x, guard_params_.min_x);
   pnh.param("guard/max_x", guard_params_.max_x, guard_params_.max_x);
   pnh.param("guard/min_y", guard_params_.min_y, guard_params_.min_y);
@@ -191,6 +208,11 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("guard/relearn_speed", guard_params_.relearn_speed, guard_params_.relearn_speed);
   pnh.param("guard/teammate_margin", guard_params_.teammate_margin, guard_params_.teammate_margin);
   pnh.param("teammate_frames", teammate_frames_, teammate_frames_);
+  pnh.param("search_area", search_area_, search_area_);
+  pnh.param("search_area_frame", search_area_frame_, search_area_frame_);
+  if (!search_area_.empty() &&
+      (search_area_.size() != 4 || !(search_area_[0] < search_area_[2] && search_area_[1] < search_area_[3])))
+    throw std::invalid_argument("search_area: [min_x, min_y, max_x, max_y] with min < max, or [] for none");
   pnh.param("guard/stuck_after", guard_stuck_after_, guard_stuck_after_);
   pnh.param("track_width", geometry_.track_width, geometry_.track_width);
   guard_params_.validate();
@@ -359,13 +381,7 @@ void AutonomyNodelet::plannerLoop() {
         if (!have_pose_) continue;
         robot = odom_from_map.inverse().apply(pose_);
       }
-      GridMap grid;
-      grid.width = static_cast<int>(map->info.width);
-      grid.height = static_cast<int>(map->info.height);
-      grid.resolution = map->info.resolution;
-      grid.origin_x = map->info.origin.position.x;
-      grid.origin_y = map->info.origin.position.y;
-      grid.cells = map->data;
+      const GridMap grid = gridOf(*map);
       // Where the teammates are and have been: what they drove past is explored already.
       std::vector<Pose2D> teammates = teammatePoses();
       for (const Pose2D& m : teammates) {
@@ -379,8 +395,10 @@ void AutonomyNodelet::plannerLoop() {
       {
         std::lock_guard<std::mutex> lock(planner_mutex_);
         const GridMap team = teammate_maps_.empty() ? GridMap{} : teamMap(grid, map->header.frame_id);
+        SearchArea area;
+        const bool has_area = searchArea(map->header.frame_id, &area);
         fp = planner_->plan(grid, robot.x, robot.y, ros::Time::now().toSec(), teammates,
-                            teammate_maps_.empty() ? nullptr : &team);
+                            teammate_maps_.empty() ? nullptr : &team, has_area ? &area : nullptr);
         odom_from_map_ = odom_from_map;
       }
       Plan plan;
@@ -487,20 +505,28 @@ std::vector<Pose2D> AutonomyNodelet::teammatePoses() const {
   return poses;
 }
 
+bool AutonomyNodelet::searchArea(const std::string& frame, SearchArea* area) const {
+  if (search_area_.empty()) return false;
+  *area = SearchArea{search_area_[0], search_area_[1], search_area_[2], search_area_[3], Pose2D{}};
+  if (search_area_frame_.empty() || search_area_frame_ == frame) return true;
+  try {
+    const auto t = tf_buffer_->lookupTransform(frame, search_area_frame_, ros::Time(0));
+    area->frame = Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
+    return true;
+  } catch (const tf2::TransformException& e) {
+    NODELET_WARN_THROTTLE(10.0, "autonomy: search area in %s not placed (%s); searching everywhere",
+                          search_area_frame_.c_str(), e.what());
+    return false;
+  }
+}
+
 GridMap AutonomyNodelet::teamMap(const GridMap& grid, const std::string& frame) {
   GridMap team = grid;
   for (const auto& [topic, m] : teammate_maps_) {
     if (!m) continue;
     try {
       const auto t = tf_buffer_->lookupTransform(frame, m->header.frame_id, ros::Time(0));
-      GridMap other;
-      other.width = static_cast<int>(m->info.width);
-      other.height = static_cast<int>(m->info.height);
-      other.resolution = m->info.resolution;
-      other.origin_x = m->info.origin.position.x;  // SLAM grids are axis-aligned in their frame
-      other.origin_y = m->info.origin.position.y;
-      other.cells = m->data;
-      fillUnknownFrom(other, Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)}, &team);
+      fillUnknownFrom(gridOf(*m), Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)}, &team);
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(10.0, "autonomy: teammate map %s not placed (%s); its frontiers count", topic.c_str(), e.what());
     }
