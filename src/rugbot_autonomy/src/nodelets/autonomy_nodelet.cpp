@@ -4,9 +4,9 @@
 // motion planner thread plans to frontiers on the occupancy grid beside it (paper Fig. 7).
 #include <algorithm>
 #include <atomic>
-#include <map>
 #include <cmath>
 #include <condition_variable>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
