@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS
+find_package(catkin REQUIRED COMPONENTS rugbot_common
   roscpp nodelet pluginlib rugbot_msgs rugbot_perception sensor_msgs std_srvs nav_msgs tf2 tf2_ros)
 
 catkin_package(

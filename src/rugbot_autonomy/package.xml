@@ -11,6 +11,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>nodelet</depend>
+  <depend>rugbot_common</depend>
   <depend>rugbot_msgs</depend>
   <depend>rugbot_perception</depend>
   <depend>sensor_msgs</depend>

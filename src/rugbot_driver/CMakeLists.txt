@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS
+find_package(catkin REQUIRED COMPONENTS rugbot_common
   roscpp nodelet pluginlib rugbot_msgs geometry_msgs nav_msgs sensor_msgs rosgraph_msgs tf2 tf2_ros
   visualization_msgs diagnostic_msgs)
 

@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag sensor_msgs nav_msgs geometry_msgs nodelet pluginlib rugbot_msgs tf2 tf2_ros)
+find_package(catkin REQUIRED COMPONENTS rugbot_common roscpp rosbag sensor_msgs nav_msgs geometry_msgs nodelet pluginlib rugbot_msgs tf2 tf2_ros)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(

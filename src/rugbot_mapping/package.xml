@@ -15,6 +15,7 @@
   <depend>tf2_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nodelet</depend>
+  <depend>rugbot_common</depend>
   <depend>rugbot_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>

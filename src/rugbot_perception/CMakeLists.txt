@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp nodelet pluginlib rugbot_msgs sensor_msgs std_msgs nav_msgs
+find_package(catkin REQUIRED COMPONENTS rugbot_common roscpp nodelet pluginlib rugbot_msgs sensor_msgs std_msgs nav_msgs
   std_srvs tf2 tf2_ros tf2_eigen visualization_msgs pcl_conversions)
 
 catkin_package(

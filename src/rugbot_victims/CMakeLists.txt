@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS
+find_package(catkin REQUIRED COMPONENTS rugbot_common
   roscpp nodelet pluginlib rugbot_msgs geometry_msgs visualization_msgs tf2_ros tf2_geometry_msgs tf2_eigen
   sensor_msgs nav_msgs std_msgs cv_bridge)
 

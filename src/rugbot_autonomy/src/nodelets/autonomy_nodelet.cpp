@@ -19,6 +19,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <rugbot_msgs/AutonomyState.h>
 #include <rugbot_msgs/AutonomyTrace.h>
 #include <rugbot_msgs/Situation.h>
@@ -38,6 +39,8 @@
 #include "rugbot_perception/conversions.h"
 
 namespace rugbot_autonomy {
+
+using rugbot_common::guarded;
 
 namespace {
 /** Behaviour parameters from the behaviour's own namespace. */
@@ -278,43 +281,42 @@ void AutonomyNodelet::onInit() {
   state_pub_ = nh.advertise<rugbot_msgs::AutonomyState>("autonomy/state", 1, /*latch=*/true);
   trace_pub_ = nh.advertise<rugbot_msgs::AutonomyTrace>("autonomy/trace", 10);
   path_pub_ = nh.advertise<nav_msgs::Path>("autonomy/plan", 1, /*latch=*/true);
-  situation_sub_ = nh.subscribe("situation", 1, &AutonomyNodelet::situationCb, this,
-                                ros::TransportHints().tcpNoDelay());
-  scan_sub_ = nh.subscribe("scan_front", 1, &AutonomyNodelet::scanCb, this);
-  odom_sub_ = nh.subscribe("odom", 5, &AutonomyNodelet::odomCb, this);
-  map_sub_ = nh.subscribe("map", 1, &AutonomyNodelet::mapCb, this);
-  teleop_sub_ = nh.subscribe("teleop/track_cmd", 1, &AutonomyNodelet::teleopCb, this);
+  situation_sub_ = nh.subscribe<rugbot_msgs::Situation>(
+      "situation", 1, guarded("autonomy: situation", &AutonomyNodelet::situationCb, this), ros::VoidConstPtr(),
+      ros::TransportHints().tcpNoDelay());
+  scan_sub_ = nh.subscribe<sensor_msgs::LaserScan>(
+      "scan_front", 1, guarded("autonomy: scan_front", &AutonomyNodelet::scanCb, this));
+  odom_sub_ = nh.subscribe<nav_msgs::Odometry>("odom", 5, guarded("autonomy: odom", &AutonomyNodelet::odomCb, this));
+  map_sub_ = nh.subscribe<nav_msgs::OccupancyGrid>("map", 1, guarded("autonomy: map", &AutonomyNodelet::mapCb, this));
+  teleop_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>(
+      "teleop/track_cmd", 1, guarded("autonomy: teleop/track_cmd", &AutonomyNodelet::teleopCb, this));
   // The teammates' maps: a frontier one of them has mapped past is explored (their maps decide
   // frontiers only; the way is planned on this robot's own map).
   std::vector<std::string> teammate_maps;
   pnh.param("teammate_maps", teammate_maps, teammate_maps);
   for (const std::string& topic : teammate_maps)
     teammate_map_subs_.push_back(nh.subscribe<nav_msgs::OccupancyGrid>(
-        topic, 1, [this, topic](const nav_msgs::OccupancyGrid::ConstPtr& m) {
+        topic, 1, guarded("autonomy: " + topic, [this, topic](const nav_msgs::OccupancyGrid::ConstPtr& m) {
           std::lock_guard<std::mutex> lock(planner_mutex_);
           teammate_maps_[topic] = m;
-        }));
+        })));
   start_srv_ = nh.advertiseService("autonomy/start", &AutonomyNodelet::startCb, this);
   stop_srv_ = nh.advertiseService("autonomy/stop", &AutonomyNodelet::stopCb, this);
   // Cycles run on each Situation; the watchdog runs them when Situations stop coming, so stale
   // data still brings the robot to a stop.
-  timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &AutonomyNodelet::watchdog, this);
+  timer_ = nh.createTimer(ros::Duration(1.0 / rate_), guarded("autonomy: cycle", &AutonomyNodelet::watchdog, this));
   planner_thread_ = std::thread(&AutonomyNodelet::plannerLoop, this);
   NODELET_INFO("autonomy: %zu behaviours loaded, stopped until autonomy/start", behaviours_.size());
 }
 
 void AutonomyNodelet::situationCb(const rugbot_msgs::Situation::ConstPtr& msg) {
-  try {
-    const ros::Time now = ros::Time::now();
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      situation_ = rugbot_perception::fromMsg(*msg);
-      last_situation_ = now.toSec();
-    }
-    cycle(now);
-  } catch (const std::exception& e) {
-    NODELET_ERROR_THROTTLE(5.0, "autonomy: situation: %s", e.what());
+  const ros::Time now = ros::Time::now();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    situation_ = rugbot_perception::fromMsg(*msg);
+    last_situation_ = now.toSec();
   }
+  cycle(now);
 }
 
 void AutonomyNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -481,15 +483,11 @@ void AutonomyNodelet::publishCommand(const TrackCommand& cmd, const ros::Time& s
 }
 
 void AutonomyNodelet::watchdog(const ros::TimerEvent& e) {
-  try {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (e.current_real.toSec() - last_cycle_ < 1.5 / rate_) return;  // Situations keep coming
-    }
-    cycle(e.current_real);
-  } catch (const std::exception& ex) {
-    NODELET_ERROR_THROTTLE(5.0, "autonomy: cycle: %s", ex.what());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (e.current_real.toSec() - last_cycle_ < 1.5 / rate_) return;  // Situations keep coming
   }
+  cycle(e.current_real);
 }
 
 std::vector<Pose2D> AutonomyNodelet::teammatePoses() const {

@@ -12,6 +12,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <rugbot_msgs/MotorStatus.h>
 #include <rugbot_msgs/TrackCommand.h>
 #include <sensor_msgs/Imu.h>
@@ -27,6 +28,8 @@
 #include "rugbot_driver/track_odometry.h"
 
 namespace rugbot_driver {
+
+using rugbot_common::guarded;
 
 class CubeDriverNodelet : public nodelet::Nodelet {
  public:
@@ -92,18 +95,18 @@ void CubeDriverNodelet::onInit() {
   joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 20);
   motor_pub_ = nh.advertise<rugbot_msgs::MotorStatus>("motor_status", 10);
   diag_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 5);
-  track_cmd_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>("track_cmd", 1, [this](const auto& m) {
+  track_cmd_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>("track_cmd", 1, guarded("cube: track_cmd", [this](const auto& m) {
     setCommand(TrackSpeeds{m->left, m->right, m->flipper});
-  });
-  cmd_vel_sub_ = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [this](const auto& m) {
+  }));
+  cmd_vel_sub_ = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, guarded("cube: cmd_vel", [this](const auto& m) {
     double flipper;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       flipper = flipper_;
     }
     setCommand(drive_->fromTwist(BodyTwist{m->linear.x, m->angular.z}, flipper));  // flippers stay
-  });
-  imu_sub_ = nh.subscribe<sensor_msgs::Imu>("imu/data", 10, [this](const auto& m) {
+  }));
+  imu_sub_ = nh.subscribe<sensor_msgs::Imu>("imu/data", 10, guarded("cube: imu/data", [this](const auto& m) {
     double roll, pitch, yaw;
     tf2::Matrix3x3(tf2::Quaternion(m->orientation.x, m->orientation.y, m->orientation.z, m->orientation.w))
         .getRPY(roll, pitch, yaw);
@@ -111,20 +114,22 @@ void CubeDriverNodelet::onInit() {
     imu_yaw_ = yaw;
     imu_pitch_ = pitch;
     imu_stamp_ = ros::Time::now();
-  });
+  }));
   cube::CubeLink::Callbacks callbacks;
-  callbacks.odometry = [this](const cube::Odometry& m) { onOdometry(m); };
-  callbacks.status = [this](const cube::Status& m) { onStatus(m); };
-  callbacks.error = [this](const cube::ErrorReply& e) {
+  // These run on the link's own thread, where an escaping exception would end the process.
+  callbacks.odometry = guarded("cube: odometry", [this](const cube::Odometry& m) { onOdometry(m); });
+  callbacks.status = guarded("cube: status", [this](const cube::Status& m) { onStatus(m); });
+  callbacks.error = guarded("cube: error reply", [this](const cube::ErrorReply& e) {
     NODELET_WARN_THROTTLE(5.0, "cube: the Cube refused a frame (type 0x%02x, sequence %u): error %u", e.type,
                           e.sequence, static_cast<unsigned>(e.code));
-  };
-  callbacks.link = [this](bool up, const std::string& why) { onLink(up, why); };
+  });
+  callbacks.link = guarded("cube: link", [this](bool up, const std::string& why) { onLink(up, why); });
   const std::string port = port_;
   const int baud = baud_;
   link_ = std::make_unique<cube::CubeLink>(
       lp, [port, baud] { return std::make_unique<cube::SerialPort>(port, baud); }, callbacks);
-  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { publishDiagnostics(); });
+  diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0),
+                                   guarded("cube: diagnostics", [this](const ros::WallTimerEvent&) { publishDiagnostics(); }));
 }
 
 void CubeDriverNodelet::setCommand(TrackSpeeds speeds) {

@@ -14,6 +14,7 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <rugbot_common/guarded_callback.h>
 #include <sensor_msgs/JointState.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -22,6 +23,8 @@
 #include "rugbot_msgs/TrackCommand.h"
 
 namespace rugbot_driver {
+
+using rugbot_common::guarded;
 
 class KinematicBaseNodelet : public nodelet::Nodelet {
  public:
@@ -88,18 +91,20 @@ void KinematicBaseNodelet::onInit() {
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
   joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
   tf_pub_ = std::make_unique<tf2_ros::TransformBroadcaster>();
-  track_cmd_sub_ = nh.subscribe("track_cmd", 1, &KinematicBaseNodelet::trackCmdCb, this);
-  cmd_vel_sub_ = nh.subscribe("cmd_vel", 1, &KinematicBaseNodelet::cmdVelCb, this);
+  track_cmd_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>(
+      "track_cmd", 1, guarded("base: track_cmd", &KinematicBaseNodelet::trackCmdCb, this));
+  cmd_vel_sub_ = nh.subscribe<geometry_msgs::Twist>(
+      "cmd_vel", 1, guarded("base: cmd_vel", &KinematicBaseNodelet::cmdVelCb, this));
 
   if (publish_clock_) {
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     running_ = true;
     clock_thread_ = std::thread(&KinematicBaseNodelet::clockLoop, this);
   } else {
-    timer_ = nh.createTimer(ros::Duration(1.0 / rate_), [this](const ros::TimerEvent& e) {
+    timer_ = nh.createTimer(ros::Duration(1.0 / rate_), guarded("base: step", [this](const ros::TimerEvent& e) {
       const double dt = e.last_real.isZero() ? 0.0 : (e.current_real - e.last_real).toSec();
       update(e.current_real, dt);
-    });
+    }));
   }
 }
 
@@ -177,11 +182,12 @@ void KinematicBaseNodelet::clockLoop() {
   ros::Time now(1.0);  // start at t = 1 s: ros::Time(0) means "no time yet" to many nodes
   auto next = std::chrono::steady_clock::now();
   bool first = true;
+  const auto step_once = guarded("base: step", [this](const ros::Time& t, double dt) { update(t, dt); });
   while (running_ && ros::ok()) {
     rosgraph_msgs::Clock clock;
     clock.clock = now;
     clock_pub_.publish(clock);
-    update(now, first ? 0.0 : step);
+    step_once(now, first ? 0.0 : step);
     first = false;
     now += ros::Duration(step);
     if (real_time_factor_ > 0.0) {

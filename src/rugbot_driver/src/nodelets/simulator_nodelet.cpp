@@ -15,6 +15,7 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <rugbot_common/guarded_callback.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
@@ -35,6 +36,8 @@
 #include "rugbot_msgs/TrackCommand.h"
 
 namespace rugbot_driver {
+
+using rugbot_common::guarded;
 
 namespace {
 
@@ -235,15 +238,15 @@ void SimulatorNodelet::onInit() {
     ros::NodeHandle rnh(nh, robots_[k].ns);
     RobotIo& r = robots_[k];
     r.track_cmd_sub = rnh.subscribe<rugbot_msgs::TrackCommand>(
-        "track_cmd", 1, [this, k](const rugbot_msgs::TrackCommand::ConstPtr& m) {
+        "track_cmd", 1, guarded("simulator: " + r.prefix + "track_cmd", [this, k](const rugbot_msgs::TrackCommand::ConstPtr& m) {
           setCommand(k, TrackSpeeds{m->left, m->right, m->flipper});
-        });
-    r.cmd_vel_sub = rnh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, [this, k](const geometry_msgs::Twist::ConstPtr& m) {
+        }));
+    r.cmd_vel_sub = rnh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, guarded("simulator: " + r.prefix + "cmd_vel", [this, k](const geometry_msgs::Twist::ConstPtr& m) {
       // A Twist says nothing of the flippers: they stay where they are.
       std::lock_guard<std::mutex> lock(mutex_);
       robots_[k].pending = sim_->drive().fromTwist(BodyTwist{m->linear.x, m->angular.z}, robots_[k].flipper);
       robots_[k].have_pending = true;
-    });
+    }));
   }
   running_ = true;
   thread_ = std::thread(&SimulatorNodelet::loop, this);

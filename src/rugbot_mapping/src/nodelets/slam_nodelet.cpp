@@ -15,6 +15,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <rugbot_msgs/SaveMap.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
@@ -26,6 +27,8 @@
 #include "rugbot_mapping/ros_conversions.h"
 
 namespace rugbot_mapping {
+
+using rugbot_common::guarded;
 
 class SlamNodelet : public nodelet::Nodelet {
  public:
@@ -94,11 +97,13 @@ void SlamNodelet::onInit() {
   tf_pub_ = std::make_unique<tf2_ros::TransformBroadcaster>();
   map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("slam/pose", 5);
-  imu_sub_ = nh.subscribe<sensor_msgs::Imu>("imu/data", 10, [this](const sensor_msgs::Imu::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    tilt_ = tiltOf(m->orientation);
-  });
-  scan_sub_ = nh.subscribe("scan_front", 5, &SlamNodelet::scanCb, this);
+  imu_sub_ = nh.subscribe<sensor_msgs::Imu>(
+      "imu/data", 10, guarded("slam: imu/data", [this](const sensor_msgs::Imu::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        tilt_ = tiltOf(m->orientation);
+      }));
+  scan_sub_ = nh.subscribe<sensor_msgs::LaserScan>(
+      "scan_front", 5, guarded("slam: scan_front", &SlamNodelet::scanCb, this));
   save_srv_ = nh.advertiseService<rugbot_msgs::SaveMap::Request, rugbot_msgs::SaveMap::Response>(
       "slam/save", [this](rugbot_msgs::SaveMap::Request& req, rugbot_msgs::SaveMap::Response& res) {
         const std::string folder = req.path.empty() ? defaultFolder() : req.path;
@@ -106,7 +111,9 @@ void SlamNodelet::onInit() {
         res.success = res.message == folder;
         return true;
       });
-  if (map_rate > 0) map_timer_ = nh.createTimer(ros::Duration(1.0 / map_rate), [this](const ros::TimerEvent& e) { publishMap(e.current_real); });
+  if (map_rate > 0)
+    map_timer_ = nh.createTimer(ros::Duration(1.0 / map_rate),
+                                guarded("slam: map", [this](const ros::TimerEvent& e) { publishMap(e.current_real); }));
 }
 
 void SlamNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {

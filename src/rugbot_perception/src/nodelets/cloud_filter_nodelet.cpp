@@ -8,6 +8,7 @@
 #include <nodelet/nodelet.h>
 #include <pcl_conversions/pcl_conversions.h>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
@@ -17,6 +18,8 @@
 #include "rugbot_perception/cloud_filter.h"
 
 namespace rugbot_perception {
+
+using rugbot_common::guarded;
 
 class CloudFilterNodelet : public nodelet::Nodelet {
  private:
@@ -60,7 +63,8 @@ void CloudFilterNodelet::onInit() {
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
   pub_ = nh.advertise<sensor_msgs::PointCloud2>("points_filtered", 2);
-  sub_ = nh.subscribe("points", 2, &CloudFilterNodelet::cloudCb, this);
+  sub_ = nh.subscribe<sensor_msgs::PointCloud2>(
+      "points", 2, guarded("cloud_filter: points", &CloudFilterNodelet::cloudCb, this));
 }
 
 void CloudFilterNodelet::cloudCb(const sensor_msgs::PointCloud2::ConstPtr& msg) {

@@ -12,6 +12,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <rugbot_msgs/OctomapBinary.h>
 #include <rugbot_msgs/SaveMap.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -26,6 +27,8 @@
 #include "rugbot_perception/octomap_inserter.h"
 
 namespace rugbot_perception {
+
+using rugbot_common::guarded;
 
 class OctomapNodelet : public nodelet::Nodelet {
  private:
@@ -121,23 +124,28 @@ void OctomapNodelet::onInit() {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
   // Markers go out per changed chunk; a viewer that connects later gets every chunk once.
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>(
-      "octomap_markers", 20, [this](const ros::SingleSubscriberPublisher&) { publishChunks(occupied_.chunks(), ros::Time::now()); });
+      "octomap_markers", 20, guarded("octomap: a new marker viewer", [this](const ros::SingleSubscriberPublisher&) {
+        publishChunks(occupied_.chunks(), ros::Time::now());
+      }));
   points_pub_ = nh.advertise<sensor_msgs::PointCloud2>("octomap_points", 1, /*latch=*/true);
   grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("octomap_grid", 1, /*latch=*/true);
   binary_pub_ = nh.advertise<rugbot_msgs::OctomapBinary>("octomap_binary", 1, /*latch=*/true);
   for (std::size_t i = 0; i < clouds.size(); ++i) {
     const std::string frame = frames[i];
     subs_.push_back(nh.subscribe<sensor_msgs::PointCloud2>(
-        clouds[i], 2, [this, frame](const sensor_msgs::PointCloud2::ConstPtr& m) { cloudCb(m, frame); }));
+        clouds[i], 2, guarded("octomap: " + clouds[i], [this, frame](const sensor_msgs::PointCloud2::ConstPtr& m) { cloudCb(m, frame); })));
   }
   save_srv_ = pnh.advertiseService("save", &OctomapNodelet::saveCb, this);
   reset_srv_ = pnh.advertiseService("reset", &OctomapNodelet::resetCb, this);
   if (points_rate > 0)
-    points_timer_ = nh.createTimer(ros::Duration(1.0 / points_rate), [this](const ros::TimerEvent& e) { publishPoints(e.current_real); });
+    points_timer_ = nh.createTimer(ros::Duration(1.0 / points_rate),
+                                   guarded("octomap: points", [this](const ros::TimerEvent& e) { publishPoints(e.current_real); }));
   if (grid_rate > 0)
-    grid_timer_ = nh.createTimer(ros::Duration(1.0 / grid_rate), [this](const ros::TimerEvent& e) { publishGrid(e.current_real); });
+    grid_timer_ = nh.createTimer(ros::Duration(1.0 / grid_rate),
+                                 guarded("octomap: grid", [this](const ros::TimerEvent& e) { publishGrid(e.current_real); }));
   if (binary_rate > 0)
-    binary_timer_ = nh.createTimer(ros::Duration(1.0 / binary_rate), [this](const ros::TimerEvent& e) { publishBinary(e.current_real); });
+    binary_timer_ = nh.createTimer(ros::Duration(1.0 / binary_rate),
+                                   guarded("octomap: binary", [this](const ros::TimerEvent& e) { publishBinary(e.current_real); }));
 }
 
 void OctomapNodelet::cloudCb(const sensor_msgs::PointCloud2::ConstPtr& msg, const std::string& sensor_frame) {

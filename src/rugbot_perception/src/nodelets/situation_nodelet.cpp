@@ -15,6 +15,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <rugbot_msgs/MotorStatus.h>
 #include <rugbot_msgs/Situation.h>
 #include <rugbot_msgs/TrackCommand.h>
@@ -38,6 +39,8 @@
 #include "rugbot_perception/stuck_detector.h"
 
 namespace rugbot_perception {
+
+using rugbot_common::guarded;
 
 class SituationNodelet : public nodelet::Nodelet {
  private:
@@ -230,13 +233,20 @@ void SituationNodelet::onInit() {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
   situation_pub_ = nh.advertise<rugbot_msgs::Situation>("situation", 10);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("situation/markers", 2);
-  front_sub_ = nh.subscribe("scan_front", 5, &SituationNodelet::frontScanCb, this);
-  inclined_sub_ = nh.subscribe("scan_down", 5, &SituationNodelet::inclinedScanCb, this);
-  odom_sub_ = nh.subscribe("odom", 10, &SituationNodelet::odomCb, this);
-  imu_sub_ = nh.subscribe("imu/data", 10, &SituationNodelet::imuCb, this);
-  motor_sub_ = nh.subscribe("motor_status", 10, &SituationNodelet::motorCb, this);
-  cmd_sub_ = nh.subscribe("track_cmd", 10, &SituationNodelet::trackCmdCb, this);
-  victims_sub_ = nh.subscribe("victims", 2, &SituationNodelet::victimsCb, this);
+  front_sub_ = nh.subscribe<sensor_msgs::LaserScan>(
+      "scan_front", 5, guarded("situation: scan_front", &SituationNodelet::frontScanCb, this));
+  inclined_sub_ = nh.subscribe<sensor_msgs::LaserScan>(
+      "scan_down", 5, guarded("situation: scan_down", &SituationNodelet::inclinedScanCb, this));
+  odom_sub_ = nh.subscribe<nav_msgs::Odometry>(
+      "odom", 10, guarded("situation: odom", &SituationNodelet::odomCb, this));
+  imu_sub_ = nh.subscribe<sensor_msgs::Imu>(
+      "imu/data", 10, guarded("situation: imu/data", &SituationNodelet::imuCb, this));
+  motor_sub_ = nh.subscribe<rugbot_msgs::MotorStatus>(
+      "motor_status", 10, guarded("situation: motor_status", &SituationNodelet::motorCb, this));
+  cmd_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>(
+      "track_cmd", 10, guarded("situation: track_cmd", &SituationNodelet::trackCmdCb, this));
+  victims_sub_ = nh.subscribe<rugbot_msgs::VictimArray>(
+      "victims", 2, guarded("situation: victims", &SituationNodelet::victimsCb, this));
   // The service waits for scans that arrive on the nodelet's own queue: it must run on another.
   calibrate_srv_ = getMTPrivateNodeHandle().advertiseService("calibrate_inclined_laser",
                                                             &SituationNodelet::calibrateCb, this);

@@ -4,12 +4,15 @@
 
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <rugbot_msgs/Co2.h>
 #include <rugbot_msgs/VictimDetection.h>
 
 #include "rugbot_victims/co2_monitor.h"
 
 namespace rugbot_victims {
+
+using rugbot_common::guarded;
 
 class Co2MonitorNodelet : public nodelet::Nodelet {
  private:
@@ -29,7 +32,7 @@ class Co2MonitorNodelet : public nodelet::Nodelet {
       return;
     }
     pub_ = nh.advertise<rugbot_msgs::VictimDetection>("victim_detections", 10);
-    sub_ = nh.subscribe<rugbot_msgs::Co2>("co2", 5, [this](const rugbot_msgs::Co2::ConstPtr& m) {
+    sub_ = nh.subscribe<rugbot_msgs::Co2>("co2", 5, guarded("co2_monitor: co2", [this](const rugbot_msgs::Co2::ConstPtr& m) {
       const double confidence = monitor_->update(m->ppm, m->header.stamp.toSec());
       if (confidence <= 0.0) return;
       rugbot_msgs::VictimDetection d;
@@ -40,7 +43,7 @@ class Co2MonitorNodelet : public nodelet::Nodelet {
       d.confidence = static_cast<float>(confidence);
       d.temperature = NAN;
       pub_.publish(d);
-    });
+    }));
   }
 
   std::string base_frame_ = "base_link";

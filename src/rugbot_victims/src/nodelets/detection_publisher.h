@@ -8,6 +8,7 @@
 #include <memory>
 
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <rugbot_msgs/VictimDetection.h>
 #include <sensor_msgs/Image.h>
 #include <tf2_ros/transform_listener.h>
@@ -22,8 +23,10 @@ namespace rugbot_victims {
 struct DepthSource {
   explicit DepthSource(ros::NodeHandle& nh)
       : listener(buffer, nh), depth(buffer),
-        sub(nh.subscribe<sensor_msgs::PointCloud2>("swissranger/points", 1,
-                                                   [this](const sensor_msgs::PointCloud2ConstPtr& m) { depth.set(m); })) {}
+        sub(nh.subscribe<sensor_msgs::PointCloud2>(
+            "swissranger/points", 1,
+            rugbot_common::guarded("victims: swissranger/points",
+                                   [this](const sensor_msgs::PointCloud2ConstPtr& m) { depth.set(m); }))) {}
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener;
   DepthCloud depth;

@@ -7,12 +7,15 @@
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <std_msgs/Float64.h>
 
 #include "detection_publisher.h"
 #include "rugbot_victims/motion_detector.h"
 
 namespace rugbot_victims {
+
+using rugbot_common::guarded;
 
 class MotionDetectorNodelet : public nodelet::Nodelet {
  private:
@@ -66,8 +69,10 @@ void MotionDetectorNodelet::onInit() {
   std_msgs::Float64 t;
   t.data = detector_->stillTimeNeeded(rate);
   still_time_pub_.publish(t);
-  odom_sub_ = nh.subscribe("odom", 10, &MotionDetectorNodelet::odomCb, this);
-  image_sub_ = nh.subscribe("camera/image_raw", 2, &MotionDetectorNodelet::imageCb, this);
+  odom_sub_ = nh.subscribe<nav_msgs::Odometry>(
+      "odom", 10, guarded("motion_detector: odom", &MotionDetectorNodelet::odomCb, this));
+  image_sub_ = nh.subscribe<sensor_msgs::Image>(
+      "camera/image_raw", 2, guarded("motion_detector: camera/image_raw", &MotionDetectorNodelet::imageCb, this));
 }
 
 void MotionDetectorNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {

@@ -4,11 +4,14 @@
 
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 
 #include "detection_publisher.h"
 #include "rugbot_victims/thermal_detector.h"
 
 namespace rugbot_victims {
+
+using rugbot_common::guarded;
 
 class ThermalDetectorNodelet : public nodelet::Nodelet {
  private:
@@ -45,7 +48,8 @@ void ThermalDetectorNodelet::onInit() {
   }
   depth_ = std::make_unique<DepthSource>(nh);
   detection_pub_ = nh.advertise<rugbot_msgs::VictimDetection>("victim_detections", 10);
-  image_sub_ = nh.subscribe("thermal/image_raw", 2, &ThermalDetectorNodelet::imageCb, this);
+  image_sub_ = nh.subscribe<sensor_msgs::Image>(
+      "thermal/image_raw", 2, guarded("thermal_detector: thermal/image_raw", &ThermalDetectorNodelet::imageCb, this));
 }
 
 void ThermalDetectorNodelet::imageCb(const sensor_msgs::ImageConstPtr& msg) {

@@ -8,6 +8,7 @@
 
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <rugbot_msgs/VictimArray.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
@@ -19,6 +20,8 @@
 #include "rugbot_victims/victims_report.h"
 
 namespace rugbot_victims {
+
+using rugbot_common::guarded;
 
 class VictimMergerNodelet : public nodelet::Nodelet {
  private:
@@ -74,12 +77,14 @@ void VictimMergerNodelet::onInit() {
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("victims/markers", 1, /*latch=*/true);
   for (std::size_t r = 0; r < robots_.size(); ++r)
     subs_.push_back(nh.subscribe<rugbot_msgs::VictimArray>(
-        robots_[r] + "/victims", 5, [this, r](const rugbot_msgs::VictimArray::ConstPtr& m) { listCb(r, m); }));
+        robots_[r] + "/victims", 5,
+        guarded("victim_merger: " + robots_[r] + "/victims",
+                [this, r](const rugbot_msgs::VictimArray::ConstPtr& m) { listCb(r, m); })));
   // A list that came before tf knew its frame is merged once tf does.
-  retry_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
+  retry_timer_ = nh.createTimer(ros::Duration(1.0), guarded("victim_merger: retry", [this](const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
     merge();
-  });
+  }));
   NODELET_INFO("victim_merger: merging the victims of %zu robots in %s", robots_.size(), frame_.c_str());
 }
 

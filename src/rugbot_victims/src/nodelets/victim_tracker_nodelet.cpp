@@ -11,6 +11,7 @@
 #include <geometry_msgs/PointStamped.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <rugbot_common/guarded_callback.h>
 #include <rugbot_msgs/ConfirmVictim.h>
 #include <rugbot_msgs/VictimArray.h>
 #include <rugbot_msgs/VictimDetection.h>
@@ -24,6 +25,8 @@
 #include "rugbot_victims/victims_report.h"
 
 namespace rugbot_victims {
+
+using rugbot_common::guarded;
 
 class VictimTrackerNodelet : public nodelet::Nodelet {
  private:
@@ -97,7 +100,8 @@ void VictimTrackerNodelet::onInit() {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
   victims_pub_ = nh.advertise<rugbot_msgs::VictimArray>("victims", 1, /*latch=*/true);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("victims/markers", 1, /*latch=*/true);
-  detection_sub_ = nh.subscribe("victim_detections", 20, &VictimTrackerNodelet::detectionCb, this);
+  detection_sub_ = nh.subscribe<rugbot_msgs::VictimDetection>(
+      "victim_detections", 20, guarded("victim_tracker: victim_detections", &VictimTrackerNodelet::detectionCb, this));
   confirm_srv_ = nh.advertiseService("victims/confirm", &VictimTrackerNodelet::confirmCb, this);
 }
 
