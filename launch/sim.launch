@@ -115,6 +115,12 @@
       <param name="frame" value="world"/>
       <param if="$(eval victims_report != '')" name="report_directory" value="$(arg victims_report)/merged"/>
     </node>
+    <!-- One map of the team for the operator: rviz draws unknown cells opaque, so two maps drawn
+         one over the other hide each other. -->
+    <node pkg="nodelet" type="nodelet" name="team_map" args="standalone rugbot_autonomy/team_map">
+      <rosparam param="maps">[/robot1/map, /robot2/map]</rosparam>
+      <param name="frame" value="world"/>
+    </node>
     <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
           args="-d $(dirname)/../rviz/two_robots.rviz --disable-anti-aliasing --no-stereo"/>
   </group>

@@ -42,7 +42,7 @@ add_library(${PROJECT_NAME}_behaviours src/behaviours/plugins.cpp)
 target_include_directories(${PROJECT_NAME}_behaviours PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_behaviours ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
-add_library(${PROJECT_NAME}_nodelets src/nodelets/autonomy_nodelet.cpp)
+add_library(${PROJECT_NAME}_nodelets src/nodelets/autonomy_nodelet.cpp src/nodelets/team_map_nodelet.cpp)
 target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})

@@ -75,3 +75,40 @@ TEST(SharedMap, AFrontierWhoseUnknownSideATeammateMappedIsNone) {
   shifted.origin_x = 0.05;
   EXPECT_THROW(planner.plan(own, 0.85, 0.25, 0.0, {}, &shifted), std::invalid_argument);
 }
+
+TEST(TeamMap, CoversEveryMapAndTakesEachCellFromTheFirstMapThatKnowsIt) {
+  // Robot 1's map: 1 m x 0.5 m of free cells at the team origin. Robot 2's: 0.5 m x 0.3 m, its
+  // frame 2 m along x and turned 90 deg; its first column is occupied.
+  GridMap one = filled(10, 5, 0);
+  one.cells[static_cast<std::size_t>(one.index(9, 4))] = -1;  // unknown to robot 1
+  GridMap two = filled(5, 3, 0);
+  for (int j = 0; j < 3; ++j) two.cells[static_cast<std::size_t>(two.index(0, j))] = 100;
+  const GridMap team = teamMap({{&one, Pose2D{}}, {&two, Pose2D{2.0, 0.0, M_PI / 2}}}, 0.1);
+  // Robot 2's footprint is x in [1.7, 2.0], y in [0, 0.5] in the team frame: the union is
+  // x in [0, 2], y in [0, 0.5].
+  EXPECT_NEAR(team.origin_x, 0.0, 1e-9);
+  EXPECT_NEAR(team.origin_y, 0.0, 1e-9);
+  EXPECT_EQ(team.width, 20);
+  EXPECT_EQ(team.height, 5);
+  EXPECT_EQ(team.at(0, 0), 0) << "robot 1's free cell";
+  EXPECT_EQ(team.at(9, 4), -1) << "unknown to both";
+  EXPECT_EQ(team.at(12, 2), -1) << "between the maps";
+  // Robot 2's cell (0, j) centre (0.05, 0.1 j + 0.05) is the team's (2 - 0.1 j - 0.05, 0.05).
+  EXPECT_EQ(team.at(19, 0), 100);
+  EXPECT_EQ(team.at(17, 0), 100);
+  EXPECT_EQ(team.at(18, 1), 0);
+}
+
+TEST(TeamMap, AKnownCellOfAnEarlierMapWinsAndEmptyMapsAreSkipped) {
+  GridMap one = filled(4, 4, 0);
+  GridMap two = filled(4, 4, 100, 0.2, 0.0);  // overlaps robot 1's map on its right half
+  GridMap empty;
+  const GridMap team = teamMap({{&empty, Pose2D{}}, {&one, Pose2D{}}, {&two, Pose2D{}}}, 0.1);
+  EXPECT_EQ(team.width, 6);
+  EXPECT_EQ(team.height, 4);
+  EXPECT_EQ(team.at(3, 0), 0) << "both know it: robot 1's";
+  EXPECT_EQ(team.at(5, 0), 100) << "only robot 2 knows it";
+  EXPECT_TRUE(teamMap({}, 0.1).cells.empty());
+  EXPECT_TRUE(teamMap({{&empty, Pose2D{}}}, 0.1).cells.empty());
+  EXPECT_THROW(teamMap({{&one, Pose2D{}}}, 0.0), std::invalid_argument);
+}

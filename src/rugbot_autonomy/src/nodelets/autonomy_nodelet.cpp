@@ -37,6 +37,7 @@
 #include "rugbot_autonomy/shared_map.h"
 #include "rugbot_autonomy/supervisor.h"
 #include "rugbot_perception/conversions.h"
+#include "grid_msg.h"
 
 namespace rugbot_autonomy {
 
@@ -69,18 +70,6 @@ struct Transform2D {
     return Transform2D{-(c * x + s * y), s * x - c * y, -yaw};
   }
 };
-
-/** The grid's cells and geometry; SLAM grids are axis-aligned in their frame (no origin yaw). */
-GridMap gridOf(const nav_msgs::OccupancyGrid& m) {
-  GridMap g;
-  g.width = static_cast<int>(m.info.width);
-  g.height = static_cast<int>(m.info.height);
-  g.resolution = m.info.resolution;
-  g.origin_x = m.info.origin.position.x;
-  g.origin_y = m.info.origin.position.y;
-  g.cells = m.data;
-  return g;
-}
 }  // namespace
 
 class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
@@ -325,7 +314,7 @@ void AutonomyNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
     try {
       const auto t = tf_buffer_->lookupTransform(base_frame_, msg->header.frame_id, ros::Time(0));
       std::lock_guard<std::mutex> lock(mutex_);
-      laser_mount_ = Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
+      laser_mount_ = poseOf(t);
       have_mount_ = true;
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(10.0, "autonomy: no tf %s <- %s yet: %s", base_frame_.c_str(), msg->header.frame_id.c_str(), e.what());
@@ -495,7 +484,7 @@ std::vector<Pose2D> AutonomyNodelet::teammatePoses() const {
   for (const std::string& frame : teammate_frames_) {
     try {
       const auto t = tf_buffer_->lookupTransform(odom_frame_, frame, ros::Time(0));
-      poses.push_back(Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)});
+      poses.push_back(poseOf(t));
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(10.0, "autonomy: teammate %s not placed (%s); the guard does not see it", frame.c_str(), e.what());
     }
@@ -509,7 +498,7 @@ bool AutonomyNodelet::searchArea(const std::string& frame, SearchArea* area) con
   if (search_area_frame_.empty() || search_area_frame_ == frame) return true;
   try {
     const auto t = tf_buffer_->lookupTransform(frame, search_area_frame_, ros::Time(0));
-    area->frame = Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
+    area->frame = poseOf(t);
     return true;
   } catch (const tf2::TransformException& e) {
     NODELET_WARN_THROTTLE(10.0, "autonomy: search area in %s not placed (%s); searching everywhere",
@@ -524,7 +513,7 @@ GridMap AutonomyNodelet::teamMap(const GridMap& grid, const std::string& frame) 
     if (!m) continue;
     try {
       const auto t = tf_buffer_->lookupTransform(frame, m->header.frame_id, ros::Time(0));
-      fillUnknownFrom(gridOf(*m), Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)}, &team);
+      fillUnknownFrom(gridOf(*m), poseOf(t), &team);
     } catch (const tf2::TransformException& e) {
       NODELET_WARN_THROTTLE(10.0, "autonomy: teammate map %s not placed (%s); its frontiers count", topic.c_str(), e.what());
     }

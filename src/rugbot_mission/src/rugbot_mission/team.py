@@ -68,7 +68,7 @@ class TeamMission:
                                       {r: m.reachable.share(seen[r]) for r, m in zip(self.robots, self.missions)})
         if self.rviz_config:
             first.rviz_config, first.out = self.rviz_config, self.out
-            first.shot_displays = ",".join("Map " + r for r in self.robots)  # as rviz/two_robots.rviz names them
+            first.shot_displays = "Map team"  # as rviz/two_robots.rviz names it
             os.makedirs(os.path.join(self.out, "screenshots"), exist_ok=True)
             first.screenshot("team", block=True)
             card["screenshots"] = ["screenshots/team.png"] if first.shots else []
