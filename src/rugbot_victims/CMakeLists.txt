@@ -62,6 +62,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(${PROJECT_NAME}_tracker_rostest ${catkin_EXPORTED_TARGETS})
   # In the simulator's yellow arena: each victim in view is reported where it is; the decoy is not.
   add_rostest(test/detectors.test)
+  add_rostest(test/victim_merger.test)
   foreach(scenario victim1 victim2 victim3 decoy)
     add_rostest(test/victims_sim_${scenario}.test)
   endforeach()

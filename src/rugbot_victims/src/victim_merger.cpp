@@ -48,6 +48,15 @@ void VictimMerger::update(std::size_t robot, const std::vector<Victim>& victims)
   rebuild();
 }
 
+std::vector<VictimMerger::Report> VictimMerger::reportsOf(std::uint32_t id) const {
+  std::vector<Report> reports;
+  if (id == 0 || id > merged_.size()) return reports;
+  for (std::size_t r = 0; r < links_.size(); ++r)
+    for (const Link& l : links_[r])
+      if (l.merged == id - 1) reports.push_back(Report{r, l.robot_id});
+  return reports;
+}
+
 void VictimMerger::rebuild() {
   // Positions, states and the best report follow the robots' latest lists; a merged victim whose
   // reports all left their lists (a restarted tracker) keeps its last place.

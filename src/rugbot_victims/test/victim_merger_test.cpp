@@ -31,6 +31,28 @@ TEST(VictimMerger, OneVictimSeenByTwoRobotsIsOneVictim) {
   EXPECT_EQ(m.victims()[2].id, 3u);
 }
 
+TEST(VictimMerger, TheOperatorsAnswerAboutAMergedVictimGoesToEveryReportBehindIt) {
+  VictimMerger m(2);
+  m.update(0, {at(1, 1.0, 1.0), at(2, 4.0, 0.0)});
+  m.update(1, {at(1, -2.0, 3.0), at(2, 1.2, 1.0)});
+  const auto both = m.reportsOf(1);  // robot 0's victim 1 and robot 1's victim 2
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].robot, 0u);
+  EXPECT_EQ(both[0].id, 1u);
+  EXPECT_EQ(both[1].robot, 1u);
+  EXPECT_EQ(both[1].id, 2u);
+  const auto one = m.reportsOf(3);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].robot, 1u);
+  EXPECT_EQ(one[0].id, 1u);
+  EXPECT_TRUE(m.reportsOf(0).empty());
+  EXPECT_TRUE(m.reportsOf(4).empty());
+  // A restarted tracker's old victims are no longer behind their merged ones.
+  m.update(1, {at(1, 9.0, 9.0)});
+  EXPECT_EQ(m.reportsOf(1).size(), 1u);
+  EXPECT_TRUE(m.reportsOf(3).empty());
+}
+
 TEST(VictimMerger, OneRobotsTwoReportsOfOneVictimAreOne) {
   // Its map drifted: seen again from elsewhere, its tracker made a second victim 0.45 m from the
   // first. The operator wants one marker.

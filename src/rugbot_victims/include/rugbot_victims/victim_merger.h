@@ -35,6 +35,18 @@ class VictimMerger {
   void update(std::size_t robot, const std::vector<Victim>& victims);
 
   const std::vector<MergedVictim>& victims() const { return merged_; }
+
+  /** @brief A robot's own victim: the robot's index and the id in its list. */
+  struct Report {
+    std::size_t robot = 0;
+    std::uint32_t id = 0;
+  };
+  /**
+   * @brief The robots' victims behind merged victim `id`, where the operator's answer about it
+   * goes: each robot's tracker keeps the state, and the merged list follows. None for an
+   * unknown id.
+   */
+  std::vector<Report> reportsOf(std::uint32_t id) const;
   std::size_t robots() const { return reports_.size(); }
 
  private:

@@ -9,6 +9,7 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rugbot_common/guarded_callback.h>
+#include <rugbot_msgs/ConfirmVictim.h>
 #include <rugbot_msgs/VictimArray.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
@@ -30,6 +31,8 @@ class VictimMergerNodelet : public nodelet::Nodelet {
   /** Moves each robot's latest unmerged list into frame_ and merges it (a list waits while tf lacks its frame). */
   void merge();  // caller holds mutex_
   void publish();  // caller holds mutex_
+  /** The operator's answer about a merged victim, passed to each robot that reported it. */
+  bool confirmCb(rugbot_msgs::ConfirmVictim::Request& req, rugbot_msgs::ConfirmVictim::Response& res);
 
   std::string frame_ = "world";
   std::vector<std::string> robots_;
@@ -38,6 +41,7 @@ class VictimMergerNodelet : public nodelet::Nodelet {
   std::vector<bool> placed_;  // the robot's latest list has been merged
   ros::Publisher victims_pub_, markers_pub_;
   ros::Timer retry_timer_;
+  ros::ServiceServer confirm_srv_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::mutex mutex_;
@@ -85,6 +89,7 @@ void VictimMergerNodelet::onInit() {
     std::lock_guard<std::mutex> lock(mutex_);
     merge();
   }));
+  confirm_srv_ = nh.advertiseService("victims/confirm", &VictimMergerNodelet::confirmCb, this);
   NODELET_INFO("victim_merger: merging the victims of %zu robots in %s", robots_.size(), frame_.c_str());
 }
 
@@ -121,6 +126,42 @@ void VictimMergerNodelet::merge() {
     changed = true;
   }
   if (changed) publish();
+}
+
+bool VictimMergerNodelet::confirmCb(rugbot_msgs::ConfirmVictim::Request& req,
+                                    rugbot_msgs::ConfirmVictim::Response& res) {
+  std::vector<VictimMerger::Report> reports;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    reports = merger_->reportsOf(req.id);
+  }
+  if (reports.empty()) {
+    res.message = "no merged victim " + std::to_string(req.id);
+    return true;
+  }
+  // Each robot's tracker keeps the state; its next list brings the answer into the merged one.
+  // The calls go to other processes, so this queue is free for their lists meanwhile.
+  std::string done, failed;
+  for (const VictimMerger::Report& r : reports) {
+    rugbot_msgs::ConfirmVictim c;
+    c.request.id = r.id;
+    c.request.accept = req.accept;
+    ros::ServiceClient client =
+        getNodeHandle().serviceClient<rugbot_msgs::ConfirmVictim>(robots_[r.robot] + "/victims/confirm");
+    const std::string what = robots_[r.robot] + "'s " + std::to_string(r.id);
+    if (!client.call(c))
+      failed += (failed.empty() ? "" : "; ") + what + ": no answer from " + client.getService();
+    else if (!c.response.success)
+      failed += (failed.empty() ? "" : "; ") + what + ": " + c.response.message;
+    else
+      done += (done.empty() ? "" : ", ") + what;
+  }
+  res.success = failed.empty();
+  // e.g. "merged victim 1 confirmed (robot1's 1, robot2's 2)"
+  res.message = "merged victim " + std::to_string(req.id) + (req.accept ? " confirmed" : " rejected") +
+                (done.empty() ? "" : " (" + done + ")") + (failed.empty() ? "" : "; not by " + failed);
+  NODELET_INFO("victim_merger: %s", res.message.c_str());
+  return true;
 }
 
 void VictimMergerNodelet::publish() {
