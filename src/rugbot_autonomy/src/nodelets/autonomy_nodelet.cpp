@@ -37,7 +37,7 @@
 #include "rugbot_autonomy/shared_map.h"
 #include "rugbot_autonomy/supervisor.h"
 #include "rugbot_perception/conversions.h"
-#include "grid_msg.h"
+#include "msg_conversions.h"
 
 namespace rugbot_autonomy {
 

@@ -16,7 +16,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "rugbot_autonomy/shared_map.h"
-#include "grid_msg.h"
+#include "msg_conversions.h"
 
 namespace rugbot_autonomy {
 

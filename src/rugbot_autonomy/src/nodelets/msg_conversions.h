@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// nav_msgs/OccupancyGrid <-> GridMap, for the nodelets of this package.
+// Messages <-> this package's core types, for its nodelets: grids and planar poses.
 #pragma once
 
 #include <geometry_msgs/TransformStamped.h>
