@@ -60,14 +60,17 @@ class MergerConfirm(unittest.TestCase):
         pubs["robot1"].publish(detection("robot1/map", 1.0, 1.0))
         pubs["robot1"].publish(detection("robot1/map", -3.0, 0.0))
         pubs["robot2"].publish(detection("robot2/map", 1.1, 1.05))
-        self.wait_for("two merged victims, the first from both robots",
-                      lambda l: "/victims" in l and len(l["/victims"].victims) == 2)
+        # Two merged victims, the first at the mean of both robots' places (0.975, 1.05). robot1's
+        # list alone also makes two, with the first at (1.0, 1.0): wait for robot2's to join.
+        def joined(v):
+            return abs(v.position.x - 0.975) < 0.01 and abs(v.position.y - 1.05) < 0.01
+        self.wait_for("two merged victims, the first from both robots", lambda l: "/victims" in l and len(
+            l["/victims"].victims) == 2 and any(joined(v) for v in l["/victims"].victims))
         with self.lock:
-            merged = {v.id: v for v in self.lists["/victims"].victims}
-        both = min(merged.values(), key=lambda v: abs(v.position.x - 1.0) + abs(v.position.y - 1.0))
-        alone = [v for v in merged.values() if v.id != both.id][0]
-        self.assertAlmostEqual(both.position.x, 0.975, delta=0.05)
-        self.assertAlmostEqual(both.position.y, 1.05, delta=0.05)
+            merged = self.lists["/victims"].victims
+        both = next(v for v in merged if joined(v))
+        alone = next(v for v in merged if v.id != both.id)
+        self.assertAlmostEqual(alone.position.x, -3.0, delta=1e-6)
 
         rospy.wait_for_service("/victims/confirm", 10)
         confirm = rospy.ServiceProxy("/victims/confirm", ConfirmVictim)
