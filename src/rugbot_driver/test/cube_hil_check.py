@@ -70,17 +70,24 @@ class CubeHil(unittest.TestCase):
         # Up to speed first: how long that takes from a cold start depends on the machine (CI once
         # measured 0.25-0.31 m in the first 2 s where this machine gives 0.53 m), so it gets a
         # bound of its own, and the distance is measured at speed.
+        # The speed must hold for 0.5 s (sim): a body settling after its spawn can move faster than
+        # that for a moment, and once such a moment let the 2 s drive begin from a standstill
+        # (0.18 m travelled, the test ending at sim time 3.3 s).
         t_start = rospy.Time.now().to_sec()
         end = t_start + 5.0
+        fast_since = None
         while rospy.Time.now().to_sec() < end and not rospy.is_shutdown():
             self.pub.publish(TrackCommand(left=0.3, right=0.3))
             with self.lock:
                 speed = math.hypot(self.truth.twist.twist.linear.x, self.truth.twist.twist.linear.y)
-            if speed > 0.25:
+            now = rospy.Time.now().to_sec()
+            fast_since = (fast_since or now) if speed > 0.25 else None
+            if fast_since is not None and now - fast_since >= 0.5:
                 break
             time.sleep(0.05)
-        rospy.loginfo("hil: up to 0.25 m/s after %.2f s (sim)", rospy.Time.now().to_sec() - t_start)
-        self.assertGreater(speed, 0.25, "the robot did not follow track_cmd within 5 s (sim)")
+        rospy.loginfo("hil: at 0.25 m/s for 0.5 s after %.2f s (sim)", rospy.Time.now().to_sec() - t_start)
+        self.assertTrue(fast_since is not None and speed > 0.25,
+                        "the robot did not follow track_cmd within 5 s (sim): %.2f m/s" % speed)
         x0, y0, yaw0, ox0, oyaw0 = self.snapshot()
         self.drive(0.3, 0.3, 2.0)
         x1, y1, yaw1, ox1, oyaw1 = self.snapshot()
