@@ -140,7 +140,8 @@ bool VictimMergerNodelet::confirmCb(rugbot_msgs::ConfirmVictim::Request& req,
     return true;
   }
   // Each robot's tracker keeps the state; its next list brings the answer into the merged one.
-  // The calls go to other processes, so this queue is free for their lists meanwhile.
+  // The trackers run in other processes, so these calls never wait on this nodelet's queue; the
+  // lists they send meanwhile are merged once this callback returns.
   std::string done, failed;
   for (const VictimMerger::Report& r : reports) {
     rugbot_msgs::ConfirmVictim c;
