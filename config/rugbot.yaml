@@ -170,6 +170,17 @@ autonomy:                   # rugbot_autonomy/autonomy
     relearn_speed: 0.1      # [m/s] and when the behaviour's command is refused, a straight creep (not towards a ditch)
     stuck_after: 2.0        # [s] the guard holding the robot (nothing, or under 2 cm/s), or an interruptible
                             # behaviour standing still, this long raises Stuck
+    victim_radius: 0.4      # [m] found victims (not rejected) are kept off as discs this wide (0: off)
+    # What lies below the front laser's plane (a victim not yet found, a low box): the SwissRanger's
+    # points on steep surfaces between these heights, remembered beside the scans. "" turns it off.
+    depth_cloud: swissranger/points
+    depth_horizontal_fov: 0.829   # [rad] the camera's view: a newer cloud drops older points only within it
+    depth_vertical_fov: 0.691
+    depth_min_range: 0.3          # [m]
+    obstacle_min_height: 0.17     # [m] above the 15 cm steps the flippers climb
+    obstacle_max_height: 0.50     # [m] the body's height
+    obstacle_min_rise: 0.06       # [m] steepness is judged over this rise, above the depth noise
+    obstacle_max_run: 1.0         # [m run per m rise] steeper than 45 deg is an obstacle; a 15 deg ramp runs 3.7
   planner:                  # the motion planner thread, on `map` (frontier exploration)
     period: 3.0             # [s] PlannerTimer is raised this long after the planner last ran
     occupied_threshold: 50  # [%]

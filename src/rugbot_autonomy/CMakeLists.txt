@@ -6,7 +6,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS rugbot_common
-  roscpp nodelet pluginlib rugbot_msgs rugbot_perception sensor_msgs std_srvs nav_msgs tf2 tf2_ros)
+  roscpp nodelet pluginlib rugbot_msgs rugbot_perception sensor_msgs std_srvs nav_msgs tf2 tf2_ros tf2_eigen
+  pcl_conversions)
+# The guard's depth obstacles use perception's cloud filter (PCL, Eigen) in the nodelet.
+find_package(PCL REQUIRED COMPONENTS common)
+find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -43,8 +47,9 @@ target_include_directories(${PROJECT_NAME}_behaviours PRIVATE include ${catkin_I
 target_link_libraries(${PROJECT_NAME}_behaviours ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
 add_library(${PROJECT_NAME}_nodelets src/nodelets/autonomy_nodelet.cpp src/nodelets/team_map_nodelet.cpp)
-target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS}
+  ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${PCL_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
 #############

@@ -19,6 +19,8 @@
   <depend>nav_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <depend>pcl_conversions</depend>
   <build_depend>pluginlib</build_depend>
   <exec_depend>pluginlib</exec_depend>
   <test_depend>rostest</test_depend>

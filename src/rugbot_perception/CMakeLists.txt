@@ -30,6 +30,7 @@ add_library(${PROJECT_NAME}_core
   src/inclined_laser_hazards.cpp
   src/victim_flags.cpp
   src/disc_obstacles.cpp
+  src/steep_obstacles.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
@@ -65,7 +66,8 @@ if(CATKIN_ENABLE_TESTING)
     test/stuck_attitude_test.cpp
     test/rep117_safety_test.cpp
     test/inclined_laser_hazards_test.cpp
-    test/disc_obstacles_test.cpp)
+    test/disc_obstacles_test.cpp
+    test/steep_obstacles_test.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)
 
   catkin_add_gtest(${PROJECT_NAME}_octomap_test test/octomap_inserter_test.cpp test/cloud_filter_test.cpp)

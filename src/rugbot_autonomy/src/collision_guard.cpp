@@ -10,8 +10,10 @@ namespace rugbot_autonomy {
 void CollisionGuardParams::validate() const {
   if (!(min_x < max_x && min_y < max_y && margin >= 0.0 && horizon > 0.0 && step > 0.0 && step <= horizon &&
         memory > 0.0 && memory_distance > 0.0 && max_range > 0.0 && drift >= 0.0 && relearn_distance >= 0.0 &&
-        relearn_radius > 0.0 && relearn_speed > 0.0 && teammate_margin >= 0.0))
+        relearn_radius > 0.0 && relearn_speed > 0.0 && teammate_margin >= 0.0 && victim_radius >= 0.0 &&
+        laser_overlap >= 0.0))
     throw std::invalid_argument("guard: footprint min < max, margin >= 0, drift >= 0, teammate_margin >= 0, "
+                                "victim_radius >= 0, laser_overlap >= 0, "
                                 "0 < step <= horizon, relearn_distance >= 0, memory, memory_distance, max_range, "
                                 "relearn_radius and relearn_speed > 0");
 }
@@ -28,17 +30,15 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
     forward_ += std::max(0.0, dx * std::cos(laser.yaw) + dy * std::sin(laser.yaw));
   }
   last_laser_ = laser;
+  last_scan_ = scan;
   have_laser_ = true;
-  // A robot held still (blocked, waiting for the operator) keeps what it saw: expiry is by travel,
-  // with a time bound.
-  while (!scans_.empty() && (time - scans_.front().time > params_.memory || time < scans_.front().time ||
-                             odometer_ - scans_.front().odometer > params_.memory_distance))
-    scans_.pop_front();
+  expire(time);
   // Older points where this scan looks (and keeps points) are superseded by it: pruned once here,
   // not every cycle.
   const double fov_min = scan.angle_min,
                fov_max = scan.angle_min + scan.angle_increment * static_cast<double>(scan.ranges.size());
   for (Memory& old : scans_) {
+    if (old.depth) continue;  // the laser's plane is 0.4 m up: it cannot vouch for what lies lower
     std::size_t kept = 0;
     for (std::size_t k = 0; k < old.x.size(); ++k) {
       double sx, sy;
@@ -69,6 +69,69 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
   scans_.push_back(std::move(m));
 }
 
+void CollisionGuard::expire(double time) {
+  // A robot held still (blocked, waiting for the operator) keeps what it saw: expiry is by travel,
+  // with a time bound. Memories are in arrival order; scans and clouds stamp alike.
+  while (!scans_.empty() && (time - scans_.front().time > params_.memory || time < scans_.front().time ||
+                             odometer_ - scans_.front().odometer > params_.memory_distance))
+    scans_.pop_front();
+}
+
+bool DepthView::sees(const rugbot_perception::Point3& p, double max_range) const {
+  double lx, ly;
+  toLocal(pose, p.x, p.y, &lx, &ly);
+  const double dz = p.z - z, c = std::cos(pitch), s = std::sin(pitch);
+  // Into the camera's frame: undo the pitch about its y axis.
+  const double cx = c * lx - s * dz, cz = s * lx + c * dz;
+  const double range2 = lx * lx + ly * ly + dz * dz;
+  return cx > 0.0 && std::abs(ly) <= cx * std::tan(0.5 * horizontal_fov) &&
+         std::abs(cz) <= cx * std::tan(0.5 * vertical_fov) && range2 >= min_range * min_range &&
+         lx * lx + ly * ly <= max_range * max_range;
+}
+
+void CollisionGuard::addObstacles(const std::vector<rugbot_perception::Point3>& points, const DepthView& view,
+                                  double time) {
+  expire(time);
+  for (Memory& old : scans_) {
+    if (!old.depth) continue;
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < old.x.size(); ++k) {
+      if (view.sees(rugbot_perception::Point3{old.x[k], old.y[k], old.z[k]}, params_.max_range)) continue;
+      old.x[kept] = old.x[k];
+      old.y[kept] = old.y[k];
+      old.z[kept] = old.z[k];
+      ++kept;
+    }
+    old.x.resize(kept);
+    old.y.resize(kept);
+    old.z.resize(kept);
+  }
+  Memory m;
+  m.time = time;
+  m.odometer = odometer_;
+  m.depth = true;
+  const rugbot_perception::LaserScan& scan = last_scan_;
+  // Whether the latest scan's beam towards (x, y) ends at it: a wall the laser keeps fresh itself.
+  auto laserSees = [&](double x, double y) {
+    if (!have_laser_ || scan.ranges.empty() || !(scan.angle_increment > 0.0f)) return false;
+    double lx, ly;
+    toLocal(last_laser_, x, y, &lx, &ly);
+    const long i = std::lround((std::atan2(ly, lx) - scan.angle_min) / scan.angle_increment);
+    if (i < 0 || i >= static_cast<long>(scan.ranges.size())) return false;
+    const float d = scan.distance(static_cast<std::size_t>(i));
+    return std::isfinite(d) && d <= std::hypot(lx, ly) + params_.laser_overlap;
+  };
+  for (const rugbot_perception::Point3& p : points) {
+    const double dx = p.x - view.pose.x, dy = p.y - view.pose.y;
+    if (!std::isfinite(dx) || !std::isfinite(dy) || dx * dx + dy * dy > params_.max_range * params_.max_range) continue;
+    if (laserSees(p.x, p.y)) continue;
+    m.x.push_back(p.x);
+    m.y.push_back(p.y);
+    m.z.push_back(p.z);
+  }
+  scans_.push_back(std::move(m));
+}
+
 void CollisionGuard::forget() {
   scans_.clear();
   relearn_until_ = forward_ + params_.relearn_distance;
@@ -88,6 +151,16 @@ std::size_t CollisionGuard::points() const {
   std::size_t n = 0;
   for (const Memory& m : scans_) n += m.x.size();
   return n;
+}
+
+std::vector<rugbot_perception::Point3> CollisionGuard::obstacles() const {
+  std::vector<rugbot_perception::Point3> out;
+  constexpr double kLaserPlane = 0.4;  // [m] scan points carry no height; the front laser's
+  for (const Memory& m : scans_)
+    for (std::size_t k = 0; k < m.x.size(); ++k) out.push_back({m.x[k], m.y[k], m.depth ? m.z[k] : kLaserPlane});
+  for (std::size_t k = 0; k < mate_x_.size(); ++k) out.push_back({mate_x_[k], mate_y_[k], 0.0});
+  for (std::size_t k = 0; k < victim_x_.size(); ++k) out.push_back({victim_x_[k], victim_y_[k], 0.0});
+  return out;
 }
 
 namespace {
@@ -131,6 +204,7 @@ std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, dou
     for (std::size_t k = 0; k < mem.x.size(); ++k) consider(mem.x[k], mem.y[k], drift);
   }
   for (std::size_t k = 0; k < mate_x_.size(); ++k) consider(mate_x_[k], mate_y_[k], p.teammate_margin);
+  for (std::size_t k = 0; k < victim_x_.size(); ++k) consider(victim_x_[k], victim_y_[k], 0.0);
   // A hair less than the gap, so that the pose itself is clear and keeping the distance is too.
   constexpr double kHair = 1e-3;
   auto shrink = [](double g) { return std::max(0.0, g - kHair); };
@@ -169,6 +243,21 @@ void CollisionGuard::setTeammates(const std::vector<Pose2D>& poses) {
       add(p.max_x, y);
     }
   }
+}
+
+void CollisionGuard::setVictims(const std::vector<rugbot_perception::Point3>& positions) {
+  victim_x_.clear();
+  victim_y_.clear();
+  const double r = params_.victim_radius;
+  if (r <= 0.0) return;
+  // Each disc's outline every 5 cm or so: the body's box is what the arc is checked against.
+  const int n = std::max(8, static_cast<int>(std::ceil(2.0 * M_PI * r / 0.05)));
+  for (const rugbot_perception::Point3& v : positions)
+    for (int i = 0; i < n; ++i) {
+      const double a = 2.0 * M_PI * i / n;
+      victim_x_.push_back(v.x + r * std::cos(a));
+      victim_y_.push_back(v.y + r * std::sin(a));
+    }
 }
 
 bool CollisionGuard::withinTrail(const Trail& trail, const Pose2D& pose, double v, double w) const {

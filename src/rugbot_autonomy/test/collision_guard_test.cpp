@@ -278,3 +278,93 @@ TEST(CollisionGuard, RejectsBadRelearnParameters) {
   p.relearn_distance = -0.1;
   EXPECT_THROW(CollisionGuard{p}, std::invalid_argument);
 }
+
+namespace {
+/** The SwissRanger's view from a robot at `base` (odom): 0.24 m ahead, 0.27 m up, 0.17 rad down. */
+DepthView swissranger(const Pose2D& base) {
+  DepthView v;
+  v.pose = Pose2D{base.x + 0.24 * std::cos(base.yaw), base.y + 0.24 * std::sin(base.yaw), base.yaw};
+  v.z = 0.27;
+  v.pitch = 0.17;
+  return v;
+}
+/** A lying victim's side: steep points at x = `x` (odom), y in +-0.25, 0.17..0.25 m up. */
+std::vector<rugbot_perception::Point3> victimSide(double x) {
+  std::vector<rugbot_perception::Point3> pts;
+  for (double y = -0.25; y <= 0.25; y += 0.02)
+    for (double z = 0.17; z <= 0.25; z += 0.02) pts.push_back(rugbot_perception::Point3{x, y, z});
+  return pts;
+}
+}  // namespace
+
+TEST(CollisionGuard, AVictimBelowTheLaserSeenByTheDepthCameraStopsTheRobot) {
+  CollisionGuard guard;
+  TrackGeometry g;
+  const Pose2D pose{0.0, 0.0, 0.0};
+  guard.addScan(emptyScan(), Pose2D{0.2, 0.0, 0.0}, 0.0);  // the front laser sees over it
+  EXPECT_TRUE(guard.safe(g.command(0.4, 0.0), pose));
+  guard.addObstacles(victimSide(0.75), swissranger(pose), 0.1);
+  EXPECT_GT(guard.points(), 0u);
+  EXPECT_FALSE(guard.safe(g.command(0.4, 0.0), pose)) << "0.19 m ahead of the flippers, 0.24 m of travel in 0.6 s";
+  EXPECT_TRUE(guard.safe(g.command(-0.3, 0.0), pose)) << "backing away is free";
+  // The laser's next scan sees nothing at its height there, and does not erase what lies lower.
+  guard.addScan(emptyScan(), Pose2D{0.2, 0.0, 0.0}, 0.2);
+  EXPECT_FALSE(guard.safe(g.command(0.4, 0.0), pose));
+}
+
+TEST(CollisionGuard, ANewerDepthViewDropsOldDepthPointsWhereItLooksAndKeepsThoseItCannotSee) {
+  CollisionGuard guard;
+  TrackGeometry g;
+  const Pose2D pose{0.0, 0.0, 0.0};
+  // 1 m ahead the camera's view is 0.67 m wide: the whole side is in it.
+  guard.addObstacles(victimSide(1.0), swissranger(pose), 0.0);
+  ASSERT_FALSE(guard.safe(g.command(0.8, 0.0), pose));
+  // The victim moved away (or was a phantom): the camera looks there again and sees nothing.
+  guard.addObstacles({}, swissranger(pose), 0.2);
+  EXPECT_EQ(guard.points(), 0u);
+  EXPECT_TRUE(guard.safe(g.command(0.8, 0.0), pose));
+  // A box beside the robot, seen before it turned away: out of the camera's view now, so kept.
+  guard.addObstacles(victimSide(0.75), swissranger(pose), 0.3);
+  const std::size_t seen = guard.points();
+  guard.addObstacles({}, swissranger(Pose2D{0.0, 0.0, M_PI / 2}), 0.4);
+  EXPECT_EQ(guard.points(), seen);
+  // Nearer than the camera's minimum range it measures nothing either: also kept.
+  DepthView close = swissranger(Pose2D{0.6, 0.0, 0.0});
+  EXPECT_FALSE(close.sees(rugbot_perception::Point3{0.75, 0.0, 0.2}, 1.5));
+  EXPECT_TRUE(swissranger(pose).sees(rugbot_perception::Point3{0.75, 0.0, 0.2}, 1.5));
+  EXPECT_FALSE(swissranger(pose).sees(rugbot_perception::Point3{0.75, 0.0, 1.2}, 1.5)) << "above its view";
+}
+
+TEST(CollisionGuard, AFoundVictimBehindStopsReversingIntoItWhereNoSensorLooks) {
+  CollisionGuard guard;
+  TrackGeometry g;
+  const Pose2D pose{0.0, 0.0, 0.0};
+  guard.addScan(emptyScan(), Pose2D{0.2, 0.0, 0.0}, 0.0);
+  // A victim 0.8 m behind base_link: its disc (0.4 m) is 0.1 m behind the tail (-0.30).
+  guard.setVictims({rugbot_perception::Point3{-0.8, 0.0, 0.0}});
+  EXPECT_FALSE(guard.safe(g.command(-0.3, 0.0), pose)) << "0.18 m of reversing in 0.6 s";
+  EXPECT_TRUE(guard.safe(g.command(0.3, 0.0), pose));
+  EXPECT_EQ(guard.points(), 0u) << "victims are not remembered points";
+  guard.setVictims({});
+  EXPECT_TRUE(guard.safe(g.command(-0.3, 0.0), pose));
+  CollisionGuardParams p;
+  p.victim_radius = -0.1;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+TEST(CollisionGuard, DepthPointsOnAWallTheLaserSeesAreLeftToTheLaser) {
+  CollisionGuard guard;
+  const Pose2D pose{0.0, 0.0, 0.0};
+  // A wall 0.8 m to the left (y = 0.8), which both the laser and the camera see.
+  guard.addScan(wallScan(Pose2D{0.2, 0.0, 0.0}, 0.8), Pose2D{0.2, 0.0, 0.0}, 0.0);
+  const std::size_t laser_points = guard.points();
+  std::vector<rugbot_perception::Point3> wall;
+  for (double x = 0.6; x <= 1.2; x += 0.05) wall.push_back(rugbot_perception::Point3{x, 0.8, 0.3});
+  DepthView left = swissranger(pose);
+  left.pose.yaw = 0.9;  // looking at the wall
+  guard.addObstacles(wall, left, 0.1);
+  EXPECT_EQ(guard.points(), laser_points) << "the laser keeps the wall fresh; the camera's copy would only drift";
+  // A victim 0.3 m short of the same wall is below the laser's plane: its beam passes over it.
+  guard.addObstacles({rugbot_perception::Point3{0.9, 0.5, 0.2}}, left, 0.2);
+  EXPECT_EQ(guard.points(), laser_points + 1);
+}

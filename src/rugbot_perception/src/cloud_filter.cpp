@@ -13,6 +13,7 @@ void CloudFilterParams::validate() const {
   if (!(jump_abs > 0.0 && jump_rel >= 0.0)) throw std::invalid_argument("cloud filter: need jump_abs > 0, jump_rel >= 0");
   if (min_support < 0 || min_support > 8) throw std::invalid_argument("cloud filter: min_support must be 0..8");
   if (!(voxel >= 0.0)) throw std::invalid_argument("cloud filter: voxel must be >= 0 (0: off)");
+  if (keep_organised && voxel > 0.0) throw std::invalid_argument("cloud filter: keep_organised needs voxel 0");
 }
 
 CloudFilter::CloudFilter(const CloudFilterParams& params) : params_(params) { params_.validate(); }
@@ -42,12 +43,20 @@ void CloudFilter::filter(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eige
     }
   }
   pcl::PointCloud<pcl::PointXYZ> kept;
+  const pcl::PointXYZ removed(NAN, NAN, NAN);
   kept.reserve(cloud.size());
   const float jump_abs = static_cast<float>(params_.jump_abs), jump_rel = static_cast<float>(params_.jump_rel);
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const float r = range_[static_cast<std::size_t>(v) * w + u];
-      if (std::isnan(r)) continue;
+      // In an organised output every pixel has its place; `drop` fills it with NaN.
+      auto drop = [&] {
+        if (params_.keep_organised) kept.push_back(removed);
+      };
+      if (std::isnan(r)) {
+        drop();
+        continue;
+      }
       int support = 0;
       const float jump = jump_abs + jump_rel * r;
       for (int dv = -1; dv <= 1; ++dv)
@@ -58,12 +67,14 @@ void CloudFilter::filter(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eige
         }
       if (support < params_.min_support) {
         ++stats.unsupported;
+        drop();
         continue;
       }
       const pcl::PointXYZ& p = cloud[static_cast<std::size_t>(v) * w + u];
       const Eigen::Vector3f q(p.x, p.y, p.z);
       if (params_.body.contains(sensor_to_base * q)) {
         ++stats.body;
+        drop();
         continue;
       }
       const Eigen::Vector3f t = sensor_to_target * q;
@@ -77,10 +88,17 @@ void CloudFilter::filter(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eige
   } else {
     out->swap(kept);
   }
-  out->width = static_cast<uint32_t>(out->size());
-  out->height = 1;
-  out->is_dense = true;
-  stats.output = out->size();
+  if (params_.keep_organised) {
+    out->width = static_cast<uint32_t>(w);
+    out->height = static_cast<uint32_t>(h);
+    out->is_dense = false;
+    stats.output = stats.input - stats.invalid - stats.range - stats.unsupported - stats.body;
+  } else {
+    out->width = static_cast<uint32_t>(out->size());
+    out->height = 1;
+    out->is_dense = true;
+    stats.output = out->size();
+  }
   if (stats_out) *stats_out = stats;
 }
 

@@ -38,6 +38,29 @@ TEST(CloudFilter, FlyingPixelsAtADepthEdgeGoSurfacesAndTheirEdgesStay) {
   for (const auto& p : out) EXPECT_GT(std::abs(p.x - 2.0f), 0.5f) << "a flying pixel survived";
 }
 
+TEST(CloudFilter, AnOrganisedOutputKeepsEveryPixelInPlaceAndTheRemovedOnesNaN) {
+  const auto cloud = organised([](int u, int) { return u < 20 ? 1.0f : (u == 20 ? 2.0f : 3.0f); });
+  CloudFilterParams p;
+  p.keep_organised = true;
+  pcl::PointCloud<pcl::PointXYZ> out;
+  CloudFilterStats s;
+  CloudFilter(p).filter(cloud, kFarFromBody, kIdentity, &out, &s);
+  ASSERT_EQ(out.width, 40u);
+  ASSERT_EQ(out.height, 30u);
+  EXPECT_EQ(s.output, 40u * 30u - 30u);
+  for (int v = 0; v < 30; ++v)
+    for (int u = 0; u < 40; ++u) {
+      if (u == 20) {
+        EXPECT_TRUE(std::isnan(out.at(u, v).x)) << "the flying column is removed in place";
+      } else {
+        EXPECT_FLOAT_EQ(out.at(u, v).x, cloud.at(u, v).x);
+        EXPECT_FLOAT_EQ(out.at(u, v).y, cloud.at(u, v).y);
+      }
+    }
+  p.voxel = 0.1;
+  EXPECT_THROW(CloudFilter{p}, std::invalid_argument) << "a voxel grid has no pixels to keep";
+}
+
 TEST(CloudFilter, SpeckleRangeAndInvalidPoints) {
   const auto cloud = organised([](int u, int v) {
     if (u == 10 && v == 10) return 0.7f;        // stereo speckle: a lone depth in a wall

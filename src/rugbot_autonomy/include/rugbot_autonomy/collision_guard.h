@@ -8,6 +8,7 @@
 #include "rugbot_autonomy/behaviour.h"
 #include "rugbot_autonomy/pose2d.h"
 #include "rugbot_autonomy/track_drive.h"
+#include "rugbot_perception/steep_obstacles.h"
 
 namespace rugbot_autonomy {
 
@@ -25,7 +26,26 @@ struct CollisionGuardParams {
   double relearn_radius = 1.0;    ///< [m] and on arcs no tighter than this: the tail swings out little
   double relearn_speed = 0.1;     ///< [m/s] the creep forward that relearns when nothing else may move
   double teammate_margin = 0.15;  ///< [m] another robot's box is grown by this: it moves too
+  double victim_radius = 0.4;     ///< [m] a found victim is kept off as a disc this wide (0: not)
+  /// [m] a depth point the latest scan's beam meets within this of it is the laser's (a wall): only
+  /// what the beam passes over is kept, so the narrow camera's long memory holds no walls.
+  double laser_overlap = 0.15;
   void validate() const;
+};
+
+/**
+ * @brief Where a depth camera was when it took a cloud, and what it can see: the frustum within
+ * which a newer cloud has the say over older obstacle points.
+ */
+struct DepthView {
+  Pose2D pose;                    ///< the camera in odom (its heading)
+  double z = 0.0;                 ///< [m] its height above the ground plane
+  double pitch = 0.0;             ///< [rad] down positive (REP 103)
+  double horizontal_fov = 0.829;  ///< [rad] SwissRanger SR-3000
+  double vertical_fov = 0.691;    ///< [rad]
+  double min_range = 0.3;         ///< [m] nearer, the camera measures nothing
+  /** @brief Whether a point (x, y in odom, z above the ground) lies where this view measures, within `max_range`. */
+  bool sees(const rugbot_perception::Point3& p, double max_range) const;
 };
 
 /**
@@ -35,7 +55,9 @@ struct CollisionGuardParams {
  * body's box along its arc for `horizon`; a command that would touch a point is replaced by the
  * nearest safe one of a few: less turn, then less speed. The memory is in the odometry frame,
  * which drifts as the belts slip, so a point's margin grows with the travel since it was seen
- * (`drift`). A point already within the margin of a
+ * (`drift`). The front laser, 0.4 m up, does not see what lies lower (a victim not yet found, a
+ * low box); a depth camera's steep obstacle points are remembered beside the scans, each source
+ * superseding only its own older points, where it looks now. A point already within the margin of a
  * side shrinks that side's margin to its gap, so the robot may keep its distance from a wall it is
  * scraping past (driving along it, or away) but not close it; only points inside the body itself
  * are ignored (noise, or a touch that only moving away resolves). Where a new scan looks, older
@@ -48,6 +70,12 @@ class CollisionGuard {
 
   /** @brief Remembers a scan taken at `time` [s] with the laser at `laser_in_odom`. */
   void addScan(const rugbot_perception::LaserScan& scan, const Pose2D& laser_in_odom, double time);
+  /**
+   * @brief Remembers a depth camera's obstacle points (x, y in odom, z above the ground) taken at
+   * `time` [s] from `view`; older depth points within its view are dropped, scan points are not.
+   * Points the latest scan sees (its beam ends within `laser_overlap` of them) are left to it.
+   */
+  void addObstacles(const std::vector<rugbot_perception::Point3>& points, const DepthView& view, double time);
   /**
    * @brief Whether `cmd` keeps the body clear of every remembered point, from `pose` (odom).
    * `trail` (optional): the way the robot came; while relearning, a motion that keeps the body
@@ -66,8 +94,19 @@ class CollisionGuard {
    * moves, and behind the robot (Back Off's trail) no laser sees it come.
    */
   void setTeammates(const std::vector<Pose2D>& poses_in_odom);
-  /** @brief Remembered scan points (teammates not counted). */
+  /**
+   * @brief The found victims now (x, y in odom), each kept off as a disc of `victim_radius`: a
+   * victim lies below the front laser, and wherever the depth camera does not look (behind, while
+   * Back Off reverses) nothing else shows it. Replaced at every call, as the map corrects them.
+   */
+  void setVictims(const std::vector<rugbot_perception::Point3>& positions_in_odom);
+  /** @brief Remembered scan and depth points (teammates and victims not counted). */
   std::size_t points() const;
+  /**
+   * @brief Everything the guard keeps the body off now, in odom, for a viewer: remembered scan
+   * points (z 0.4, the laser's plane), depth points (their z), teammates' and victims' outlines (z 0).
+   */
+  std::vector<rugbot_perception::Point3> obstacles() const;
   /**
    * @brief Forgets every remembered scan (after slip the memory may hold the world shifted). Until
    * the laser has driven `relearn_distance` forward, only forward arcs count as safe: reversing or
@@ -108,17 +147,23 @@ class CollisionGuard {
   struct Memory {
     double time;
     double odometer;           ///< [m] the laser's travel when the scan was taken
+    bool depth = false;        ///< a depth camera's points (with z), not a scan's
     std::vector<double> x, y;  ///< odom frame
+    std::vector<double> z;     ///< [m] above the ground; depth points only
   };
+  /** @brief Drops memories too old or too far travelled. */
+  void expire(double time);
   double odometer_ = 0.0;      ///< [m] the laser's travel so far
   double forward_ = 0.0;       ///< [m] the laser's travel so far along its heading, forward only
   double relearn_until_ = 0.0; ///< [m] forward_ at which relearning ends
   bool have_laser_ = false;
   Pose2D last_laser_;
+  rugbot_perception::LaserScan last_scan_;
   CollisionGuardParams params_;
   TrackGeometry geometry_;
   std::deque<Memory> scans_;
   std::vector<double> mate_x_, mate_y_;  ///< the teammates' outlines, odom frame
+  std::vector<double> victim_x_, victim_y_;  ///< the found victims' discs' outlines, odom frame
 };
 
 }  // namespace rugbot_autonomy

@@ -17,6 +17,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
+#include <pcl_conversions/pcl_conversions.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <rugbot_common/guarded_callback.h>
@@ -24,9 +25,12 @@
 #include <rugbot_msgs/AutonomyTrace.h>
 #include <rugbot_msgs/Situation.h>
 #include <rugbot_msgs/TrackCommand.h>
+#include <rugbot_msgs/VictimArray.h>
 #include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
 #include <tf2/utils.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -36,7 +40,10 @@
 #include "rugbot_autonomy/frontier_planner.h"
 #include "rugbot_autonomy/shared_map.h"
 #include "rugbot_autonomy/supervisor.h"
+#include "rugbot_perception/cloud_conversions.h"
+#include "rugbot_perception/cloud_filter.h"
 #include "rugbot_perception/conversions.h"
+#include "rugbot_perception/steep_obstacles.h"
 #include "msg_conversions.h"
 
 namespace rugbot_autonomy {
@@ -96,6 +103,11 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   void loadBehaviours(const ros::NodeHandle& pnh, const std::string& default_name);
   void situationCb(const rugbot_msgs::Situation::ConstPtr& msg);
   void scanCb(const sensor_msgs::LaserScan::ConstPtr& msg);
+  /** A depth cloud: its steep obstacle points (what lies below the laser) go to the guard. */
+  void depthCb(const sensor_msgs::PointCloud2::ConstPtr& msg);
+  void victimsCb(const rugbot_msgs::VictimArray::ConstPtr& msg);
+  /** The found victims (not rejected) in the odometry frame now (if tf places their map). */
+  std::vector<rugbot_perception::Point3> victimPositions() const;
   void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
   void mapCb(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg);
@@ -114,8 +126,9 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   void plannerLoop();
 
   // ROS communication
-  ros::Subscriber situation_sub_, scan_sub_, odom_sub_, map_sub_, teleop_sub_;
-  ros::Publisher cmd_pub_, state_pub_, trace_pub_, path_pub_;
+  ros::Subscriber situation_sub_, scan_sub_, odom_sub_, map_sub_, teleop_sub_, depth_sub_, victims_sub_;
+  ros::Publisher cmd_pub_, state_pub_, trace_pub_, path_pub_, guard_pub_;
+  double guard_published_ = -1e300;  ///< when autonomy/guard_points was last sent [s]
   ros::ServiceServer start_srv_, stop_srv_;
   ros::Timer timer_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
@@ -126,6 +139,12 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   std::string odom_frame_ = "odom", base_frame_ = "base_link";
   FrontierPlannerParams planner_params_;
   CollisionGuardParams guard_params_;
+  std::string depth_cloud_;  ///< the guard's depth camera topic, "" for none
+  DepthView depth_view_;     ///< its field of view; the pose is filled per cloud
+  rugbot_perception::SteepObstacleParams steep_params_;
+  std::unique_ptr<rugbot_perception::CloudFilter> depth_filter_;  ///< depth callback only
+  Eigen::Isometry3f depth_mount_ = Eigen::Isometry3f::Identity();
+  bool have_depth_mount_ = false;  ///< depth callback only
   TrackGeometry geometry_;
   double guard_stuck_after_ = 2.0;  ///< [s] blocked by the guard this long raises Stuck
   std::vector<std::string> teammate_frames_;  ///< other robots' base frames, for the guard and planner
@@ -151,6 +170,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double planner_due_ = 0.0;  ///< when the PlannerTimer flag is next raised [s]
   Pose2D pose_;
   Trail trail_;
+  rugbot_msgs::VictimArray::ConstPtr victims_;  ///< the tracker's latest list
   std::unique_ptr<CollisionGuard> guard_;
   double blocked_since_ = -1.0;  ///< when the guard started to let nothing move; < 0: it does not
   Plan plan_;  ///< the planner thread's latest, copied in under planner_mutex_
@@ -199,6 +219,28 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("guard/relearn_radius", guard_params_.relearn_radius, guard_params_.relearn_radius);
   pnh.param("guard/relearn_speed", guard_params_.relearn_speed, guard_params_.relearn_speed);
   pnh.param("guard/teammate_margin", guard_params_.teammate_margin, guard_params_.teammate_margin);
+  pnh.param("guard/victim_radius", guard_params_.victim_radius, guard_params_.victim_radius);
+  pnh.param("guard/depth_cloud", depth_cloud_, depth_cloud_);
+  pnh.param("guard/depth_horizontal_fov", depth_view_.horizontal_fov, depth_view_.horizontal_fov);
+  pnh.param("guard/depth_vertical_fov", depth_view_.vertical_fov, depth_view_.vertical_fov);
+  pnh.param("guard/depth_min_range", depth_view_.min_range, depth_view_.min_range);
+  pnh.param("guard/obstacle_min_height", steep_params_.min_height, steep_params_.min_height);
+  pnh.param("guard/obstacle_max_height", steep_params_.max_height, steep_params_.max_height);
+  pnh.param("guard/obstacle_min_rise", steep_params_.min_rise, steep_params_.min_rise);
+  pnh.param("guard/obstacle_max_run", steep_params_.max_run, steep_params_.max_run);
+  steep_params_.validate();
+  if (!(depth_view_.horizontal_fov > 0.0 && depth_view_.horizontal_fov < M_PI && depth_view_.vertical_fov > 0.0 &&
+        depth_view_.vertical_fov < M_PI && depth_view_.min_range >= 0.0))
+    throw std::invalid_argument("guard/depth_horizontal_fov and depth_vertical_fov must be in (0, pi) rad, "
+                                "depth_min_range >= 0 m");
+  {
+    // The depth camera's flying pixels and the robot's own flippers go before steepness is judged;
+    // the organised layout stays, for the walk down each column.
+    rugbot_perception::CloudFilterParams fp;
+    fp.max_range = 2.0 * guard_params_.max_range;
+    fp.keep_organised = true;
+    depth_filter_ = std::make_unique<rugbot_perception::CloudFilter>(fp);
+  }
   pnh.param("teammate_frames", teammate_frames_, teammate_frames_);
   pnh.param("search_area", search_area_, search_area_);
   pnh.param("search_area_frame", search_area_frame_, search_area_frame_);
@@ -270,6 +312,7 @@ void AutonomyNodelet::onInit() {
   state_pub_ = nh.advertise<rugbot_msgs::AutonomyState>("autonomy/state", 1, /*latch=*/true);
   trace_pub_ = nh.advertise<rugbot_msgs::AutonomyTrace>("autonomy/trace", 10);
   path_pub_ = nh.advertise<nav_msgs::Path>("autonomy/plan", 1, /*latch=*/true);
+  guard_pub_ = nh.advertise<sensor_msgs::PointCloud2>("autonomy/guard_points", 1);
   situation_sub_ = nh.subscribe<rugbot_msgs::Situation>(
       "situation", 1, guarded("autonomy: situation", &AutonomyNodelet::situationCb, this), ros::VoidConstPtr(),
       ros::TransportHints().tcpNoDelay());
@@ -279,6 +322,12 @@ void AutonomyNodelet::onInit() {
   map_sub_ = nh.subscribe<nav_msgs::OccupancyGrid>("map", 1, guarded("autonomy: map", &AutonomyNodelet::mapCb, this));
   teleop_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>(
       "teleop/track_cmd", 1, guarded("autonomy: teleop/track_cmd", &AutonomyNodelet::teleopCb, this));
+  if (guard_params_.victim_radius > 0.0)
+    victims_sub_ = nh.subscribe<rugbot_msgs::VictimArray>(
+        "victims", 1, guarded("autonomy: victims", &AutonomyNodelet::victimsCb, this));
+  if (!depth_cloud_.empty())
+    depth_sub_ = nh.subscribe<sensor_msgs::PointCloud2>(
+        depth_cloud_, 1, guarded("autonomy: " + depth_cloud_, &AutonomyNodelet::depthCb, this));
   // The teammates' maps: a frontier one of them has mapped past is explored (their maps decide
   // frontiers only; the way is planned on this robot's own map).
   std::vector<std::string> teammate_maps;
@@ -330,6 +379,71 @@ void AutonomyNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
     guard_->addScan(scan_, laser, msg->header.stamp.toSec());
   }
   last_scan_ = ros::Time::now().toSec();
+}
+
+void AutonomyNodelet::depthCb(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  const std::string problem = rugbot_perception::cloudProblem(*msg);
+  if (!problem.empty()) {
+    NODELET_WARN_THROTTLE(10.0, "autonomy: %s refused: %s", depth_cloud_.c_str(), problem.c_str());
+    return;
+  }
+  if (!have_depth_mount_) {
+    try {
+      depth_mount_ = tf2::transformToEigen(tf_buffer_->lookupTransform(base_frame_, msg->header.frame_id, ros::Time(0)))
+                         .cast<float>();
+      have_depth_mount_ = true;
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(10.0, "autonomy: no tf %s <- %s yet: %s", base_frame_.c_str(), msg->header.frame_id.c_str(),
+                            e.what());
+      return;
+    }
+  }
+  // Outside the lock: filtered in base_link (flying pixels and the body gone), then steepness.
+  pcl::PointCloud<pcl::PointXYZ> in, filtered;
+  pcl::fromROSMsg(*msg, in);
+  depth_filter_->filter(in, depth_mount_, depth_mount_, &filtered);
+  std::vector<rugbot_perception::Point3> pts(filtered.size());
+  for (std::size_t i = 0; i < filtered.size(); ++i) pts[i] = {filtered[i].x, filtered[i].y, filtered[i].z};
+  pts = rugbot_perception::steepObstacles(pts, static_cast<int>(filtered.width), static_cast<int>(filtered.height),
+                                          steep_params_);
+  const Eigen::Vector3f mount = depth_mount_.translation();
+  const Eigen::Vector3f axis = depth_mount_.linear().col(0);  // the optical axis in base_link
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!have_pose_) return;
+  const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
+  for (rugbot_perception::Point3& p : pts) p = {pose_.x + c * p.x - s * p.y, pose_.y + s * p.x + c * p.y, p.z};
+  DepthView view = depth_view_;
+  view.pose = Pose2D{pose_.x + c * mount.x() - s * mount.y(), pose_.y + s * mount.x() + c * mount.y(),
+                     normalizeAngle(pose_.yaw + std::atan2(axis.y(), axis.x()))};
+  view.z = mount.z();
+  view.pitch = -std::atan2(axis.z(), std::hypot(axis.x(), axis.y()));
+  guard_->addObstacles(pts, view, msg->header.stamp.toSec());
+}
+
+void AutonomyNodelet::victimsCb(const rugbot_msgs::VictimArray::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  victims_ = msg;
+}
+
+std::vector<rugbot_perception::Point3> AutonomyNodelet::victimPositions() const {
+  std::vector<rugbot_perception::Point3> out;
+  if (!victims_ || victims_->victims.empty()) return out;
+  geometry_msgs::TransformStamped t;
+  try {
+    t = tf_buffer_->lookupTransform(odom_frame_, victims_->header.frame_id, ros::Time(0));
+  } catch (const tf2::TransformException& e) {
+    NODELET_WARN_THROTTLE(10.0, "autonomy: victims not placed (%s); the guard does not see them", e.what());
+    return out;
+  }
+  const Pose2D odom_from_victims = poseOf(t);
+  const double c = std::cos(odom_from_victims.yaw), s = std::sin(odom_from_victims.yaw);
+  for (const rugbot_msgs::Victim& v : victims_->victims) {
+    if (v.state == rugbot_msgs::Victim::DISCARDED) continue;  // the operator said it is no one
+    out.push_back(rugbot_perception::Point3{odom_from_victims.x + c * v.position.x - s * v.position.y,
+                                            odom_from_victims.y + s * v.position.x + c * v.position.y,
+                                            v.position.z});
+  }
+  return out;
 }
 
 void AutonomyNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -552,6 +666,14 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     state->flags_set.push_back(rugbot_perception::flagName(rugbot_perception::Flag::kStuck));
     trace->flags_set = state->flags_set;
   }
+  guard_->setVictims(victimPositions());
+  // What the guard keeps the body off, for rviz: twice a second is enough to look at.
+  std::vector<rugbot_perception::Point3> guard_points;
+  const bool show_guard = guard_pub_.getNumSubscribers() > 0 && now - guard_published_ >= 0.5;
+  if (show_guard) {
+    guard_published_ = now;
+    guard_points = guard_->obstacles();
+  }
   if (mode == Supervisor::Mode::kRunning) {
     BehaviourInput in;
     in.situation = &situation_;
@@ -617,6 +739,7 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     }
   }
   lock.unlock();
+  if (show_guard) guard_pub_.publish(cloudOf(guard_points, odom_frame_, stamp));
   trace->left = static_cast<float>(command.left);
   trace->right = static_cast<float>(command.right);
   trace->flipper = static_cast<float>(command.flipper);

@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Messages <-> this package's core types, for its nodelets: grids and planar poses.
+// Messages <-> this package's core types, for its nodelets: grids, planar poses and point lists.
 #pragma once
 
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2/utils.h>
+
+#include <string>
+#include <vector>
 
 #include "rugbot_autonomy/grid_map.h"
 #include "rugbot_autonomy/pose2d.h"
+#include "rugbot_perception/steep_obstacles.h"
 
 namespace rugbot_autonomy {
 
@@ -40,6 +46,25 @@ inline nav_msgs::OccupancyGrid gridMsg(const GridMap& g, const std_msgs::Header&
 /** A tf transform as the planar pose of its child frame in its parent frame. */
 inline Pose2D poseOf(const geometry_msgs::TransformStamped& t) {
   return Pose2D{t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
+}
+
+/** Points as an unorganised xyz cloud in `frame`. */
+inline sensor_msgs::PointCloud2 cloudOf(const std::vector<rugbot_perception::Point3>& pts, const std::string& frame,
+                                        const ros::Time& stamp) {
+  sensor_msgs::PointCloud2 m;
+  m.header.frame_id = frame;
+  m.header.stamp = stamp;
+  sensor_msgs::PointCloud2Modifier mod(m);
+  mod.setPointCloud2FieldsByString(1, "xyz");
+  mod.resize(pts.size());
+  sensor_msgs::PointCloud2Iterator<float> x(m, "x"), y(m, "y"), z(m, "z");
+  for (const rugbot_perception::Point3& p : pts) {
+    *x = static_cast<float>(p.x);
+    *y = static_cast<float>(p.y);
+    *z = static_cast<float>(p.z);
+    ++x, ++y, ++z;
+  }
+  return m;
 }
 
 }  // namespace rugbot_autonomy

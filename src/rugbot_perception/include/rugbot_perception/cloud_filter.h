@@ -21,6 +21,9 @@ struct CloudFilterParams {
   double jump_rel = 0.03;
   int min_support = 3;
   double voxel = 0.0;       ///< [m] PCL VoxelGrid leaf after the rest (0: off)
+  /// The output keeps the input's rows and columns, a removed point NaN (voxel must be 0): for
+  /// consumers that walk image neighbours (steepObstacles).
+  bool keep_organised = false;
   /// The robot's own body in base_link (flippers and tracks seen by a low camera) is cut out.
   Eigen::AlignedBox3f body{Eigen::Vector3f(-0.30f, -0.32f, -0.05f), Eigen::Vector3f(0.56f, 0.32f, 0.45f)};
   void validate() const;
@@ -34,7 +37,8 @@ struct CloudFilterStats {
 /**
  * The filter chain of a depth sensor's organised cloud (row-major, NaN where nothing returned):
  * range limits, neighbour support (flying pixels, speckle), the robot's body, then an optional
- * PCL voxel grid; the survivors are moved into the target frame (odom or map).
+ * PCL voxel grid; the survivors are moved into the target frame (odom or map), packed or, with
+ * `keep_organised`, in their pixels.
  */
 class CloudFilter {
  public:
