@@ -71,8 +71,10 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
 
 void CollisionGuard::expire(double time) {
   // A robot held still (blocked, waiting for the operator) keeps what it saw: expiry is by travel,
-  // with a time bound. Memories are in arrival order; scans and clouds stamp alike.
-  while (!scans_.empty() && (time - scans_.front().time > params_.memory || time < scans_.front().time ||
+  // with a time bound. Time going back by more than a sensor's lag (a bag replayed from its start)
+  // clears it; a cloud stamped a little before the latest scan does not.
+  constexpr double kLag = 1.0;  // [s]
+  while (!scans_.empty() && (time - scans_.front().time > params_.memory || time < scans_.front().time - kLag ||
                              odometer_ - scans_.front().odometer > params_.memory_distance))
     scans_.pop_front();
 }

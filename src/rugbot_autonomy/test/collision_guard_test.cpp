@@ -368,3 +368,14 @@ TEST(CollisionGuard, DepthPointsOnAWallTheLaserSeesAreLeftToTheLaser) {
   guard.addObstacles({rugbot_perception::Point3{0.9, 0.5, 0.2}}, left, 0.2);
   EXPECT_EQ(guard.points(), laser_points + 1);
 }
+
+TEST(CollisionGuard, ACloudStampedJustBeforeTheLatestScanKeepsTheMemoryTimeGoingBackClearsIt) {
+  CollisionGuard guard;
+  guard.addScan(boxAheadScan(), Pose2D{}, 10.0);
+  const std::size_t seen = guard.points();
+  ASSERT_GT(seen, 0u);
+  guard.addObstacles({}, swissranger(Pose2D{}), 9.95);  // the camera's lag behind the laser
+  EXPECT_EQ(guard.points(), seen);
+  guard.addScan(emptyScan(), Pose2D{0.0, 0.0, M_PI}, 2.0);  // a bag replayed from its start
+  EXPECT_EQ(guard.points(), 0u);
+}
