@@ -138,20 +138,12 @@ class Scenario(unittest.TestCase):
         self.run_autonomy()
         t0 = self.now()
         next_report = t0
-        confirm = rospy.ServiceProxy("victims/confirm", ConfirmVictim)
         answered = set()
         helped = []  # sim times the operator answered a help request by restarting the autonomy
         max_help = rospy.get_param("~max_help", 2)
         while self.now() - t0 < duration:
             self.assert_safe()
-            with self.lock:
-                pending = [v.id for v in self.victims if v.state == Victim.PENDING and v.id not in answered]
-                waiting = self.trace is not None and self.trace.winner == "victim_found"
-            if pending and waiting:  # the operator looks at the pictures and answers
-                self.sim_sleep(3.0)
-                for vid in pending:
-                    confirm(id=vid, accept=True)
-                    answered.add(vid)
+            self.answer_victims(answered)
             with self.lock:
                 stopped, message = self.state.mode == AutonomyState.STOPPED, self.state.message
             if stopped:
@@ -173,7 +165,30 @@ class Scenario(unittest.TestCase):
         self.assertGreater(self.path_length, 15.0, "the robot explored, it did not stand about")
         self.assertGreater(self.winners.get("motion_planner", 0), 0)
         self.assertGreater(self.winners.get("obstacle_avoidance", 0), 0)
+        # A victim found in the last seconds waits for its answer (Victim Found is not interruptible)
+        # before stop and teleop are tried on a driving robot.
+        end = self.now() + 30.0
+        while self.now() < end and not self.driving():
+            self.answer_victims(answered)
+            self.sim_sleep(0.5)
         self.check_stop_and_teleop()
+
+    def driving(self):
+        with self.lock:
+            return bool(self.cmds) and abs(self.cmds[-1][1].left) + abs(self.cmds[-1][1].right) > 0.05
+
+    def answer_victims(self, answered):
+        """The operator's answer while Victim Found waits: he looks at the pictures and confirms."""
+        with self.lock:
+            pending = [v.id for v in self.victims if v.state == Victim.PENDING and v.id not in answered]
+            waiting = self.trace is not None and self.trace.winner == "victim_found"
+        if not (pending and waiting):
+            return
+        self.sim_sleep(3.0)
+        confirm = rospy.ServiceProxy("victims/confirm", ConfirmVictim)
+        for vid in pending:
+            confirm(id=vid, accept=True)
+            answered.add(vid)
 
     def check_stop_and_teleop(self):
         cycle = 0.1  # [s] one autonomy cycle at the Situation's 10 Hz
