@@ -39,20 +39,14 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
                fov_max = scan.angle_min + scan.angle_increment * static_cast<double>(scan.ranges.size());
   for (Memory& old : scans_) {
     if (old.depth) continue;  // the laser's plane is 0.4 m up: it cannot vouch for what lies lower
-    std::size_t kept = 0;
-    for (std::size_t k = 0; k < old.x.size(); ++k) {
+    old.dropWhere([&](std::size_t k) {
       double sx, sy;
       toLocal(laser, old.x[k], old.y[k], &sx, &sy);
       // Only where this scan keeps what it sees (within max_range) does it have the say.
       const bool seen = sx * sx + sy * sy <= params_.max_range * params_.max_range;
       const double bearing = std::atan2(sy, sx);
-      if (seen && bearing >= fov_min && bearing <= fov_max) continue;
-      old.x[kept] = old.x[k];
-      old.y[kept] = old.y[k];
-      ++kept;
-    }
-    old.x.resize(kept);
-    old.y.resize(kept);
+      return seen && bearing >= fov_min && bearing <= fov_max;
+    });
   }
   Memory m;
   m.time = time;
@@ -96,17 +90,9 @@ void CollisionGuard::addObstacles(const std::vector<rugbot_perception::Point3>& 
   expire(time);
   for (Memory& old : scans_) {
     if (!old.depth) continue;
-    std::size_t kept = 0;
-    for (std::size_t k = 0; k < old.x.size(); ++k) {
-      if (view.sees(rugbot_perception::Point3{old.x[k], old.y[k], old.z[k]}, params_.max_range)) continue;
-      old.x[kept] = old.x[k];
-      old.y[kept] = old.y[k];
-      old.z[kept] = old.z[k];
-      ++kept;
-    }
-    old.x.resize(kept);
-    old.y.resize(kept);
-    old.z.resize(kept);
+    old.dropWhere([&](std::size_t k) {
+      return view.sees(rugbot_perception::Point3{old.x[k], old.y[k], old.z[k]}, params_.max_range);
+    });
   }
   Memory m;
   m.time = time;

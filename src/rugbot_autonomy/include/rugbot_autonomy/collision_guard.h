@@ -150,6 +150,21 @@ class CollisionGuard {
     bool depth = false;        ///< a depth camera's points (with z), not a scan's
     std::vector<double> x, y;  ///< odom frame
     std::vector<double> z;     ///< [m] above the ground; depth points only
+    /** @brief Drops the points k for which `drop(k)` holds, keeping the rest in order. */
+    template <class Drop>
+    void dropWhere(Drop drop) {
+      std::size_t kept = 0;
+      for (std::size_t k = 0; k < x.size(); ++k) {
+        if (drop(k)) continue;
+        x[kept] = x[k];
+        y[kept] = y[k];
+        if (depth) z[kept] = z[k];
+        ++kept;
+      }
+      x.resize(kept);
+      y.resize(kept);
+      if (depth) z.resize(kept);
+    }
   };
   /** @brief Drops memories too old or too far travelled. */
   void expire(double time);
