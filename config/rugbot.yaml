@@ -192,6 +192,11 @@ autonomy:                   # rugbot_autonomy/autonomy
     min_goal_distance: 0.5  # [m]
     blacklist_radius: 0.5   # [m]
     blacklist_time: 120.0   # [s] a failed goal is left out this long (0: for ever)
+  search:                   # where the victim cameras have looked; the planner also explores the rest
+    enabled: true           # false: frontiers of the laser map only
+    range: 3.0              # [m] the detectors find a victim this far off
+    fov: 0.785              # [rad] the thermal camera's (every victim is warm; the webcam's is wider)
+    footprint_radius: 0.6   # [m] around the robot counts as looked at
 
 slam:                       # rugbot_mapping/slam
   matching: true            # scan matching and loop closure (false: odometry alone, the baseline)

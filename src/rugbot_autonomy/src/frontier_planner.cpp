@@ -151,8 +151,14 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
         const int k = stack.back();
         stack.pop_back();
         ++size;
-        if (goal < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(goal)]) goal = k;
         const int ci = k % g.width, cj = k / g.width;
+        // The cheapest cell beyond the robot's blind spot: a frontier that reaches up to the robot
+        // (an unsearched room it stands at the edge of) is still a goal, farther in.
+        double cx, cy;
+        g.centreOf(ci, cj, &cx, &cy);
+        if (std::hypot(cx - robot_x, cy - robot_y) >= params_.min_goal_distance &&
+            (goal < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(goal)]))
+          goal = k;
         for (int m = 0; m < 8; ++m) {
           const int ni = ci + kDi[m], nj = cj + kDj[m];
           if (!g.contains(ni, nj)) continue;
@@ -160,10 +166,9 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
           if (!seen[nk] && isFrontier(ni, nj)) seen[nk] = 1, stack.push_back(static_cast<int>(nk));
         }
       }
-      if (static_cast<int>(size) < params_.min_frontier_cells) continue;
+      if (static_cast<int>(size) < params_.min_frontier_cells || goal < 0) continue;
       double gx, gy;
       g.centreOf(goal % g.width, goal / g.width, &gx, &gy);
-      if (std::hypot(gx - robot_x, gy - robot_y) < params_.min_goal_distance) continue;
       ++result.frontiers;
       if (isBlacklisted(gx, gy, time)) {
         ++result.blacklisted;

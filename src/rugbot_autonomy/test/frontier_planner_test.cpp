@@ -8,23 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include "test_grids.h"
+
 using namespace rugbot_autonomy;
 
 namespace {
-/** '#' occupied, '.' free, '?' unknown; row 0 of `rows` is the top (largest y). 0.1 m cells. */
-GridMap draw(const std::vector<std::string>& rows) {
-  GridMap g;
-  g.resolution = 0.1;
-  g.height = static_cast<int>(rows.size());
-  g.width = static_cast<int>(rows[0].size());
-  g.cells.resize(static_cast<std::size_t>(g.width * g.height));
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i) {
-      const char c = rows[static_cast<std::size_t>(g.height - 1 - j)][static_cast<std::size_t>(i)];
-      g.cells[static_cast<std::size_t>(g.index(i, j))] = c == '#' ? 100 : c == '.' ? 0 : -1;
-    }
-  return g;
-}
+using rugbot_autonomy::testing::draw;
 
 FrontierPlannerParams small() {
   FrontierPlannerParams p;
@@ -175,4 +164,22 @@ TEST(FrontierPlanner, NothingToExploreOrNoGridGivesNoPlan) {
   FrontierPlannerParams bad;
   bad.inflation_radius = 0.1;  // below the inscribed radius
   EXPECT_THROW(FrontierPlanner{bad}, std::invalid_argument);
+}
+
+// An unexplored region the robot stands at the edge of (the cameras have not looked east yet):
+// its frontier reaches up to the robot, and its goal is the cheapest cell past the blind spot.
+TEST(FrontierPlanner, AFrontierReachingUpToTheRobotIsAGoalFartherIn) {
+  std::vector<std::string> rows(12, "#" + std::string(20, '.') + "#");
+  rows.front() = rows.back() = std::string(22, '#');
+  const GridMap g = draw(rows);
+  GridMap known = g;
+  for (int j = 1; j <= 10; ++j)
+    for (int i = 7; i <= 20; ++i) known.cells[static_cast<std::size_t>(g.index(i, j))] = -1;
+  FrontierPlanner planner(small());
+  const double rx = 0.65, ry = 0.55;  // cell (6, 5), beside the unexplored cells
+  const FrontierPlan p = planner.plan(g, rx, ry, 0.0, {}, &known);
+  ASSERT_TRUE(p.found);
+  EXPECT_GE(std::hypot(p.goal.x - rx, p.goal.y - ry), small().min_goal_distance);
+  EXPECT_LT(std::hypot(p.goal.x - rx, p.goal.y - ry), 0.35) << "the nearest such cell";
+  EXPECT_GE(p.goal.x, rx - 1e-9) << "on the unexplored side";
 }

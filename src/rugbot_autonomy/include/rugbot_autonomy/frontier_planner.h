@@ -16,7 +16,7 @@ struct FrontierPlannerParams {
   double inflation_cost = 4.0;    ///< extra cost per metre right at inscribed_radius, falling to 0
   double escape_radius = 0.5;     ///< [m] around the robot, inscribed cells are passable (to get out)
   int min_frontier_cells = 6;     ///< smaller frontiers are noise
-  double min_goal_distance = 0.5; ///< [m] frontiers this near the robot are its own blind spot
+  double min_goal_distance = 0.5; ///< [m] frontier cells this near the robot are its own blind spot, never goals
   double blacklist_radius = 0.5;  ///< [m] around a failed goal no frontier is chosen
   double blacklist_time = 120.0;  ///< [s] for this long (0: for ever): the map, the robot's place and the way there change
   double teammate_radius = 3.0;   ///< [m] a frontier this near another robot is its to explore...

@@ -38,6 +38,7 @@
 #include "rugbot_autonomy/behaviour_selector.h"
 #include "rugbot_autonomy/collision_guard.h"
 #include "rugbot_autonomy/frontier_planner.h"
+#include "rugbot_autonomy/search_coverage.h"
 #include "rugbot_autonomy/shared_map.h"
 #include "rugbot_autonomy/supervisor.h"
 #include "rugbot_perception/cloud_conversions.h"
@@ -138,6 +139,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double rate_ = 10.0, stale_timeout_ = 0.5, planner_period_ = 3.0;
   std::string odom_frame_ = "odom", base_frame_ = "base_link";
   FrontierPlannerParams planner_params_;
+  bool search_ = true;  ///< the planner also goes where the victim cameras have not looked
+  SearchCoverageParams search_params_;
   CollisionGuardParams guard_params_;
   std::string depth_cloud_;  ///< the guard's depth camera topic, "" for none
   DepthView depth_view_;     ///< its field of view; the pose is filled per cloud
@@ -170,6 +173,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double planner_due_ = 0.0;  ///< when the PlannerTimer flag is next raised [s]
   Pose2D pose_;
   Trail trail_;
+  std::vector<Pose2D> views_;  ///< camera poses (odometry) since the planner last took them
+  Pose2D last_view_;
   rugbot_msgs::VictimArray::ConstPtr victims_;  ///< the tracker's latest list
   std::unique_ptr<CollisionGuard> guard_;
   double blocked_since_ = -1.0;  ///< when the guard started to let nothing move; < 0: it does not
@@ -183,6 +188,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   bool shutting_down_ = false;
   nav_msgs::OccupancyGrid::ConstPtr pending_map_;
   std::unique_ptr<FrontierPlanner> planner_;
+  std::unique_ptr<SearchCoverage> coverage_;  ///< planner thread only
   Plan latest_plan_;
   Transform2D odom_from_map_;  ///< of the latest plan
 };
@@ -206,6 +212,12 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("planner/teammate_radius", planner_params_.teammate_radius, planner_params_.teammate_radius);
   pnh.param("planner/teammate_cost", planner_params_.teammate_cost, planner_params_.teammate_cost);
   pnh.param("planner/outside_area_cost", planner_params_.outside_area_cost, planner_params_.outside_area_cost);
+  pnh.param("search/enabled", search_, search_);
+  pnh.param("search/range", search_params_.range, search_params_.range);
+  pnh.param("search/fov", search_params_.fov, search_params_.fov);
+  pnh.param("search/footprint_radius", search_params_.footprint_radius, search_params_.footprint_radius);
+  search_params_.occupied_threshold = planner_params_.occupied_threshold;
+  search_params_.validate();
   pnh.param("guard/min_x", guard_params_.min_x, guard_params_.min_x);
   pnh.param("guard/max_x", guard_params_.max_x, guard_params_.max_x);
   pnh.param("guard/min_y", guard_params_.min_y, guard_params_.min_y);
@@ -299,6 +311,7 @@ void AutonomyNodelet::onInit() {
     readParameters(pnh, &default_name);
     supervisor_ = std::make_unique<Supervisor>(stale_timeout_);
     planner_ = std::make_unique<FrontierPlanner>(planner_params_);
+    if (search_) coverage_ = std::make_unique<SearchCoverage>(search_params_);
     guard_ = std::make_unique<CollisionGuard>(guard_params_, geometry_);
     loadBehaviours(pnh, default_name);
   } catch (const std::exception& e) {
@@ -453,6 +466,12 @@ void AutonomyNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
   pose_.yaw = tf2::getYaw(msg->pose.pose.orientation);
   have_pose_ = true;
   trail_.add(pose_);
+  // A camera pose every few degrees or centimetres is enough for the coverage at its range.
+  if (views_.empty() || std::hypot(pose_.x - last_view_.x, pose_.y - last_view_.y) > 0.05 ||
+      std::abs(normalizeAngle(pose_.yaw - last_view_.yaw)) > 0.05) {
+    if (views_.size() < 10000) views_.push_back(pose_);  // a planner that is not running takes none
+    last_view_ = pose_;
+  }
 }
 
 void AutonomyNodelet::mapCb(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
@@ -481,12 +500,18 @@ void AutonomyNodelet::plannerLoop() {
                                     tf2::getYaw(t.transform.rotation)};
       }
       Pose2D robot;
+      std::vector<Pose2D> views;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (!have_pose_) continue;
         robot = odom_from_map.inverse().apply(pose_);
+        views.swap(views_);
       }
       const GridMap grid = gridOf(*map);
+      if (coverage_) {
+        for (const Pose2D& v : views) coverage_->look(grid, odom_from_map.inverse().apply(v));
+        coverage_->look(grid, robot);
+      }
       // Where the teammates are and have been: what they drove past is explored already.
       std::vector<Pose2D> teammates = teammatePoses();
       for (const Pose2D& m : teammates) {
@@ -499,12 +524,22 @@ void AutonomyNodelet::plannerLoop() {
       FrontierPlan fp;
       {
         std::lock_guard<std::mutex> lock(planner_mutex_);
-        const GridMap team = teammate_maps_.empty() ? GridMap{} : teamMap(grid, map->header.frame_id);
+        GridMap known = teammate_maps_.empty() ? GridMap{} : teamMap(grid, map->header.frame_id);
+        // What the victim cameras have not looked at is unexplored too.
+        if (coverage_) known = coverage_->mask(grid, teammate_maps_.empty() ? grid : known);
+        const bool has_known = coverage_ || !teammate_maps_.empty();
         SearchArea area;
         const bool has_area = searchArea(map->header.frame_id, &area);
         fp = planner_->plan(grid, robot.x, robot.y, ros::Time::now().toSec(), teammates,
-                            teammate_maps_.empty() ? nullptr : &team, has_area ? &area : nullptr);
+                            has_known ? &known : nullptr, has_area ? &area : nullptr);
         odom_from_map_ = odom_from_map;
+      }
+      if (!fp.found && coverage_ && coverage_->cells() > 0 && fp.frontiers == 0) {
+        // All looked at: a victim the detectors missed once (a still body, a view cut short)
+        // may be found the next time, so the search starts over.
+        NODELET_INFO("autonomy: the cameras have looked at all of the map the robot can reach (%zu cells); "
+                     "searching it again", coverage_->cells());
+        coverage_->clear();
       }
       Plan plan;
       plan.valid = fp.found;

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Occupancy grids drawn as text, for the planner and search coverage tests.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rugbot_autonomy/grid_map.h"
+
+namespace rugbot_autonomy {
+namespace testing {
+
+/** '#' occupied, '.' free, '?' unknown; row 0 of `rows` is the top (largest y). 0.1 m cells. */
+inline GridMap draw(const std::vector<std::string>& rows) {
+  GridMap g;
+  g.resolution = 0.1;
+  g.height = static_cast<int>(rows.size());
+  g.width = static_cast<int>(rows[0].size());
+  g.cells.resize(static_cast<std::size_t>(g.width * g.height));
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      const char c = rows[static_cast<std::size_t>(g.height - 1 - j)][static_cast<std::size_t>(i)];
+      g.cells[static_cast<std::size_t>(g.index(i, j))] = c == '#' ? 100 : c == '.' ? 0 : -1;
+    }
+  return g;
+}
+
+}  // namespace testing
+}  // namespace rugbot_autonomy
