@@ -2,6 +2,7 @@
 // The frontier planner on small hand-drawn grids.
 #include "rugbot_autonomy/frontier_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -182,4 +183,29 @@ TEST(FrontierPlanner, AFrontierReachingUpToTheRobotIsAGoalFartherIn) {
   EXPECT_GE(std::hypot(p.goal.x - rx, p.goal.y - ry), small().min_goal_distance);
   EXPECT_LT(std::hypot(p.goal.x - rx, p.goal.y - ry), 0.35) << "the nearest such cell";
   EXPECT_GE(p.goal.x, rx - 1e-9) << "on the unexplored side";
+}
+
+// A found victim lies below the lasers, so the map shows free floor where it is: the nodelet
+// stamps it in as a disc, and the path goes round it instead of into the guard's stop.
+TEST(FrontierPlanner, AVictimStampedOnTheMapIsPlannedAround) {
+  std::vector<std::string> rows(12, "#" + std::string(30, '.') + "?");
+  rows.front() = rows.back() = std::string(32, '#');
+  GridMap g = draw(rows);
+  FrontierPlanner planner(small());
+  const double rx = 0.25, ry = 0.55, vx = 1.55, vy = 0.55;  // the victim on the straight way east
+  const FrontierPlan straight = planner.plan(g, rx, ry);
+  ASSERT_TRUE(straight.found);
+  double nearest = 1e9;
+  for (const Pose2D& q : straight.path) nearest = std::min(nearest, std::hypot(q.x - vx, q.y - vy));
+  EXPECT_LT(nearest, 0.1) << "without the victim the path crosses its place";
+
+  fillDisc(&g, vx, vy, 0.2, 100);
+  EXPECT_EQ(g.at(15, 5), 100);
+  EXPECT_EQ(g.at(15, 7), 100) << "0.2 m off: in the disc";
+  EXPECT_EQ(g.at(15, 8), 0) << "0.3 m off: outside";
+  const FrontierPlan around = planner.plan(g, rx, ry);
+  ASSERT_TRUE(around.found);
+  nearest = 1e9;
+  for (const Pose2D& q : around.path) nearest = std::min(nearest, std::hypot(q.x - vx, q.y - vy));
+  EXPECT_GE(nearest, 0.2 + small().inscribed_radius - 1e-9) << "the body's half-width off the disc";
 }

@@ -32,4 +32,23 @@ struct GridMap {
   }
 };
 
+/**
+ * @brief Sets the cells of `grid` whose centres lie within `radius` [m] of (x, y), and the cell
+ * holding (x, y), to `value`: an obstacle the map does not show (a victim below the lasers) for
+ * a planner that plans on the map.
+ */
+inline void fillDisc(GridMap* grid, double x, double y, double radius, int8_t value) {
+  int ci, cj;
+  grid->cellOf(x, y, &ci, &cj);
+  const int r = static_cast<int>(std::ceil(radius / grid->resolution));
+  for (int j = cj - r; j <= cj + r; ++j)
+    for (int i = ci - r; i <= ci + r; ++i) {
+      if (!grid->contains(i, j)) continue;
+      double cx, cy;
+      grid->centreOf(i, j, &cx, &cy);
+      if ((i == ci && j == cj) || std::hypot(cx - x, cy - y) <= radius)
+        grid->cells[static_cast<std::size_t>(grid->index(i, j))] = value;
+    }
+}
+
 }  // namespace rugbot_autonomy

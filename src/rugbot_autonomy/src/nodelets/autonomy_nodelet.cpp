@@ -501,13 +501,28 @@ void AutonomyNodelet::plannerLoop() {
       }
       Pose2D robot;
       std::vector<Pose2D> views;
+      std::vector<rugbot_perception::Point3> victims, below;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (!have_pose_) continue;
         robot = odom_from_map.inverse().apply(pose_);
         views.swap(views_);
+        victims = victimPositions();
+        below = guard_->depthObstacles();
       }
-      const GridMap grid = gridOf(*map);
+      // What the guard keeps the body off and the map does not show is planned around, as
+      // costmap_2d's obstacle layer does: a path through a found victim, or a body below the
+      // lasers, ends with the guard holding the robot in front of it, again and again.
+      GridMap grid = gridOf(*map);
+      const Transform2D map_from_odom = odom_from_map.inverse();
+      for (const auto& v : victims) {
+        const Pose2D p = map_from_odom.apply(Pose2D{v.x, v.y, 0.0});
+        fillDisc(&grid, p.x, p.y, guard_params_.victim_radius, 100);
+      }
+      for (const auto& b : below) {
+        const Pose2D p = map_from_odom.apply(Pose2D{b.x, b.y, 0.0});
+        fillDisc(&grid, p.x, p.y, 0.0, 100);
+      }
       if (coverage_) {
         for (const Pose2D& v : views) coverage_->look(grid, odom_from_map.inverse().apply(v));
         coverage_->look(grid, robot);
