@@ -192,6 +192,7 @@ autonomy:                   # rugbot_autonomy/autonomy
     min_goal_distance: 0.5  # [m]
     blacklist_radius: 0.5   # [m]
     blacklist_time: 120.0   # [s] a failed goal is left out this long (0: for ever)
+    turn_cost: 0.4          # [m per rad] of turning onto a frontier's path: goals ahead are cheaper
   search:                   # where the victim cameras have looked; the planner also explores the rest
     enabled: true           # false: frontiers of the laser map only
     range: 3.0              # [m] the detectors find a victim this far off

@@ -15,7 +15,7 @@ void FrontierPlannerParams::validate() const {
   if (!(occupied_threshold > 0 && occupied_threshold <= 100 && inscribed_radius >= 0.0 &&
         inflation_radius >= inscribed_radius && inflation_cost >= 0.0 && escape_radius >= 0.0 &&
         min_frontier_cells >= 1 && min_goal_distance >= 0.0 && blacklist_radius >= 0.0 && blacklist_time >= 0.0 &&
-        teammate_radius > 0.0 && teammate_cost >= 0.0 && outside_area_cost >= 0.0))
+        teammate_radius > 0.0 && teammate_cost >= 0.0 && outside_area_cost >= 0.0 && turn_cost >= 0.0))
     throw std::invalid_argument(
         "planner: occupied_threshold in (0, 100], inflation_radius >= inscribed_radius >= 0, "
         "min_frontier_cells >= 1, teammate_radius > 0, the other values >= 0");
@@ -63,9 +63,10 @@ constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
 
-FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robot_y, double time,
+FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double time,
                                    const std::vector<Pose2D>& teammates, const GridMap* explored,
                                    const SearchArea* area) const {
+  const double robot_x = robot.x, robot_y = robot.y;
   FrontierPlan result;
   if (g.width <= 0 || g.height <= 0 || g.cells.size() != static_cast<std::size_t>(g.width) * g.height ||
       !(g.resolution > 0.0))
@@ -178,6 +179,19 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
       for (const Pose2D& mate : teammates) nearest = std::min(nearest, std::hypot(gx - mate.x, gy - mate.y));
       c += params_.teammate_cost * (1.0 - nearest / params_.teammate_radius);
       if (area && !area->contains(gx, gy)) c += params_.outside_area_cost;
+      if (std::isfinite(robot.yaw) && params_.turn_cost > 0.0) {
+        // The turn onto the path: towards its first cell half a metre out (the goal if nearer).
+        int first = goal;
+        for (int k = goal; k >= 0; k = parent[static_cast<std::size_t>(k)]) {
+          double px, py;
+          g.centreOf(k % g.width, k / g.width, &px, &py);
+          if (std::hypot(px - robot_x, py - robot_y) < 0.5) break;
+          first = k;
+        }
+        double fx, fy;
+        g.centreOf(first % g.width, first / g.width, &fx, &fy);
+        c += params_.turn_cost * std::abs(normalizeAngle(std::atan2(fy - robot_y, fx - robot_x) - robot.yaw));
+      }
       if (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size))
         best_cost = c, best_goal = goal, best_size = size;
     }

@@ -209,3 +209,23 @@ TEST(FrontierPlanner, AVictimStampedOnTheMapIsPlannedAround) {
   for (const Pose2D& q : around.path) nearest = std::min(nearest, std::hypot(q.x - vx, q.y - vy));
   EXPECT_GE(nearest, 0.2 + small().inscribed_radius - 1e-9) << "the body's half-width off the disc";
 }
+
+// A goal behind the robot needs a turn in place first: slow, and where the tracks' motors stall
+// on the simulator's floor. With turn_cost a farther frontier ahead wins over a nearer one behind.
+TEST(FrontierPlanner, AFrontierAheadBeatsANearerOneBehind) {
+  std::vector<std::string> rows(6, "?" + std::string(20, '.') + "?");
+  rows.front() = rows.back() = std::string(22, '#');
+  const GridMap g = draw(rows);
+  FrontierPlannerParams params = small();
+  params.turn_cost = 0.4;
+  FrontierPlanner planner(params);
+  const double x = 1.25, y = 0.25;  // the right frontier (x 2.05) 0.8 m off, the left (x 0.15) 1.1 m
+  EXPECT_GT(planner.plan(g, x, y).goal.x, x) << "heading unknown: the nearer";
+  EXPECT_GT(planner.plan(g, Pose2D{x, y, 0.0}).goal.x, x) << "facing it";
+  const FrontierPlan behind = planner.plan(g, Pose2D{x, y, M_PI});
+  ASSERT_TRUE(behind.found);
+  EXPECT_LT(behind.goal.x, x) << "facing away from the nearer: the one ahead";
+  EXPECT_GT(planner.plan(g, Pose2D{x, y, M_PI / 2}).goal.x, x) << "sideways, the same turn to either: the nearer";
+  params.turn_cost = -1.0;
+  EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
+}

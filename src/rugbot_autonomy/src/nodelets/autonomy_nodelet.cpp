@@ -212,6 +212,7 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("planner/teammate_radius", planner_params_.teammate_radius, planner_params_.teammate_radius);
   pnh.param("planner/teammate_cost", planner_params_.teammate_cost, planner_params_.teammate_cost);
   pnh.param("planner/outside_area_cost", planner_params_.outside_area_cost, planner_params_.outside_area_cost);
+  pnh.param("planner/turn_cost", planner_params_.turn_cost, planner_params_.turn_cost);
   pnh.param("search/enabled", search_, search_);
   pnh.param("search/range", search_params_.range, search_params_.range);
   pnh.param("search/fov", search_params_.fov, search_params_.fov);
@@ -545,16 +546,22 @@ void AutonomyNodelet::plannerLoop() {
         const bool has_known = coverage_ || !teammate_maps_.empty();
         SearchArea area;
         const bool has_area = searchArea(map->header.frame_id, &area);
-        fp = planner_->plan(grid, robot.x, robot.y, ros::Time::now().toSec(), teammates,
+        fp = planner_->plan(grid, robot, ros::Time::now().toSec(), teammates,
                             has_known ? &known : nullptr, has_area ? &area : nullptr);
         odom_from_map_ = odom_from_map;
       }
-      if (!fp.found && coverage_ && coverage_->cells() > 0 && fp.frontiers == 0) {
+      if (!fp.found && coverage_ && fp.frontiers == 0) {
         // All looked at: a victim the detectors missed once (a still body, a view cut short)
-        // may be found the next time, so the search starts over.
-        NODELET_INFO("autonomy: the cameras have looked at all of the map the robot can reach (%zu cells); "
-                     "searching it again", coverage_->cells());
-        coverage_->clear();
+        // may be found the next time, so the search starts over. (Not on a map just begun,
+        // whose few cells have no reachable frontier yet.)
+        const auto free = std::count_if(grid.cells.begin(), grid.cells.end(), [&](int8_t c) {
+          return c >= 0 && c < planner_params_.occupied_threshold;
+        });
+        if (free > 0 && coverage_->cells() >= static_cast<std::size_t>(free) / 2) {
+          NODELET_INFO("autonomy: the cameras have looked at all of the map the robot can reach (%zu of %ld "
+                       "free cells); searching it again", coverage_->cells(), static_cast<long>(free));
+          coverage_->clear();
+        }
       }
       Plan plan;
       plan.valid = fp.found;
