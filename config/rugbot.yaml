@@ -198,6 +198,7 @@ autonomy:                   # rugbot_autonomy/autonomy
     range: 3.0              # [m] the detectors find a victim this far off
     fov: 0.785              # [rad] the thermal camera's (every victim is warm; the webcam's is wider)
     footprint_radius: 0.6   # [m] around the robot counts as looked at
+    victim_radius: 0.3      # [m] a victim centred this near a looked-at cell shows part of itself there
 
 slam:                       # rugbot_mapping/slam
   matching: true            # scan matching and loop closure (false: odometry alone, the baseline)

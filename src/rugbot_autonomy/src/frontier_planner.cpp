@@ -36,29 +36,6 @@ bool FrontierPlanner::isBlacklisted(double x, double y, double time) const {
 }
 
 namespace {
-/** Chamfer distance [cells] from every cell to the nearest obstacle (two passes, 1 and sqrt 2). */
-std::vector<float> obstacleDistance(const GridMap& g, int threshold) {
-  const float inf = std::numeric_limits<float>::infinity(), d1 = 1.0f, d2 = static_cast<float>(M_SQRT2);
-  std::vector<float> d(g.cells.size(), inf);
-  for (std::size_t k = 0; k < g.cells.size(); ++k)
-    if (g.cells[k] >= threshold) d[k] = 0.0f;
-  auto relax = [&](int i, int j, int di, int dj, float w) {
-    if (g.contains(i + di, j + dj)) {
-      float& here = d[static_cast<std::size_t>(g.index(i, j))];
-      here = std::min(here, d[static_cast<std::size_t>(g.index(i + di, j + dj))] + w);
-    }
-  };
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i) {
-      relax(i, j, -1, 0, d1), relax(i, j, 0, -1, d1), relax(i, j, -1, -1, d2), relax(i, j, 1, -1, d2);
-    }
-  for (int j = g.height - 1; j >= 0; --j)
-    for (int i = g.width - 1; i >= 0; --i) {
-      relax(i, j, 1, 0, d1), relax(i, j, 0, 1, d1), relax(i, j, 1, 1, d2), relax(i, j, -1, 1, d2);
-    }
-  return d;
-}
-
 constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
@@ -80,7 +57,8 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
   g.cellOf(robot_x, robot_y, &si, &sj);
   if (!g.contains(si, sj)) return result;
 
-  const std::vector<float> dist = obstacleDistance(g, params_.occupied_threshold);
+  const std::vector<float> dist =
+      chamferDistance(g, [&](std::size_t k) { return g.cells[k] >= params_.occupied_threshold; });
   const double res = g.resolution;
   const std::size_t n = g.cells.size();
   // Cost per metre of entering a cell; infinity where the robot cannot go.

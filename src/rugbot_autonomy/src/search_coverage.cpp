@@ -10,9 +10,9 @@
 namespace rugbot_autonomy {
 
 void SearchCoverageParams::validate() const {
-  if (!(range > 0.0 && fov > 0.0 && fov < 2.0 * M_PI && footprint_radius >= 0.0 && occupied_threshold > 0 &&
-        occupied_threshold <= 100))
-    throw std::invalid_argument("search: range > 0, fov in (0, 2 pi), footprint_radius >= 0, "
+  if (!(range > 0.0 && fov > 0.0 && fov < 2.0 * M_PI && footprint_radius >= 0.0 && victim_radius >= 0.0 &&
+        occupied_threshold > 0 && occupied_threshold <= 100))
+    throw std::invalid_argument("search: range > 0, fov in (0, 2 pi), footprint_radius and victim_radius >= 0, "
                                 "occupied_threshold in (0, 100]");
 }
 
@@ -70,12 +70,18 @@ GridMap SearchCoverage::mask(const GridMap& grid, const GridMap& known) const {
     throw std::invalid_argument("search: the known map is not in the grid's cells");
   GridMap out = known;
   const bool same = grid.resolution == resolution_;
-  for (int j = 0; j < grid.height; ++j)
-    for (int i = 0; i < grid.width; ++i) {
-      const int8_t c = grid.at(i, j);
-      if (c < 0 || c >= params_.occupied_threshold) continue;
-      if (!same || !seen_.count(key(grid, i, j))) out.cells[static_cast<std::size_t>(grid.index(i, j))] = -1;
-    }
+  // Not through walls: a victim behind one is not seen by the part of it on this side.
+  const std::vector<float> to_seen = chamferDistance(
+      grid,
+      [&](std::size_t k) {
+        return same && seen_.count(key(grid, static_cast<int>(k) % grid.width, static_cast<int>(k) / grid.width)) > 0;
+      },
+      [&](std::size_t k) { return grid.cells[k] >= params_.occupied_threshold; });
+  const float reach = static_cast<float>(params_.victim_radius / grid.resolution) + 1e-3f;
+  for (std::size_t k = 0; k < grid.cells.size(); ++k) {
+    const int8_t c = grid.cells[k];
+    if (c >= 0 && c < params_.occupied_threshold && !(to_seen[k] <= reach)) out.cells[k] = -1;
+  }
   return out;
 }
 

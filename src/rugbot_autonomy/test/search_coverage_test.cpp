@@ -32,6 +32,7 @@ SearchCoverageParams narrow() {
   p.range = 2.0;
   p.fov = 0.785;
   p.footprint_radius = 0.15;
+  p.victim_radius = 0.0;  // the mask is what was looked at, cell for cell
   return p;
 }
 
@@ -130,6 +131,34 @@ TEST(SearchCoverage, BadParametersAreRefused) {
   p = SearchCoverageParams{};
   p.footprint_radius = -0.1;
   EXPECT_THROW(SearchCoverage{p}, std::invalid_argument);
+  p = SearchCoverageParams{};
+  p.victim_radius = -0.1;
+  EXPECT_THROW(SearchCoverage{p}, std::invalid_argument);
+}
+
+// A victim is a body, not a point: centred within victim_radius of a looked-at cell, part of it
+// was in view. Not through a wall, though.
+TEST(SearchCoverage, AVictimNearALookedAtCellWouldHaveShownPartOfItself) {
+  const GridMap g = roomWithStub();
+  SearchCoverageParams p = narrow();
+  p.victim_radius = 0.3;
+  SearchCoverage coverage(p);
+  coverage.look(g, Pose2D{c(3), c(5), 0.0});
+  ASSERT_FALSE(coverage.searched(g, c(14), c(4)));
+  const GridMap known = coverage.mask(g, g);
+  EXPECT_EQ(known.at(8, 5), 0) << "looked at";
+  EXPECT_EQ(known.at(3, 8), 0) << "0.3 m beside the footprint";
+  EXPECT_EQ(known.at(1, 9), -1) << "0.4 m from the footprint";
+  EXPECT_EQ(known.at(16, 2), -1) << "deep in the stub's shadow";
+  EXPECT_EQ(known.at(12, 4), 100) << "the stub stays a wall";
+
+  // Two rooms, one wall between: the cell just behind the wall is 0.2 m from a looked-at one.
+  const GridMap two = draw({"############", "#.....#....#", "#.....#....#", "#.....#....#", "#.....#....#",
+                            "#.....#....#", "############"});
+  SearchCoverage other(p);
+  other.look(two, Pose2D{c(3), c(3), 0.0});
+  ASSERT_TRUE(other.searched(two, c(5), c(3)));
+  EXPECT_EQ(other.mask(two, two).at(7, 3), -1) << "not through the wall";
 }
 
 // The lasers have mapped the corridor from the room, so frontier exploration is done; the cameras

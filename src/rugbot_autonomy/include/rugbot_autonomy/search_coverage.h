@@ -14,6 +14,10 @@ struct SearchCoverageParams {
   double range = 3.0;             ///< [m] the victim detectors find a victim this far away
   double fov = 0.785;             ///< [rad] horizontal, of the narrowest victim camera (thermal: every victim is warm)
   double footprint_radius = 0.6;  ///< [m] around the robot counts as searched: no victim lies under it
+  /// [m] a victim centred this near a looked-at cell has part of its body there, and the thermal
+  /// camera finds it by that part: the strips along walls a camera passing by never quite looks
+  /// into are searched (without it the robot drove into the corners of small rooms to look)
+  double victim_radius = 0.3;
   int occupied_threshold = 50;    ///< cells at or above [%] block the view
   void validate() const;
 };
@@ -39,7 +43,7 @@ class SearchCoverage {
   bool searched(const GridMap& grid, double x, double y) const;
   /**
    * @brief `known` (the map the planner takes as explored; same cells as `grid`) with every cell
-   * that is free in `grid` and not looked at made unknown.
+   * that is free in `grid` and farther than victim_radius from any cell looked at made unknown.
    */
   GridMap mask(const GridMap& grid, const GridMap& known) const;
   std::size_t cells() const { return seen_.size(); }

@@ -217,6 +217,7 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("search/range", search_params_.range, search_params_.range);
   pnh.param("search/fov", search_params_.fov, search_params_.fov);
   pnh.param("search/footprint_radius", search_params_.footprint_radius, search_params_.footprint_radius);
+  pnh.param("search/victim_radius", search_params_.victim_radius, search_params_.victim_radius);
   search_params_.occupied_threshold = planner_params_.occupied_threshold;
   search_params_.validate();
   pnh.param("guard/min_x", guard_params_.min_x, guard_params_.min_x);
