@@ -39,6 +39,19 @@ void join(const Detection& d, Victim* v, double* weight) {
   if (!std::isnan(d.temperature) && !(v->temperature >= d.temperature)) v->temperature = d.temperature;
   v->last_seen = std::max(v->last_seen, d.time);
 }
+/** `from`'s detections (summed confidence `from_weight`) joined into `v`. */
+void fold(const Victim& from, double from_weight, Victim* v, double* weight) {
+  double& w = *weight;
+  v->x = (v->x * w + from.x * from_weight) / (w + from_weight);
+  v->y = (v->y * w + from.y * from_weight) / (w + from_weight);
+  v->z = (v->z * w + from.z * from_weight) / (w + from_weight);
+  w += from_weight;
+  for (std::size_t s = 0; s < v->evidence.size(); ++s) v->evidence[s] = 1.0 - (1.0 - v->evidence[s]) * (1.0 - from.evidence[s]);
+  v->detections += from.detections;
+  if (!std::isnan(from.temperature) && !(v->temperature >= from.temperature)) v->temperature = from.temperature;
+  v->first_seen = std::min(v->first_seen, from.first_seen);
+  v->last_seen = std::max(v->last_seen, from.last_seen);
+}
 }  // namespace
 
 std::uint32_t VictimTracker::add(const Detection& d) {
@@ -58,11 +71,21 @@ std::uint32_t VictimTracker::add(const Detection& d) {
   const std::size_t c = candidate;  // the new one's index if there was none
   join(d, &candidates_[c], &candidate_weights_[c]);
   if (static_cast<int>(candidates_[c].detections) < params_.min_detections) return 0;
-  victims_.push_back(candidates_[c]);
-  victims_.back().id = static_cast<std::uint32_t>(victims_.size());
-  weights_.push_back(candidate_weights_[c]);
+  // Its detections may have drifted to within merge_distance of a victim (a body's other end,
+  // first placed farther off): then they are that victim's.
+  const Victim seen = candidates_[c];
+  const double weight = candidate_weights_[c];
   candidates_.erase(candidates_.begin() + static_cast<std::ptrdiff_t>(c));
   candidate_weights_.erase(candidate_weights_.begin() + static_cast<std::ptrdiff_t>(c));
+  double near = params_.merge_distance;
+  const std::size_t into = nearest(victims_, seen.x, seen.y, &near);
+  if (into < victims_.size()) {
+    fold(seen, weight, &victims_[into], &weights_[into]);
+    return victims_[into].id;
+  }
+  victims_.push_back(seen);
+  victims_.back().id = static_cast<std::uint32_t>(victims_.size());
+  weights_.push_back(weight);
   return victims_.back().id;
 }
 

@@ -91,6 +91,23 @@ TEST(VictimTracker, RejectsBadMergeDistance) {
 
 // A single motion blob on a wall made a victim, and a stop for the operator's answer, in one of
 // every two missions in the yellow arena.
+// A body's far end first detected 0.6 m from the victim's mean, then nearer: when that place
+// is seen often enough to be a victim, it is within merge_distance of one, and joins it.
+TEST(VictimTracker, ACandidateThatDriftedNearAVictimJoinsIt) {
+  VictimTracker t{TrackerParams{}};
+  t.add(at(0.0, 0.0, Source::kThermal, 0.5, 1.0));
+  ASSERT_EQ(t.add(at(0.0, 0.0, Source::kThermal, 0.5, 1.2)), 1u);
+  EXPECT_EQ(t.add(at(0.6, 0.0, Source::kThermal, 0.5, 2.0)), 0u) << "beyond 0.5 m: a candidate";
+  // Nearer the candidate than the victim: it joins the candidate, whose mean (0.475) is then
+  // within 0.5 m of victim 1.
+  EXPECT_EQ(t.add(at(0.35, 0.0, Source::kThermal, 0.5, 2.2)), 1u);
+  ASSERT_EQ(t.victims().size(), 1u);
+  EXPECT_EQ(t.victims()[0].detections, 4u);
+  EXPECT_NEAR(t.victims()[0].x, 0.2375, 1e-9) << "the mean of all four";
+  EXPECT_DOUBLE_EQ(t.victims()[0].last_seen, 2.2);
+  EXPECT_NEAR(t.victims()[0].evidence[static_cast<int>(Source::kThermal)], 1.0 - std::pow(0.5, 4), 1e-12);
+}
+
 TEST(VictimTracker, OneDetectionAloneIsNoVictim) {
   VictimTracker t{TrackerParams{}};  // min_detections 2
   EXPECT_EQ(t.add(at(0.0, 0.0, Source::kMotion, 0.8, 1.0)), 0u) << "a candidate";
