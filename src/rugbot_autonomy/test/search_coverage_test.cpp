@@ -14,6 +14,7 @@
 
 using namespace rugbot_autonomy;
 using rugbot_autonomy::testing::draw;
+using rugbot_autonomy::testing::smallPlanner;
 
 namespace {
 /** A 3 x 1 m room, fully mapped, with a wall stub (i = 12, j = 2..5) in it. */
@@ -47,15 +48,6 @@ GridMap roomAndCorridor() {
   return draw(rows);
 }
 
-FrontierPlannerParams smallRobot() {
-  FrontierPlannerParams p;
-  p.inscribed_radius = 0.15;
-  p.inflation_radius = 0.25;
-  p.min_frontier_cells = 2;
-  p.min_goal_distance = 0.2;
-  p.escape_radius = 0.0;
-  return p;
-}
 }  // namespace
 
 TEST(SearchCoverage, ACameraSeesWhatIsInItsViewUpToTheFirstWall) {
@@ -165,7 +157,7 @@ TEST(SearchCoverage, AVictimNearALookedAtCellWouldHaveShownPartOfItself) {
 // have not looked down it, so the search is not, until they have.
 TEST(SearchCoverage, ThePlannerGoesToLookWhereTheCamerasHaveNot) {
   const GridMap g = roomAndCorridor();
-  FrontierPlanner planner(smallRobot());
+  FrontierPlanner planner(smallPlanner());
   const Pose2D robot{c(4), c(4), M_PI};
   EXPECT_FALSE(planner.plan(g, robot.x, robot.y).found) << "no laser frontier is left";
 

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Occupancy grids drawn as text, for the planner and search coverage tests.
+// Occupancy grids drawn as text, and a robot small for them, for the planner and search coverage tests.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "rugbot_autonomy/frontier_planner.h"
 #include "rugbot_autonomy/grid_map.h"
 
 namespace rugbot_autonomy {
@@ -23,6 +24,18 @@ inline GridMap draw(const std::vector<std::string>& rows) {
       g.cells[static_cast<std::size_t>(g.index(i, j))] = c == '#' ? 100 : c == '.' ? 0 : -1;
     }
   return g;
+}
+
+/** A robot for draw()'s 0.1 m cells: a gap of 4 free cells passes, 2 do not. */
+inline FrontierPlannerParams smallPlanner() {
+  FrontierPlannerParams p;
+  p.inscribed_radius = 0.15;  // 1.5 cells
+  p.inflation_radius = 0.25;
+  p.min_frontier_cells = 2;
+  p.min_goal_distance = 0.2;
+  p.escape_radius = 0.0;
+  p.turn_cost = 0.0;  // the tests that want it set it
+  return p;
 }
 
 }  // namespace testing

@@ -128,7 +128,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
 
   // ROS communication
   ros::Subscriber situation_sub_, scan_sub_, odom_sub_, map_sub_, teleop_sub_, depth_sub_, victims_sub_;
-  ros::Publisher cmd_pub_, state_pub_, trace_pub_, path_pub_, guard_pub_;
+  ros::Publisher cmd_pub_, state_pub_, trace_pub_, path_pub_, guard_pub_, searched_pub_;
   double guard_published_ = -1e300;  ///< when autonomy/guard_points was last sent [s]
   ros::ServiceServer start_srv_, stop_srv_;
   ros::Timer timer_;
@@ -328,6 +328,7 @@ void AutonomyNodelet::onInit() {
   trace_pub_ = nh.advertise<rugbot_msgs::AutonomyTrace>("autonomy/trace", 10);
   path_pub_ = nh.advertise<nav_msgs::Path>("autonomy/plan", 1, /*latch=*/true);
   guard_pub_ = nh.advertise<sensor_msgs::PointCloud2>("autonomy/guard_points", 1);
+  searched_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("autonomy/searched", 1);
   situation_sub_ = nh.subscribe<rugbot_msgs::Situation>(
       "situation", 1, guarded("autonomy: situation", &AutonomyNodelet::situationCb, this), ros::VoidConstPtr(),
       ros::TransportHints().tcpNoDelay());
@@ -550,6 +551,9 @@ void AutonomyNodelet::plannerLoop() {
         fp = planner_->plan(grid, robot, ros::Time::now().toSec(), teammates,
                             has_known ? &known : nullptr, has_area ? &area : nullptr);
         odom_from_map_ = odom_from_map;
+        // What the planner takes as explored: the map, with the free cells the cameras have not
+        // looked at unknown, and the victims and depth obstacles it plans around.
+        if (coverage_ && searched_pub_.getNumSubscribers() > 0) searched_pub_.publish(gridMsg(known, map->header));
       }
       if (!fp.found && coverage_ && fp.frontiers == 0) {
         // All looked at: a victim the detectors missed once (a still body, a view cut short)
