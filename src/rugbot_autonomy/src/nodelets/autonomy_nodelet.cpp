@@ -518,6 +518,13 @@ void AutonomyNodelet::plannerLoop() {
       // lasers, ends with the guard holding the robot in front of it, again and again.
       GridMap grid = gridOf(*map);
       const Transform2D map_from_odom = odom_from_map.inverse();
+      // The cameras look over a lying victim (0.25 m high, the thermal camera 0.30 m up): they
+      // see the map as the lasers made it, before the victims are stamped in. Seen through the
+      // stamped map, the floor behind victim 2 was never looked at, and the robot kept going back.
+      if (coverage_) {
+        for (const Pose2D& v : views) coverage_->look(grid, map_from_odom.apply(v));
+        coverage_->look(grid, robot);
+      }
       for (const auto& v : victims) {
         const Pose2D p = map_from_odom.apply(Pose2D{v.x, v.y, 0.0});
         fillDisc(&grid, p.x, p.y, guard_params_.victim_radius, 100);
@@ -525,10 +532,6 @@ void AutonomyNodelet::plannerLoop() {
       for (const auto& b : below) {
         const Pose2D p = map_from_odom.apply(Pose2D{b.x, b.y, 0.0});
         fillDisc(&grid, p.x, p.y, 0.0, 100);
-      }
-      if (coverage_) {
-        for (const Pose2D& v : views) coverage_->look(grid, odom_from_map.inverse().apply(v));
-        coverage_->look(grid, robot);
       }
       // Where the teammates are and have been: what they drove past is explored already.
       std::vector<Pose2D> teammates = teammatePoses();
