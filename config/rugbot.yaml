@@ -195,7 +195,8 @@ autonomy:                   # rugbot_autonomy/autonomy
     turn_cost: 0.4          # [m per rad] of turning onto a frontier's path: goals ahead are cheaper
   search:                   # where the victim cameras have looked; the planner also explores the rest
     enabled: true           # false: frontiers of the laser map only
-    range: 3.0              # [m] the detectors find a victim this far off
+    range: 3.5              # [m] the detectors find a victim this far off (a torso is 300 px of the
+                            # thermal image at 4 m; the SwissRanger places it to 5 m)
     fov: 0.785              # [rad] the thermal camera's (every victim is warm; the webcam's is wider)
     footprint_radius: 0.6   # [m] around the robot counts as looked at
     victim_radius: 0.3      # [m] a victim centred this near a looked-at cell shows part of itself there

@@ -11,7 +11,7 @@
 namespace rugbot_autonomy {
 
 struct SearchCoverageParams {
-  double range = 3.0;             ///< [m] the victim detectors find a victim this far away
+  double range = 3.5;             ///< [m] the victim detectors find a victim this far away
   double fov = 0.785;             ///< [rad] horizontal, of the narrowest victim camera (thermal: every victim is warm)
   double footprint_radius = 0.6;  ///< [m] around the robot counts as searched: no victim lies under it
   /// [m] a victim centred this near a looked-at cell has part of its body there, and the thermal
