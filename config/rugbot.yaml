@@ -192,9 +192,10 @@ autonomy:                   # rugbot_autonomy/autonomy
     min_goal_distance: 0.5  # [m]
     blacklist_radius: 0.5   # [m]
     blacklist_time: 120.0   # [s] a failed goal is left out this long (0: for ever)
-    turn_cost: 0.4          # [m per rad] of turning onto a frontier's path: goals ahead are cheaper
+    turn_cost: 0.0          # [m per rad] of turning onto a frontier's path: goals ahead are cheaper (0.4 with search)
   search:                   # where the victim cameras have looked; the planner also explores the rest
-    enabled: true           # false: frontiers of the laser map only
+    enabled: false          # opt in: it finds the victims the lasers map from afar, but sends the robot into
+                            # dead ends it cannot turn round in (docs/design-decisions.md, "Search coverage")
     range: 3.5              # [m] the detectors find a victim this far off (a torso is 300 px of the
                             # thermal image at 4 m; the SwissRanger places it to 5 m)
     fov: 0.785              # [rad] the thermal camera's (every victim is warm; the webcam's is wider)

@@ -139,7 +139,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double rate_ = 10.0, stale_timeout_ = 0.5, planner_period_ = 3.0;
   std::string odom_frame_ = "odom", base_frame_ = "base_link";
   FrontierPlannerParams planner_params_;
-  bool search_ = true;  ///< the planner also goes where the victim cameras have not looked
+  bool search_ = false;  ///< the planner also goes where the victim cameras have not looked
   SearchCoverageParams search_params_;
   CollisionGuardParams guard_params_;
   std::string depth_cloud_;  ///< the guard's depth camera topic, "" for none
