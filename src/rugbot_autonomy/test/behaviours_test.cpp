@@ -555,29 +555,6 @@ TEST(BackOff, ATurnTheCollisionGuardRefusesSendsItFurtherBackLikeOneTheScanRefus
   EXPECT_GT(std::abs(normalizeAngle(r.pose.yaw)), 1.0) << "it turned round";
 }
 
-TEST(BackOff, WhereTheGuardRefusesEveryWayBackItTurnsAtOnce) {
-  // A wall the guard remembers right behind: no reversing command is safe. Back Off does not push
-  // against the guard until max_time; it goes to the turn in its first cycle.
-  BackOffRig r;
-  for (int k = 0; k <= 60; ++k) r.trail.add(Pose2D{-2.0 + 0.05 * k, 0.0, 0.0});
-  r.pose = Pose2D{1.0, 0.0, 0.0};
-  r.scan = scanOf([](double) { return 5.0f; });
-  r.in.safe = [](const TrackCommand& c) { return c.left + c.right >= -1e-9; };  // nothing backwards
-  TrackCommand c;
-  Status st = r.b.start(r.in, &c);
-  EXPECT_EQ(r.b.phase(), BackOff::Phase::kTurning);
-  EXPECT_GE(c.left + c.right, -1e-9) << "no reversing command sent";
-  int n = 0;
-  for (; st == Status::kRunning && n < 400; ++n) {
-    EXPECT_GE(c.left + c.right, -1e-9);
-    drive(c, 0.1, &r.pose);
-    r.in.time += 0.1;
-    st = r.b.step(r.in, &c);
-  }
-  EXPECT_NEAR(r.pose.x, 1.0, 0.02) << "it did not move back";
-  EXPECT_GT(std::abs(normalizeAngle(r.pose.yaw)), 0.5) << "it turned towards an opening";
-}
-
 TEST(Trail, BackingAlongItRetracesIt) {
   Trail t(0.05, 3.0);
   for (int k = 0; k <= 20; ++k) t.add(Pose2D{0.06 * k, 0.0, 0.0});

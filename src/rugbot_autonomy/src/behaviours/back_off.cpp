@@ -116,9 +116,6 @@ Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
       // still be free.
       const TrackCommand straight = opening_params_.geometry.command(-speed_, 0.0);
       if (in.safe(straight)) *cmd = straight;
-      // Neither: the way back is closed. Pushing on held by the guard only raised Stuck, which
-      // started Back Off again, for as long as the guard held (in one mission, most of 300 s).
-      else return startTurn(in, cmd);
     }
     return Status::kRunning;
   }
