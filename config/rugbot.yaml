@@ -192,6 +192,15 @@ autonomy:                   # rugbot_autonomy/autonomy
     min_goal_distance: 0.5  # [m]
     blacklist_radius: 0.5   # [m]
     blacklist_time: 120.0   # [s] a failed goal is left out this long (0: for ever)
+    turn_cost: 0.0          # [m per rad] of turning onto a frontier's path: goals ahead are cheaper (0.4 with search)
+  search:                   # where the victim cameras have looked; the planner also explores the rest
+    enabled: false          # opt in: it finds the victims the lasers map from afar, but sends the robot into
+                            # dead ends it cannot turn round in (docs/design-decisions.md, "Search coverage")
+    range: 3.5              # [m] the detectors find a victim this far off (a torso is 300 px of the
+                            # thermal image at 4 m; the SwissRanger places it to 5 m)
+    fov: 0.785              # [rad] the thermal camera's (every victim is warm; the webcam's is wider)
+    footprint_radius: 0.6   # [m] around the robot counts as looked at
+    victim_radius: 0.3      # [m] a victim centred this near a looked-at cell shows part of itself there
 
 slam:                       # rugbot_mapping/slam
   matching: true            # scan matching and loop closure (false: odometry alone, the baseline)
@@ -201,6 +210,7 @@ slam:                       # rugbot_mapping/slam
 victim_tracker:             # rugbot_victims/victim_tracker
   map_frame: map            # victims on the SLAM's map: odometry's drift would move them
   merge_distance: 0.5       # [m]
+  min_detections: 2         # a place detected this often is a victim (one detection is mostly noise)
   co2_radius: 1.5           # [m] CO2 at the robot supports victims this close to it
   report_directory: ""      # "" = $ROS_HOME/rugbot/victims/<start time>/ (victims.md and images)
 

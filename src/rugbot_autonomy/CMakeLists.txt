@@ -31,6 +31,7 @@ add_library(${PROJECT_NAME}_core
   src/track_drive.cpp
   src/collision_guard.cpp
   src/frontier_planner.cpp
+  src/search_coverage.cpp
   src/shared_map.cpp
   src/behaviours/obstacle_avoidance.cpp
   src/behaviours/largest_opening.cpp
@@ -38,7 +39,7 @@ add_library(${PROJECT_NAME}_core
   src/behaviours/victim_found.cpp
   src/behaviours/motion_planner.cpp
 )
-target_include_directories(${PROJECT_NAME}_core PUBLIC include ${rugbot_perception_INCLUDE_DIRS})
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${rugbot_perception_INCLUDE_DIRS} ${rugbot_common_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core rugbot_perception_core)
 
 # pluginlib exports of the behaviours.
@@ -64,6 +65,7 @@ if(CATKIN_ENABLE_TESTING)
     test/supervisor_test.cpp
     test/behaviours_test.cpp
     test/frontier_planner_test.cpp
+    test/search_coverage_test.cpp
     test/collision_guard_test.cpp
     test/shared_map_test.cpp
   )

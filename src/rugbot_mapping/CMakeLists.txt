@@ -23,7 +23,7 @@ add_library(${PROJECT_NAME}_core
   src/graph_slam.cpp
   src/icp_matcher.cpp
 )
-target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIR} ${rugbot_common_INCLUDE_DIRS})
 
 # The offline runner: a bag in, a trajectory and a map out (scripts/slam-offline).
 add_executable(slam_offline src/slam_offline_main.cpp)

@@ -151,6 +151,14 @@ std::vector<rugbot_perception::Point3> CollisionGuard::obstacles() const {
   return out;
 }
 
+std::vector<rugbot_perception::Point3> CollisionGuard::depthObstacles() const {
+  std::vector<rugbot_perception::Point3> out;
+  for (const Memory& m : scans_)
+    if (m.depth)
+      for (std::size_t k = 0; k < m.x.size(); ++k) out.push_back({m.x[k], m.y[k], m.z[k]});
+  return out;
+}
+
 namespace {
 struct Arc {
   double v, w;

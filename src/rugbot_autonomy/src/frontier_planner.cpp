@@ -15,7 +15,7 @@ void FrontierPlannerParams::validate() const {
   if (!(occupied_threshold > 0 && occupied_threshold <= 100 && inscribed_radius >= 0.0 &&
         inflation_radius >= inscribed_radius && inflation_cost >= 0.0 && escape_radius >= 0.0 &&
         min_frontier_cells >= 1 && min_goal_distance >= 0.0 && blacklist_radius >= 0.0 && blacklist_time >= 0.0 &&
-        teammate_radius > 0.0 && teammate_cost >= 0.0 && outside_area_cost >= 0.0))
+        teammate_radius > 0.0 && teammate_cost >= 0.0 && outside_area_cost >= 0.0 && turn_cost >= 0.0))
     throw std::invalid_argument(
         "planner: occupied_threshold in (0, 100], inflation_radius >= inscribed_radius >= 0, "
         "min_frontier_cells >= 1, teammate_radius > 0, the other values >= 0");
@@ -36,36 +36,14 @@ bool FrontierPlanner::isBlacklisted(double x, double y, double time) const {
 }
 
 namespace {
-/** Chamfer distance [cells] from every cell to the nearest obstacle (two passes, 1 and sqrt 2). */
-std::vector<float> obstacleDistance(const GridMap& g, int threshold) {
-  const float inf = std::numeric_limits<float>::infinity(), d1 = 1.0f, d2 = static_cast<float>(M_SQRT2);
-  std::vector<float> d(g.cells.size(), inf);
-  for (std::size_t k = 0; k < g.cells.size(); ++k)
-    if (g.cells[k] >= threshold) d[k] = 0.0f;
-  auto relax = [&](int i, int j, int di, int dj, float w) {
-    if (g.contains(i + di, j + dj)) {
-      float& here = d[static_cast<std::size_t>(g.index(i, j))];
-      here = std::min(here, d[static_cast<std::size_t>(g.index(i + di, j + dj))] + w);
-    }
-  };
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i) {
-      relax(i, j, -1, 0, d1), relax(i, j, 0, -1, d1), relax(i, j, -1, -1, d2), relax(i, j, 1, -1, d2);
-    }
-  for (int j = g.height - 1; j >= 0; --j)
-    for (int i = g.width - 1; i >= 0; --i) {
-      relax(i, j, 1, 0, d1), relax(i, j, 0, 1, d1), relax(i, j, 1, 1, d2), relax(i, j, -1, 1, d2);
-    }
-  return d;
-}
-
 constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 }  // namespace
 
-FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robot_y, double time,
+FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double time,
                                    const std::vector<Pose2D>& teammates, const GridMap* explored,
                                    const SearchArea* area) const {
+  const double robot_x = robot.x, robot_y = robot.y;
   FrontierPlan result;
   if (g.width <= 0 || g.height <= 0 || g.cells.size() != static_cast<std::size_t>(g.width) * g.height ||
       !(g.resolution > 0.0))
@@ -79,7 +57,8 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
   g.cellOf(robot_x, robot_y, &si, &sj);
   if (!g.contains(si, sj)) return result;
 
-  const std::vector<float> dist = obstacleDistance(g, params_.occupied_threshold);
+  const std::vector<float> dist =
+      chamferDistance(g, [&](std::size_t k) { return g.cells[k] >= params_.occupied_threshold; });
   const double res = g.resolution;
   const std::size_t n = g.cells.size();
   // Cost per metre of entering a cell; infinity where the robot cannot go.
@@ -151,8 +130,14 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
         const int k = stack.back();
         stack.pop_back();
         ++size;
-        if (goal < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(goal)]) goal = k;
         const int ci = k % g.width, cj = k / g.width;
+        // The cheapest cell beyond the robot's blind spot: a frontier that reaches up to the robot
+        // (an unsearched room it stands at the edge of) is still a goal, farther in.
+        double cx, cy;
+        g.centreOf(ci, cj, &cx, &cy);
+        if (std::hypot(cx - robot_x, cy - robot_y) >= params_.min_goal_distance &&
+            (goal < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(goal)]))
+          goal = k;
         for (int m = 0; m < 8; ++m) {
           const int ni = ci + kDi[m], nj = cj + kDj[m];
           if (!g.contains(ni, nj)) continue;
@@ -160,10 +145,9 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
           if (!seen[nk] && isFrontier(ni, nj)) seen[nk] = 1, stack.push_back(static_cast<int>(nk));
         }
       }
-      if (static_cast<int>(size) < params_.min_frontier_cells) continue;
+      if (static_cast<int>(size) < params_.min_frontier_cells || goal < 0) continue;
       double gx, gy;
       g.centreOf(goal % g.width, goal / g.width, &gx, &gy);
-      if (std::hypot(gx - robot_x, gy - robot_y) < params_.min_goal_distance) continue;
       ++result.frontiers;
       if (isBlacklisted(gx, gy, time)) {
         ++result.blacklisted;
@@ -173,6 +157,19 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, double robot_x, double robo
       for (const Pose2D& mate : teammates) nearest = std::min(nearest, std::hypot(gx - mate.x, gy - mate.y));
       c += params_.teammate_cost * (1.0 - nearest / params_.teammate_radius);
       if (area && !area->contains(gx, gy)) c += params_.outside_area_cost;
+      if (std::isfinite(robot.yaw) && params_.turn_cost > 0.0) {
+        // The turn onto the path: towards its first cell half a metre out (the goal if nearer).
+        int first = goal;
+        for (int k = goal; k >= 0; k = parent[static_cast<std::size_t>(k)]) {
+          double px, py;
+          g.centreOf(k % g.width, k / g.width, &px, &py);
+          if (std::hypot(px - robot_x, py - robot_y) < 0.5) break;
+          first = k;
+        }
+        double fx, fy;
+        g.centreOf(first % g.width, first / g.width, &fx, &fy);
+        c += params_.turn_cost * std::abs(normalizeAngle(std::atan2(fy - robot_y, fx - robot_x) - robot.yaw));
+      }
       if (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size))
         best_cost = c, best_goal = goal, best_size = size;
     }

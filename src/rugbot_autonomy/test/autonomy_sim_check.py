@@ -175,7 +175,11 @@ class Scenario(unittest.TestCase):
 
     def driving(self):
         with self.lock:
-            return bool(self.cmds) and abs(self.cmds[-1][1].left) + abs(self.cmds[-1][1].right) > 0.05
+            return self._driving_locked()
+
+    def _driving_locked(self):
+        """Whether the last command moves a track; the caller holds self.lock (wait_for does)."""
+        return bool(self.cmds) and abs(self.cmds[-1][1].left) + abs(self.cmds[-1][1].right) > 0.05
 
     def answer_victims(self, answered):
         """The operator's answer while Victim Found waits: he looks at the pictures and confirms."""
@@ -193,8 +197,7 @@ class Scenario(unittest.TestCase):
     def check_stop_and_teleop(self):
         cycle = 0.1  # [s] one autonomy cycle at the Situation's 10 Hz
         # Stop: the zero command is out before the service returns; nothing else follows.
-        self.wait_for(lambda: self.cmds and abs(self.cmds[-1][1].left) + abs(self.cmds[-1][1].right) > 0.05,
-                      "the autonomy driving", 30)
+        self.wait_for(self._driving_locked, "the autonomy driving", 30)
         t_stop = self.now()
         self.assertTrue(self.stop().success)
         self.wait_for(lambda: self.cmds[-1][0] >= t_stop and self.cmds[-1][1].left == 0.0, "a zero command", cycle + 0.05)

@@ -2,40 +2,19 @@
 // The frontier planner on small hand-drawn grids.
 #include "rugbot_autonomy/frontier_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "test_grids.h"
+
 using namespace rugbot_autonomy;
 
-namespace {
-/** '#' occupied, '.' free, '?' unknown; row 0 of `rows` is the top (largest y). 0.1 m cells. */
-GridMap draw(const std::vector<std::string>& rows) {
-  GridMap g;
-  g.resolution = 0.1;
-  g.height = static_cast<int>(rows.size());
-  g.width = static_cast<int>(rows[0].size());
-  g.cells.resize(static_cast<std::size_t>(g.width * g.height));
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i) {
-      const char c = rows[static_cast<std::size_t>(g.height - 1 - j)][static_cast<std::size_t>(i)];
-      g.cells[static_cast<std::size_t>(g.index(i, j))] = c == '#' ? 100 : c == '.' ? 0 : -1;
-    }
-  return g;
-}
-
-FrontierPlannerParams small() {
-  FrontierPlannerParams p;
-  p.inscribed_radius = 0.15;  // 1.5 cells: a gap of 4 free cells passes, 2 do not
-  p.inflation_radius = 0.25;
-  p.min_frontier_cells = 2;
-  p.min_goal_distance = 0.2;
-  p.escape_radius = 0.0;
-  return p;
-}
-}  // namespace
+using rugbot_autonomy::testing::draw;
+using rugbot_autonomy::testing::smallPlanner;
 
 // Two openings to unknown space: a near one behind a wall gap too narrow for the robot, a far one
 // through a wide corridor. The near one is unreachable and never chosen.
@@ -55,7 +34,7 @@ const std::vector<std::string> kTwoFrontiers = {
 
 TEST(FrontierPlanner, ChoosesTheReachableFrontierNotTheNearestUnreachableOne) {
   const GridMap g = draw(kTwoFrontiers);
-  FrontierPlanner planner(small());
+  FrontierPlanner planner(smallPlanner());
   // Robot at cell (7, 3): right above the narrow gap (cells 7-8 of row 9 from the top).
   const FrontierPlan p = planner.plan(g, 0.75, 0.45);
   ASSERT_TRUE(p.found);
@@ -91,7 +70,7 @@ GridMap roomWithTwoFrontiers() {
 TEST(FrontierPlanner, AFailedGoalIsNotChosenTwice) {
   // Frontiers left and right of a room; the robot nearer the right one.
   const GridMap g = roomWithTwoFrontiers();
-  FrontierPlanner planner(small());
+  FrontierPlanner planner(smallPlanner());
   FrontierPlan p = planner.plan(g, 0.85, 0.25);
   ASSERT_TRUE(p.found);
   EXPECT_GT(p.goal.x, 0.8);
@@ -108,7 +87,7 @@ TEST(FrontierPlanner, AFailedGoalIsNotChosenTwice) {
 
 TEST(FrontierPlanner, AFailedGoalIsLeftOutForBlacklistTimeThenTriedAgain) {
   const GridMap g = roomWithTwoFrontiers();
-  FrontierPlannerParams params = small();
+  FrontierPlannerParams params = smallPlanner();
   params.blacklist_time = 60.0;
   FrontierPlanner planner(params);
   const FrontierPlan first = planner.plan(g, 0.85, 0.25, 100.0);
@@ -128,7 +107,7 @@ TEST(FrontierPlanner, AFailedGoalIsLeftOutForBlacklistTimeThenTriedAgain) {
 TEST(FrontierPlanner, AFrontierNearATeammateIsLeftToIt) {
   // The robot nearer the right frontier; a teammate is (or was) beside it: the far side is cheaper now.
   const GridMap g = roomWithTwoFrontiers();
-  FrontierPlannerParams params = small();
+  FrontierPlannerParams params = smallPlanner();
   params.teammate_radius = 0.5;
   params.teammate_cost = 2.0;
   FrontierPlanner planner(params);
@@ -147,7 +126,7 @@ TEST(FrontierPlanner, TheRobotSearchesItsOwnAreaFirstThenTheRest) {
   // The robot nearer the right frontier; its operator gave it the left part. The area's frame is
   // turned 180 deg about (1.2, 0.6) in the grid: its box [0.6, 1.2] x [0, 0.6] is grid x 0 .. 0.6.
   const GridMap g = roomWithTwoFrontiers();
-  FrontierPlanner planner(small());
+  FrontierPlanner planner(smallPlanner());
   SearchArea left{0.6, 0.0, 1.2, 0.6, Pose2D{1.2, 0.6, M_PI}};
   EXPECT_TRUE(left.contains(0.1, 0.3));
   EXPECT_FALSE(left.contains(1.1, 0.3));
@@ -160,14 +139,14 @@ TEST(FrontierPlanner, TheRobotSearchesItsOwnAreaFirstThenTheRest) {
   const FrontierPlan q = planner.plan(g, 0.85, 0.25, 0.0, {}, nullptr, &elsewhere);
   ASSERT_TRUE(q.found);
   EXPECT_GT(q.goal.x, 0.8);
-  EXPECT_GT(q.cost, small().outside_area_cost);
-  FrontierPlannerParams bad = small();
+  EXPECT_GT(q.cost, smallPlanner().outside_area_cost);
+  FrontierPlannerParams bad = smallPlanner();
   bad.outside_area_cost = -1.0;
   EXPECT_THROW(FrontierPlanner{bad}, std::invalid_argument);
 }
 
 TEST(FrontierPlanner, NothingToExploreOrNoGridGivesNoPlan) {
-  FrontierPlanner planner(small());
+  FrontierPlanner planner(smallPlanner());
   const GridMap closed = draw({"#####", "#...#", "#...#", "#...#", "#####"});
   EXPECT_FALSE(planner.plan(closed, 0.25, 0.25).found);
   EXPECT_FALSE(planner.plan(GridMap{}, 0.0, 0.0).found);
@@ -175,4 +154,67 @@ TEST(FrontierPlanner, NothingToExploreOrNoGridGivesNoPlan) {
   FrontierPlannerParams bad;
   bad.inflation_radius = 0.1;  // below the inscribed radius
   EXPECT_THROW(FrontierPlanner{bad}, std::invalid_argument);
+}
+
+// An unexplored region the robot stands at the edge of (the cameras have not looked east yet):
+// its frontier reaches up to the robot, and its goal is the cheapest cell past the blind spot.
+TEST(FrontierPlanner, AFrontierReachingUpToTheRobotIsAGoalFartherIn) {
+  std::vector<std::string> rows(12, "#" + std::string(20, '.') + "#");
+  rows.front() = rows.back() = std::string(22, '#');
+  const GridMap g = draw(rows);
+  GridMap known = g;
+  for (int j = 1; j <= 10; ++j)
+    for (int i = 7; i <= 20; ++i) known.cells[static_cast<std::size_t>(g.index(i, j))] = -1;
+  FrontierPlanner planner(smallPlanner());
+  const double rx = 0.65, ry = 0.55;  // cell (6, 5), beside the unexplored cells
+  const FrontierPlan p = planner.plan(g, rx, ry, 0.0, {}, &known);
+  ASSERT_TRUE(p.found);
+  EXPECT_GE(std::hypot(p.goal.x - rx, p.goal.y - ry), smallPlanner().min_goal_distance);
+  EXPECT_LT(std::hypot(p.goal.x - rx, p.goal.y - ry), 0.35) << "the nearest such cell";
+  EXPECT_GE(p.goal.x, rx - 1e-9) << "on the unexplored side";
+}
+
+// A found victim lies below the lasers, so the map shows free floor where it is: the nodelet
+// stamps it in as a disc, and the path goes round it instead of into the guard's stop.
+TEST(FrontierPlanner, AVictimStampedOnTheMapIsPlannedAround) {
+  std::vector<std::string> rows(12, "#" + std::string(30, '.') + "?");
+  rows.front() = rows.back() = std::string(32, '#');
+  GridMap g = draw(rows);
+  FrontierPlanner planner(smallPlanner());
+  const double rx = 0.25, ry = 0.55, vx = 1.55, vy = 0.55;  // the victim on the straight way east
+  const FrontierPlan straight = planner.plan(g, rx, ry);
+  ASSERT_TRUE(straight.found);
+  double nearest = 1e9;
+  for (const Pose2D& q : straight.path) nearest = std::min(nearest, std::hypot(q.x - vx, q.y - vy));
+  EXPECT_LT(nearest, 0.1) << "without the victim the path crosses its place";
+
+  fillDisc(&g, vx, vy, 0.2, 100);
+  EXPECT_EQ(g.at(15, 5), 100);
+  EXPECT_EQ(g.at(15, 7), 100) << "0.2 m off: in the disc";
+  EXPECT_EQ(g.at(15, 8), 0) << "0.3 m off: outside";
+  const FrontierPlan around = planner.plan(g, rx, ry);
+  ASSERT_TRUE(around.found);
+  nearest = 1e9;
+  for (const Pose2D& q : around.path) nearest = std::min(nearest, std::hypot(q.x - vx, q.y - vy));
+  EXPECT_GE(nearest, 0.2 + smallPlanner().inscribed_radius - 1e-9) << "the body's half-width off the disc";
+}
+
+// A goal behind the robot needs a turn in place first: slow, and where the tracks' motors stall
+// on the simulator's floor. With turn_cost a farther frontier ahead wins over a nearer one behind.
+TEST(FrontierPlanner, AFrontierAheadBeatsANearerOneBehind) {
+  std::vector<std::string> rows(6, "?" + std::string(20, '.') + "?");
+  rows.front() = rows.back() = std::string(22, '#');
+  const GridMap g = draw(rows);
+  FrontierPlannerParams params = smallPlanner();
+  params.turn_cost = 0.4;
+  FrontierPlanner planner(params);
+  const double x = 1.25, y = 0.25;  // the right frontier (x 2.05) 0.8 m off, the left (x 0.15) 1.1 m
+  EXPECT_GT(planner.plan(g, x, y).goal.x, x) << "heading unknown: the nearer";
+  EXPECT_GT(planner.plan(g, Pose2D{x, y, 0.0}).goal.x, x) << "facing it";
+  const FrontierPlan behind = planner.plan(g, Pose2D{x, y, M_PI});
+  ASSERT_TRUE(behind.found);
+  EXPECT_LT(behind.goal.x, x) << "facing away from the nearer: the one ahead";
+  EXPECT_GT(planner.plan(g, Pose2D{x, y, M_PI / 2}).goal.x, x) << "sideways, the same turn to either: the nearer";
+  params.turn_cost = -1.0;
+  EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
 }

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rugbot_common/grid_line.h"
+
 namespace rugbot_mapping {
 
 namespace {
@@ -100,17 +102,12 @@ void OccupancyGrid::insert(const ScanPoints& scan, const Pose2D& pose) {
   }
   cellOf(pose.x, pose.y, &i0, &j0);
   for (std::size_t k = 0; k < scan.x.size(); ++k) {
-    // Bresenham from the sensor's cell to the endpoint's, the endpoint excluded.
+    // The sensor's cell to the endpoint's, the endpoint excluded, are free.
     const int i1 = ends[2 * k], j1 = ends[2 * k + 1];
-    int x = i0, y = j0;
-    const int dx = std::abs(i1 - i0), dy = -std::abs(j1 - j0), sx = i0 < i1 ? 1 : -1, sy = j0 < j1 ? 1 : -1;
-    int err = dx + dy;
-    while (!(x == i1 && y == j1)) {
+    rugbot_common::forEachCellOnLine(i0, j0, i1, j1, [&](int x, int y) {
       update(x, y, miss_);
-      const int e2 = 2 * err;
-      if (e2 >= dy) err += dy, x += sx;
-      if (e2 <= dx) err += dx, y += sy;
-    }
+      return true;
+    });
     if (scan.hit[k])
       update(i1, j1, hit_);
     else

@@ -10,40 +10,83 @@ namespace rugbot_victims {
 void TrackerParams::validate() const {
   if (!(std::isfinite(merge_distance) && merge_distance > 0.0))
     throw std::invalid_argument("merge_distance must be a positive number of metres");
+  if (min_detections < 1) throw std::invalid_argument("min_detections must be at least 1");
 }
 
 VictimTracker::VictimTracker(const TrackerParams& params) : params_(params) { params_.validate(); }
 
-std::uint32_t VictimTracker::add(const Detection& d) {
+namespace {
+/** The index of the nearest of `victims` within *best_dist of (x, y), or victims.size(); narrows *best_dist. */
+std::size_t nearest(const std::vector<Victim>& victims, double x, double y, double* best_dist) {
+  std::size_t best = victims.size();
+  for (std::size_t i = 0; i < victims.size(); ++i) {
+    const double dist = std::hypot(victims[i].x - x, victims[i].y - y);
+    if (dist <= *best_dist) *best_dist = dist, best = i;
+  }
+  return best;
+}
+
+void join(const Detection& d, Victim* v, double* weight) {
   const double confidence = std::min(std::max(d.confidence, 1e-3), 1.0);
-  std::size_t best = victims_.size();
-  double best_dist = params_.merge_distance;
-  for (std::size_t i = 0; i < victims_.size(); ++i) {
-    const double dist = std::hypot(victims_[i].x - d.x, victims_[i].y - d.y);
-    if (dist <= best_dist) {
-      best_dist = dist;
-      best = i;
-    }
-  }
-  if (best == victims_.size()) {
-    Victim v;
-    v.id = static_cast<std::uint32_t>(victims_.size() + 1);
-    v.first_seen = d.time;
-    victims_.push_back(v);
-    weights_.push_back(0.0);
-  }
-  Victim& v = victims_[best];
-  double& w = weights_[best];
-  v.x = (v.x * w + d.x * confidence) / (w + confidence);
-  v.y = (v.y * w + d.y * confidence) / (w + confidence);
-  v.z = (v.z * w + d.z * confidence) / (w + confidence);
+  double& w = *weight;
+  v->x = (v->x * w + d.x * confidence) / (w + confidence);
+  v->y = (v->y * w + d.y * confidence) / (w + confidence);
+  v->z = (v->z * w + d.z * confidence) / (w + confidence);
   w += confidence;
-  double& e = v.evidence[static_cast<std::size_t>(d.source)];
+  double& e = v->evidence[static_cast<std::size_t>(d.source)];
   e = 1.0 - (1.0 - e) * (1.0 - confidence);
-  ++v.detections;
-  if (!std::isnan(d.temperature) && !(v.temperature >= d.temperature)) v.temperature = d.temperature;
-  v.last_seen = std::max(v.last_seen, d.time);
-  return v.id;
+  ++v->detections;
+  if (!std::isnan(d.temperature) && !(v->temperature >= d.temperature)) v->temperature = d.temperature;
+  v->last_seen = std::max(v->last_seen, d.time);
+}
+/** `from`'s detections (summed confidence `from_weight`) joined into `v`. */
+void fold(const Victim& from, double from_weight, Victim* v, double* weight) {
+  double& w = *weight;
+  v->x = (v->x * w + from.x * from_weight) / (w + from_weight);
+  v->y = (v->y * w + from.y * from_weight) / (w + from_weight);
+  v->z = (v->z * w + from.z * from_weight) / (w + from_weight);
+  w += from_weight;
+  for (std::size_t s = 0; s < v->evidence.size(); ++s) v->evidence[s] = 1.0 - (1.0 - v->evidence[s]) * (1.0 - from.evidence[s]);
+  v->detections += from.detections;
+  if (!std::isnan(from.temperature) && !(v->temperature >= from.temperature)) v->temperature = from.temperature;
+  v->first_seen = std::min(v->first_seen, from.first_seen);
+  v->last_seen = std::max(v->last_seen, from.last_seen);
+}
+}  // namespace
+
+std::uint32_t VictimTracker::add(const Detection& d) {
+  double dist = params_.merge_distance;
+  const std::size_t victim = nearest(victims_, d.x, d.y, &dist);
+  const std::size_t candidate = nearest(candidates_, d.x, d.y, &dist);  // only if nearer still
+  if (candidate == candidates_.size() && victim < victims_.size()) {
+    join(d, &victims_[victim], &weights_[victim]);
+    return victims_[victim].id;
+  }
+  if (candidate == candidates_.size()) {
+    Victim v;
+    v.first_seen = d.time;
+    candidates_.push_back(v);
+    candidate_weights_.push_back(0.0);
+  }
+  const std::size_t c = candidate;  // the new one's index if there was none
+  join(d, &candidates_[c], &candidate_weights_[c]);
+  if (static_cast<int>(candidates_[c].detections) < params_.min_detections) return 0;
+  // Its detections may have drifted to within merge_distance of a victim (a body's other end,
+  // first placed farther off): then they are that victim's.
+  const Victim seen = candidates_[c];
+  const double weight = candidate_weights_[c];
+  candidates_.erase(candidates_.begin() + static_cast<std::ptrdiff_t>(c));
+  candidate_weights_.erase(candidate_weights_.begin() + static_cast<std::ptrdiff_t>(c));
+  double near = params_.merge_distance;
+  const std::size_t into = nearest(victims_, seen.x, seen.y, &near);
+  if (into < victims_.size()) {
+    fold(seen, weight, &victims_[into], &weights_[into]);
+    return victims_[into].id;
+  }
+  victims_.push_back(seen);
+  victims_.back().id = static_cast<std::uint32_t>(victims_.size());
+  weights_.push_back(weight);
+  return victims_.back().id;
 }
 
 std::size_t VictimTracker::support(Source source, double x, double y, double radius, double confidence, double time) {

@@ -57,9 +57,11 @@ class MergerConfirm(unittest.TestCase):
             time.sleep(0.05)
         # robot2's map is 2 m east, turned 90 deg: world = (2 - y_r2, x_r2). robot1 puts the victim at
         # world (1.0, 1.0), robot2 at (0.95, 1.1); robot1 also sees one at world (-3, 0).
-        pubs["robot1"].publish(detection("robot1/map", 1.0, 1.0))
-        pubs["robot1"].publish(detection("robot1/map", -3.0, 0.0))
-        pubs["robot2"].publish(detection("robot2/map", 1.1, 1.05))
+        # Twice each: a tracker numbers a place at its second detection (min_detections).
+        for _ in range(2):
+            pubs["robot1"].publish(detection("robot1/map", 1.0, 1.0))
+            pubs["robot1"].publish(detection("robot1/map", -3.0, 0.0))
+            pubs["robot2"].publish(detection("robot2/map", 1.1, 1.05))
         # Two merged victims, the first at the mean of both robots' places (0.975, 1.05). robot1's
         # list alone also makes two, with the first at (1.0, 1.0): wait for robot2's to join.
         def joined(v):

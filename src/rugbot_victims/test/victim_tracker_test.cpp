@@ -19,6 +19,13 @@ Detection at(double x, double y, Source s = Source::kThermal, double confidence 
   d.time = t;
   return d;
 }
+
+/** Every detection a victim at once, for the tests of what happens to victims. */
+TrackerParams everyDetection() {
+  TrackerParams p;
+  p.min_detections = 1;
+  return p;
+}
 }  // namespace
 
 TEST(VictimTracker, MergesRepeatedDetectionsAndKeepsIdsStable) {
@@ -26,8 +33,9 @@ TEST(VictimTracker, MergesRepeatedDetectionsAndKeepsIdsStable) {
   std::mt19937 rng(42);
   std::normal_distribution<double> noise(0.0, 0.05);
   for (int i = 0; i < 50; ++i) {
-    EXPECT_EQ(t.add(at(2.0 + noise(rng), 1.0 + noise(rng), Source::kThermal, 0.5, i)), 1u);
-    EXPECT_EQ(t.add(at(-3.0 + noise(rng), 4.0 + noise(rng), Source::kMotion, 0.5, i)), 2u);
+    // The first detection of each is a candidate (min_detections 2); the second numbers it.
+    EXPECT_EQ(t.add(at(2.0 + noise(rng), 1.0 + noise(rng), Source::kThermal, 0.5, i)), i == 0 ? 0u : 1u);
+    EXPECT_EQ(t.add(at(-3.0 + noise(rng), 4.0 + noise(rng), Source::kMotion, 0.5, i)), i == 0 ? 0u : 2u);
   }
   ASSERT_EQ(t.victims().size(), 2u);
   const Victim& v = t.victims()[0];
@@ -51,7 +59,7 @@ TEST(VictimTracker, EvidenceCombinesPerSensor) {
 }
 
 TEST(VictimTracker, ConfirmedAndDiscardedVictimsAbsorbNewDetections) {
-  VictimTracker t{TrackerParams{}};
+  VictimTracker t{everyDetection()};
   t.add(at(0, 0));
   t.add(at(5, 0));
   EXPECT_TRUE(t.confirm(1, true));
@@ -66,7 +74,7 @@ TEST(VictimTracker, ConfirmedAndDiscardedVictimsAbsorbNewDetections) {
 }
 
 TEST(VictimTracker, JoinsTheNearestVictim) {
-  VictimTracker t{TrackerParams{}};
+  VictimTracker t{everyDetection()};
   t.add(at(0, 0));
   t.add(at(0.9, 0));
   EXPECT_EQ(t.add(at(0.6, 0)), 2u);
@@ -76,11 +84,56 @@ TEST(VictimTracker, RejectsBadMergeDistance) {
   TrackerParams p;
   p.merge_distance = -1.0;
   EXPECT_THROW(VictimTracker{p}, std::invalid_argument);
+  p = TrackerParams{};
+  p.min_detections = 0;
+  EXPECT_THROW(VictimTracker{p}, std::invalid_argument);
+}
+
+// A single motion blob on a wall made a victim, and a stop for the operator's answer, in one of
+// every two missions in the yellow arena.
+// A body's far end first detected 0.6 m from the victim's mean, then nearer: when that place
+// is seen often enough to be a victim, it is within merge_distance of one, and joins it.
+TEST(VictimTracker, ACandidateThatDriftedNearAVictimJoinsIt) {
+  VictimTracker t{TrackerParams{}};
+  t.add(at(0.0, 0.0, Source::kThermal, 0.5, 1.0));
+  ASSERT_EQ(t.add(at(0.0, 0.0, Source::kThermal, 0.5, 1.2)), 1u);
+  EXPECT_EQ(t.add(at(0.6, 0.0, Source::kThermal, 0.5, 2.0)), 0u) << "beyond 0.5 m: a candidate";
+  // Nearer the candidate than the victim: it joins the candidate, whose mean (0.475) is then
+  // within 0.5 m of victim 1.
+  EXPECT_EQ(t.add(at(0.35, 0.0, Source::kThermal, 0.5, 2.2)), 1u);
+  ASSERT_EQ(t.victims().size(), 1u);
+  EXPECT_EQ(t.victims()[0].detections, 4u);
+  EXPECT_NEAR(t.victims()[0].x, 0.2375, 1e-9) << "the mean of all four";
+  EXPECT_DOUBLE_EQ(t.victims()[0].last_seen, 2.2);
+  EXPECT_NEAR(t.victims()[0].evidence[static_cast<int>(Source::kThermal)], 1.0 - std::pow(0.5, 4), 1e-12);
+}
+
+TEST(VictimTracker, OneDetectionAloneIsNoVictim) {
+  VictimTracker t{TrackerParams{}};  // min_detections 2
+  EXPECT_EQ(t.add(at(0.0, 0.0, Source::kMotion, 0.8, 1.0)), 0u) << "a candidate";
+  EXPECT_EQ(t.add(at(3.0, 0.0, Source::kThermal, 0.5, 2.0)), 0u);
+  EXPECT_TRUE(t.victims().empty());
+  EXPECT_EQ(t.support(Source::kCo2, 0.0, 0.0, 1.5, 0.5, 2.5), 0u) << "CO2 strengthens victims, not candidates";
+  EXPECT_FALSE(t.confirm(1, true)) << "nothing to confirm yet";
+  // Seen again: the candidate at 3 m becomes victim 1, with both detections in it.
+  EXPECT_EQ(t.add(at(3.2, 0.0, Source::kThermal, 0.5, 3.0)), 1u);
+  ASSERT_EQ(t.victims().size(), 1u);
+  const Victim& v = t.victims()[0];
+  EXPECT_NEAR(v.x, 3.1, 1e-9);
+  EXPECT_EQ(v.detections, 2u);
+  EXPECT_DOUBLE_EQ(v.first_seen, 2.0);
+  EXPECT_DOUBLE_EQ(v.last_seen, 3.0);
+  EXPECT_DOUBLE_EQ(v.evidence[static_cast<int>(Source::kThermal)], 0.75);
+  EXPECT_EQ(v.state, VictimState::kPending);
+  // A detection near the victim joins it; one nearer a remaining candidate than the victim joins that.
+  EXPECT_EQ(t.add(at(3.4, 0.0)), 1u);
+  EXPECT_EQ(t.add(at(0.2, 0.0, Source::kMotion, 0.8, 4.0)), 2u) << "the wall blob's place, seen twice";
+  EXPECT_NEAR(t.find(2)->x, 0.1, 1e-9);
 }
 
 namespace rugbot_victims {
 TEST(VictimTracker, Co2SupportsNearbyVictimsButCreatesNone) {
-  VictimTracker t{TrackerParams()};
+  VictimTracker t{everyDetection()};
   EXPECT_EQ(t.support(Source::kCo2, 0.0, 0.0, 1.5, 0.5, 1.0), 0u);
   EXPECT_TRUE(t.victims().empty()) << "CO2 alone is no victim";
   Detection d;

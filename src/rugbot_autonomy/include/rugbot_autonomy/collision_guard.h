@@ -107,6 +107,8 @@ class CollisionGuard {
    * points (z 0.4, the laser's plane), depth points (their z), teammates' and victims' outlines (z 0).
    */
   std::vector<rugbot_perception::Point3> obstacles() const;
+  /** @brief The remembered depth points alone (odom): what lies below the laser, off the map. */
+  std::vector<rugbot_perception::Point3> depthObstacles() const;
   /**
    * @brief Forgets every remembered scan (after slip the memory may hold the world shifted). Until
    * the laser has driven `relearn_distance` forward, only forward arcs count as safe: reversing or

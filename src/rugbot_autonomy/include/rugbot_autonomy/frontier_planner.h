@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "rugbot_autonomy/grid_map.h"
@@ -16,12 +17,15 @@ struct FrontierPlannerParams {
   double inflation_cost = 4.0;    ///< extra cost per metre right at inscribed_radius, falling to 0
   double escape_radius = 0.5;     ///< [m] around the robot, inscribed cells are passable (to get out)
   int min_frontier_cells = 6;     ///< smaller frontiers are noise
-  double min_goal_distance = 0.5; ///< [m] frontiers this near the robot are its own blind spot
+  double min_goal_distance = 0.5; ///< [m] frontier cells this near the robot are its own blind spot, never goals
   double blacklist_radius = 0.5;  ///< [m] around a failed goal no frontier is chosen
   double blacklist_time = 120.0;  ///< [s] for this long (0: for ever): the map, the robot's place and the way there change
   double teammate_radius = 3.0;   ///< [m] a frontier this near another robot is its to explore...
   double teammate_cost = 6.0;     ///< [m] ...and costs up to this much more (linearly less farther out)
   double outside_area_cost = 30.0;  ///< [m] a frontier outside the robot's search area costs this much more
+  /// [m per rad] a frontier whose path starts off the robot's heading costs this much more per
+  /// radian of turn: turning in place is slow, and it is where a tracked robot's motors stall
+  double turn_cost = 0.4;
   void validate() const;
 };
 
@@ -58,9 +62,15 @@ class FrontierPlanner {
    * given, is the robot's search area: frontiers outside it cost outside_area_cost more, so it
    * searches there only when its own part is done.
    */
-  FrontierPlan plan(const GridMap& grid, double robot_x, double robot_y, double time = 0.0,
+  FrontierPlan plan(const GridMap& grid, const Pose2D& robot, double time = 0.0,
                     const std::vector<Pose2D>& teammates = {}, const GridMap* explored = nullptr,
                     const SearchArea* area = nullptr) const;
+  /** @brief As above, for a robot whose heading is not known (no turn_cost). */
+  FrontierPlan plan(const GridMap& grid, double robot_x, double robot_y, double time = 0.0,
+                    const std::vector<Pose2D>& teammates = {}, const GridMap* explored = nullptr,
+                    const SearchArea* area = nullptr) const {
+    return plan(grid, Pose2D{robot_x, robot_y, std::nan("")}, time, teammates, explored, area);
+  }
   /** @brief Leaves frontiers near `goal` out from `time` [s] for blacklist_time. */
   void blacklist(const Pose2D& goal, double time = 0.0) { blacklist_.push_back({goal, time}); }
   std::size_t blacklisted(double time) const;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace rugbot_autonomy {
@@ -31,5 +33,57 @@ struct GridMap {
     *y = origin_y + (j + 0.5) * resolution;
   }
 };
+
+/**
+ * @brief Chamfer distance [cells] from every cell of `g` to the nearest cell k with `source(k)`
+ * (two passes, steps 1 and sqrt 2), not through cells with `barrier(k)` (they stay infinite too);
+ * infinity where there is none.
+ */
+template <typename Source, typename Barrier>
+std::vector<float> chamferDistance(const GridMap& g, Source source, Barrier barrier) {
+  const float inf = std::numeric_limits<float>::infinity(), d1 = 1.0f, d2 = static_cast<float>(M_SQRT2);
+  std::vector<float> d(g.cells.size(), inf);
+  for (std::size_t k = 0; k < g.cells.size(); ++k)
+    if (source(k)) d[k] = 0.0f;
+  auto relax = [&](int i, int j, int di, int dj, float w) {
+    const std::size_t k = static_cast<std::size_t>(g.index(i, j));
+    if (g.contains(i + di, j + dj) && !barrier(k))
+      d[k] = std::min(d[k], d[static_cast<std::size_t>(g.index(i + di, j + dj))] + w);
+  };
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      relax(i, j, -1, 0, d1), relax(i, j, 0, -1, d1), relax(i, j, -1, -1, d2), relax(i, j, 1, -1, d2);
+    }
+  for (int j = g.height - 1; j >= 0; --j)
+    for (int i = g.width - 1; i >= 0; --i) {
+      relax(i, j, 1, 0, d1), relax(i, j, 0, 1, d1), relax(i, j, 1, 1, d2), relax(i, j, -1, 1, d2);
+    }
+  return d;
+}
+
+/** @brief chamferDistance with nothing in the way. */
+template <typename Source>
+std::vector<float> chamferDistance(const GridMap& g, Source source) {
+  return chamferDistance(g, source, [](std::size_t) { return false; });
+}
+
+/**
+ * @brief Sets the cells of `grid` whose centres lie within `radius` [m] of (x, y), and the cell
+ * holding (x, y), to `value`: an obstacle the map does not show (a victim below the lasers) for
+ * a planner that plans on the map.
+ */
+inline void fillDisc(GridMap* grid, double x, double y, double radius, int8_t value) {
+  int ci, cj;
+  grid->cellOf(x, y, &ci, &cj);
+  const int r = static_cast<int>(std::ceil(radius / grid->resolution));
+  for (int j = cj - r; j <= cj + r; ++j)
+    for (int i = ci - r; i <= ci + r; ++i) {
+      if (!grid->contains(i, j)) continue;
+      double cx, cy;
+      grid->centreOf(i, j, &cx, &cy);
+      if ((i == ci && j == cj) || std::hypot(cx - x, cy - y) <= radius)
+        grid->cells[static_cast<std::size_t>(grid->index(i, j))] = value;
+    }
+}
 
 }  // namespace rugbot_autonomy

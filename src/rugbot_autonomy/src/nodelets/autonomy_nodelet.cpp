@@ -38,6 +38,7 @@
 #include "rugbot_autonomy/behaviour_selector.h"
 #include "rugbot_autonomy/collision_guard.h"
 #include "rugbot_autonomy/frontier_planner.h"
+#include "rugbot_autonomy/search_coverage.h"
 #include "rugbot_autonomy/shared_map.h"
 #include "rugbot_autonomy/supervisor.h"
 #include "rugbot_perception/cloud_conversions.h"
@@ -127,7 +128,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
 
   // ROS communication
   ros::Subscriber situation_sub_, scan_sub_, odom_sub_, map_sub_, teleop_sub_, depth_sub_, victims_sub_;
-  ros::Publisher cmd_pub_, state_pub_, trace_pub_, path_pub_, guard_pub_;
+  ros::Publisher cmd_pub_, state_pub_, trace_pub_, path_pub_, guard_pub_, searched_pub_;
   double guard_published_ = -1e300;  ///< when autonomy/guard_points was last sent [s]
   ros::ServiceServer start_srv_, stop_srv_;
   ros::Timer timer_;
@@ -138,6 +139,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double rate_ = 10.0, stale_timeout_ = 0.5, planner_period_ = 3.0;
   std::string odom_frame_ = "odom", base_frame_ = "base_link";
   FrontierPlannerParams planner_params_;
+  bool search_ = false;  ///< the planner also goes where the victim cameras have not looked
+  SearchCoverageParams search_params_;
   CollisionGuardParams guard_params_;
   std::string depth_cloud_;  ///< the guard's depth camera topic, "" for none
   DepthView depth_view_;     ///< its field of view; the pose is filled per cloud
@@ -170,6 +173,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double planner_due_ = 0.0;  ///< when the PlannerTimer flag is next raised [s]
   Pose2D pose_;
   Trail trail_;
+  std::vector<Pose2D> views_;  ///< camera poses (odometry) since the planner last took them
+  Pose2D last_view_;
   rugbot_msgs::VictimArray::ConstPtr victims_;  ///< the tracker's latest list
   std::unique_ptr<CollisionGuard> guard_;
   double blocked_since_ = -1.0;  ///< when the guard started to let nothing move; < 0: it does not
@@ -183,6 +188,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   bool shutting_down_ = false;
   nav_msgs::OccupancyGrid::ConstPtr pending_map_;
   std::unique_ptr<FrontierPlanner> planner_;
+  std::unique_ptr<SearchCoverage> coverage_;  ///< planner thread only
   Plan latest_plan_;
   Transform2D odom_from_map_;  ///< of the latest plan
 };
@@ -206,6 +212,14 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("planner/teammate_radius", planner_params_.teammate_radius, planner_params_.teammate_radius);
   pnh.param("planner/teammate_cost", planner_params_.teammate_cost, planner_params_.teammate_cost);
   pnh.param("planner/outside_area_cost", planner_params_.outside_area_cost, planner_params_.outside_area_cost);
+  pnh.param("planner/turn_cost", planner_params_.turn_cost, planner_params_.turn_cost);
+  pnh.param("search/enabled", search_, search_);
+  pnh.param("search/range", search_params_.range, search_params_.range);
+  pnh.param("search/fov", search_params_.fov, search_params_.fov);
+  pnh.param("search/footprint_radius", search_params_.footprint_radius, search_params_.footprint_radius);
+  pnh.param("search/victim_radius", search_params_.victim_radius, search_params_.victim_radius);
+  search_params_.occupied_threshold = planner_params_.occupied_threshold;
+  search_params_.validate();
   pnh.param("guard/min_x", guard_params_.min_x, guard_params_.min_x);
   pnh.param("guard/max_x", guard_params_.max_x, guard_params_.max_x);
   pnh.param("guard/min_y", guard_params_.min_y, guard_params_.min_y);
@@ -299,6 +313,7 @@ void AutonomyNodelet::onInit() {
     readParameters(pnh, &default_name);
     supervisor_ = std::make_unique<Supervisor>(stale_timeout_);
     planner_ = std::make_unique<FrontierPlanner>(planner_params_);
+    if (search_) coverage_ = std::make_unique<SearchCoverage>(search_params_);
     guard_ = std::make_unique<CollisionGuard>(guard_params_, geometry_);
     loadBehaviours(pnh, default_name);
   } catch (const std::exception& e) {
@@ -313,6 +328,7 @@ void AutonomyNodelet::onInit() {
   trace_pub_ = nh.advertise<rugbot_msgs::AutonomyTrace>("autonomy/trace", 10);
   path_pub_ = nh.advertise<nav_msgs::Path>("autonomy/plan", 1, /*latch=*/true);
   guard_pub_ = nh.advertise<sensor_msgs::PointCloud2>("autonomy/guard_points", 1);
+  searched_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("autonomy/searched", 1);
   situation_sub_ = nh.subscribe<rugbot_msgs::Situation>(
       "situation", 1, guarded("autonomy: situation", &AutonomyNodelet::situationCb, this), ros::VoidConstPtr(),
       ros::TransportHints().tcpNoDelay());
@@ -453,6 +469,13 @@ void AutonomyNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
   pose_.yaw = tf2::getYaw(msg->pose.pose.orientation);
   have_pose_ = true;
   trail_.add(pose_);
+  // A camera pose every few degrees or centimetres is enough for the coverage at its range.
+  if (!search_) return;
+  if (views_.empty() || std::hypot(pose_.x - last_view_.x, pose_.y - last_view_.y) > 0.05 ||
+      std::abs(normalizeAngle(pose_.yaw - last_view_.yaw)) > 0.05) {
+    if (views_.size() < 10000) views_.push_back(pose_);  // a planner that is not running takes none
+    last_view_ = pose_;
+  }
 }
 
 void AutonomyNodelet::mapCb(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
@@ -481,12 +504,36 @@ void AutonomyNodelet::plannerLoop() {
                                     tf2::getYaw(t.transform.rotation)};
       }
       Pose2D robot;
+      std::vector<Pose2D> views;
+      std::vector<rugbot_perception::Point3> victims, below;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (!have_pose_) continue;
         robot = odom_from_map.inverse().apply(pose_);
+        views.swap(views_);
+        victims = victimPositions();
+        below = guard_->depthObstacles();
       }
-      const GridMap grid = gridOf(*map);
+      // What the guard keeps the body off and the map does not show is planned around, as
+      // costmap_2d's obstacle layer does: a path through a found victim, or a body below the
+      // lasers, ends with the guard holding the robot in front of it, again and again.
+      GridMap grid = gridOf(*map);
+      const Transform2D map_from_odom = odom_from_map.inverse();
+      // The cameras look over a lying victim (0.25 m high, the thermal camera 0.30 m up): they
+      // see the map as the lasers made it, before the victims are stamped in. Seen through the
+      // stamped map, the floor behind victim 2 was never looked at, and the robot kept going back.
+      if (coverage_) {
+        for (const Pose2D& v : views) coverage_->look(grid, map_from_odom.apply(v));
+        coverage_->look(grid, robot);
+      }
+      for (const auto& v : victims) {
+        const Pose2D p = map_from_odom.apply(Pose2D{v.x, v.y, 0.0});
+        fillDisc(&grid, p.x, p.y, guard_params_.victim_radius, 100);
+      }
+      for (const auto& b : below) {
+        const Pose2D p = map_from_odom.apply(Pose2D{b.x, b.y, 0.0});
+        fillDisc(&grid, p.x, p.y, 0.0, 100);
+      }
       // Where the teammates are and have been: what they drove past is explored already.
       std::vector<Pose2D> teammates = teammatePoses();
       for (const Pose2D& m : teammates) {
@@ -499,12 +546,31 @@ void AutonomyNodelet::plannerLoop() {
       FrontierPlan fp;
       {
         std::lock_guard<std::mutex> lock(planner_mutex_);
-        const GridMap team = teammate_maps_.empty() ? GridMap{} : teamMap(grid, map->header.frame_id);
+        GridMap known = teammate_maps_.empty() ? GridMap{} : teamMap(grid, map->header.frame_id);
+        // What the victim cameras have not looked at is unexplored too.
+        if (coverage_) known = coverage_->mask(grid, teammate_maps_.empty() ? grid : known);
+        const bool has_known = coverage_ || !teammate_maps_.empty();
         SearchArea area;
         const bool has_area = searchArea(map->header.frame_id, &area);
-        fp = planner_->plan(grid, robot.x, robot.y, ros::Time::now().toSec(), teammates,
-                            teammate_maps_.empty() ? nullptr : &team, has_area ? &area : nullptr);
+        fp = planner_->plan(grid, robot, ros::Time::now().toSec(), teammates,
+                            has_known ? &known : nullptr, has_area ? &area : nullptr);
         odom_from_map_ = odom_from_map;
+        // What the planner takes as explored: the map, with the free cells the cameras have not
+        // looked at unknown, and the victims and depth obstacles it plans around.
+        if (coverage_ && searched_pub_.getNumSubscribers() > 0) searched_pub_.publish(gridMsg(known, map->header));
+      }
+      if (!fp.found && coverage_ && fp.frontiers == 0) {
+        // All looked at: a victim the detectors missed once (a still body, a view cut short)
+        // may be found the next time, so the search starts over. (Not on a map just begun,
+        // whose few cells have no reachable frontier yet.)
+        const auto free = std::count_if(grid.cells.begin(), grid.cells.end(), [&](int8_t c) {
+          return c >= 0 && c < planner_params_.occupied_threshold;
+        });
+        if (free > 0 && coverage_->cells() >= static_cast<std::size_t>(free) / 2) {
+          NODELET_INFO("autonomy: the cameras have looked at all of the map the robot can reach (%zu of %ld "
+                       "free cells); searching it again", coverage_->cells(), static_cast<long>(free));
+          coverage_->clear();
+        }
       }
       Plan plan;
       plan.valid = fp.found;

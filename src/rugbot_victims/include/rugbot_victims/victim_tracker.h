@@ -35,19 +35,25 @@ struct Victim {
 /** @brief Tracker parameters. */
 struct TrackerParams {
   double merge_distance = 0.5;  ///< [m] a detection this close to a victim joins it
+  /// A place detected this often is a victim. One detection alone is mostly noise (a motion blob
+  /// on a wall, a warm head's pixels placed on the wall behind it); a victim in view is detected
+  /// at the cameras' 5 Hz.
+  int min_detections = 2;
   void validate() const;
 };
 
 /**
  * Fuses located detections into victims with stable ids 1, 2, 3 ... A detection joins the
- * nearest victim within merge_distance, whatever its state, so a confirmed or discarded victim
- * is never reported again; otherwise it starts a new pending victim.
+ * nearest victim or candidate within merge_distance, whatever its state, so a confirmed or
+ * discarded victim is never reported again; otherwise it starts a new candidate. A candidate is
+ * no victim yet: it has no id and is not listed; at min_detections detections it becomes the
+ * next numbered, pending victim.
  */
 class VictimTracker {
  public:
   explicit VictimTracker(const TrackerParams& params);
 
-  /** @brief Adds a detection; returns the id of the victim it joined or created. */
+  /** @brief Adds a detection; returns the id of the victim it joined or made, 0 for a candidate. */
   std::uint32_t add(const Detection& d);
   /**
    * @brief Evidence without a place of its own (CO2 at the robot): strengthens every victim
@@ -64,6 +70,8 @@ class VictimTracker {
   TrackerParams params_;
   std::vector<Victim> victims_;
   std::vector<double> weights_;  ///< summed confidences behind each victim's mean position
+  std::vector<Victim> candidates_;  ///< id 0, fewer than min_detections detections
+  std::vector<double> candidate_weights_;
 };
 
 }  // namespace rugbot_victims

@@ -76,6 +76,7 @@ void VictimTrackerNodelet::onInit() {
   TrackerParams p;
   pnh.param("map_frame", map_frame_, map_frame_);
   pnh.param("merge_distance", p.merge_distance, p.merge_distance);
+  pnh.param("min_detections", p.min_detections, p.min_detections);
   pnh.param("co2_radius", co2_radius_, co2_radius_);
   pnh.param("teammate_frames", teammate_frames_, teammate_frames_);
   pnh.param("teammate_radius", teammate_radius_, teammate_radius_);
@@ -144,6 +145,7 @@ void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::Const
   d.temperature = msg->temperature;
   d.time = msg->header.stamp.toSec();
   const std::uint32_t id = tracker_->add(d);
+  if (id == 0) return;  // a candidate: not a victim until detected again
   saveImage(id, *msg);
   publish(msg->header.stamp);
 }
