@@ -36,9 +36,6 @@ situation:                  # rugbot_perception/situation
     min_translation: 0.05   # [m] over the window
     min_rotation: 0.10      # [rad] over the window
     min_drive_speed: 0.0    # [m/s] a command at or below this is a deliberate stop, not trying to move
-  motors:                   # MotorsStalling from motor_status
-    min_stall_time: 0.3     # [s] a motor reported stalled this long stalls: a turn in place starts with a
-                            # moment at the current limit (static friction), which is no blockage
   attitude:                 # RollPitch from the gyro [rad]
     roll_warn: 0.35
     roll_max: 0.61

@@ -26,7 +26,6 @@ add_library(${PROJECT_NAME}_core
   src/front_laser_severity.cpp
   src/situation_builder.cpp
   src/stuck_detector.cpp
-  src/stall_monitor.cpp
   src/attitude_monitor.cpp
   src/inclined_laser_hazards.cpp
   src/victim_flags.cpp
@@ -65,7 +64,6 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_core_test test/front_laser_severity_test.cpp
     test/situation_builder_test.cpp
     test/stuck_attitude_test.cpp
-    test/stall_monitor_test.cpp
     test/rep117_safety_test.cpp
     test/inclined_laser_hazards_test.cpp
     test/disc_obstacles_test.cpp

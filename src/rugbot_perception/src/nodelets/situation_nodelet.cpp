@@ -36,7 +36,6 @@
 #include "rugbot_perception/inclined_laser_hazards.h"
 #include "rugbot_perception/situation_builder.h"
 #include "rugbot_perception/situation_markers.h"
-#include "rugbot_perception/stall_monitor.h"
 #include "rugbot_perception/stuck_detector.h"
 
 namespace rugbot_perception {
@@ -95,7 +94,7 @@ class SituationNodelet : public nodelet::Nodelet {
   bool driving_ = false;
   double pitch_ = 0.0;
   AttitudeSeverity attitude_;
-  StallMonitor stall_;
+  bool stall_left_ = false, stall_right_ = false, stall_flipper_ = false;
   InclinedHazards inclined_hazards_;
   std::vector<VictimSummary> victims_;  // from the tracker's latest `victims`
   std::vector<tf2::Vector3> victim_positions_;  // of the same, in victims_frame_
@@ -208,9 +207,6 @@ void SituationNodelet::onInit() {
     attitude_monitor_ =
         std::make_unique<AttitudeMonitor>(loadAttitudeParams(ros::NodeHandle(pnh, "attitude")));
     pnh.param("stuck/min_drive_speed", min_drive_speed_, min_drive_speed_);
-    StallParams stall_params;
-    pnh.param("motors/min_stall_time", stall_params.min_stall_time, stall_params.min_stall_time);
-    stall_ = StallMonitor(stall_params);
     pnh.param("base_frame", base_frame_, base_frame_);
     pnh.param("front_laser/beams", front_beams_, front_beams_);
     pnh.param("inclined_laser/beams", inclined_beams_, inclined_beams_);
@@ -375,9 +371,9 @@ void SituationNodelet::imuCb(const sensor_msgs::Imu::ConstPtr& msg) {
 
 void SituationNodelet::motorCb(const rugbot_msgs::MotorStatus::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
-  // An unstamped report (a hand-made one) is taken at its arrival.
-  const ros::Time t = msg->header.stamp.isZero() ? ros::Time::now() : msg->header.stamp;
-  stall_.add(t.toSec(), msg->left_stalled, msg->right_stalled, msg->flipper_stalled);
+  stall_left_ = msg->left_stalled;
+  stall_right_ = msg->right_stalled;
+  stall_flipper_ = msg->flipper_stalled;
 }
 
 void SituationNodelet::inclinedScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
@@ -496,7 +492,7 @@ void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) 
                             (msg->header.stamp - inclined_stamp_).toSec());
     SituationBuilder::applyStuck(stuck_->stuck(), &s);
     SituationBuilder::applyAttitude(attitude_, &s);
-    SituationBuilder::applyStall(stall_.left(), stall_.right(), stall_.flipper(), &s);
+    SituationBuilder::applyStall(stall_left_, stall_right_, stall_flipper_, &s);
     SituationBuilder::applyVictims(victimFlags(victims_, msg->header.stamp.toSec(), victim_params_), &s);
   }
   std_msgs::Header header = msg->header;
