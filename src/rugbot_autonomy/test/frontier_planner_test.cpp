@@ -218,3 +218,61 @@ TEST(FrontierPlanner, AFrontierAheadBeatsANearerOneBehind) {
   params.turn_cost = -1.0;
   EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
 }
+
+// A room with a dead end 0.4 m wide off its west side, where the robot cannot turn round, and
+// its east end, both mapped and neither looked at ('?' in what the planner takes as explored).
+namespace {
+GridMap deadEndRoom(char dead_end, char east) {
+  std::vector<std::string> rows = {
+      "########################################",
+      "##########.............................#",
+      "##########.............................#",
+      "##########.............................#",
+      "##########.............................#",
+      "#......................................#",
+      "#......................................#",
+      "#......................................#",
+      "#......................................#",
+      "##########.............................#",
+      "##########.............................#",
+      "##########.............................#",
+      "##########.............................#",
+      "########################################",
+  };
+  for (int r = 5; r <= 8; ++r)
+    for (int i = 1; i <= 6; ++i) rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(i)] = dead_end;
+  for (int r = 1; r <= 12; ++r)
+    for (int i = 30; i <= 38; ++i) rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(i)] = east;
+  return draw(rows);
+}
+}  // namespace
+
+TEST(FrontierPlanner, ASearchFrontierTooNarrowToTurnRoundInIsLeftForLast) {
+  FrontierPlannerParams params = smallPlanner();
+  params.search_turn_clearance = 0.35;
+  FrontierPlanner planner(params);
+  const double x = 1.45, y = 0.65;  // the dead end's unlooked part 0.7 m west, the east end's 1.5 m east
+  const GridMap g = deadEndRoom('.', '.');
+  const GridMap both = deadEndRoom('?', '?');
+  EXPECT_LT(FrontierPlanner(smallPlanner()).plan(g, x, y, 0.0, {}, &both).goal.x, x) << "off: the nearer";
+  const FrontierPlan roomy = planner.plan(g, x, y, 0.0, {}, &both);
+  ASSERT_TRUE(roomy.found);
+  EXPECT_GT(roomy.goal.x, x) << "the east end first: the robot can turn round there";
+  EXPECT_EQ(roomy.frontiers, 2);
+  const GridMap dead_end_only = deadEndRoom('?', '.');
+  const FrontierPlan last = planner.plan(g, x, y, 0.0, {}, &dead_end_only);
+  ASSERT_TRUE(last.found) << "the dead end is still looked into, once nothing else is left";
+  EXPECT_LT(last.goal.x, x);
+  // Unmapped, the dead end must be visited to be mapped at all: it is a frontier like any other.
+  const GridMap unmapped = deadEndRoom('?', '.');
+  const GridMap unmapped_east_unlooked = deadEndRoom('?', '?');
+  EXPECT_LT(planner.plan(unmapped, x, y, 0.0, {}, &unmapped_east_unlooked).goal.x, x);
+  // Where the frontier has room, its goal is a cell the robot can turn round at.
+  const FrontierPlan& p = roomy;
+  int gi, gj;
+  g.cellOf(p.goal.x, p.goal.y, &gi, &gj);
+  EXPECT_GE(gj, 4);
+  EXPECT_LE(gj, 9) << "0.35 m from the room's walls";
+  params.search_turn_clearance = -0.1;
+  EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
+}
