@@ -16,7 +16,7 @@ void FrontierPlannerParams::validate() const {
         inflation_radius >= inscribed_radius && inflation_cost >= 0.0 && escape_radius >= 0.0 &&
         min_frontier_cells >= 1 && min_goal_distance >= 0.0 && blacklist_radius >= 0.0 && blacklist_time >= 0.0 &&
         teammate_radius > 0.0 && teammate_cost >= 0.0 && outside_area_cost >= 0.0 && turn_cost >= 0.0 &&
-        search_turn_clearance >= 0.0))
+        turn_clearance >= 0.0))
     throw std::invalid_argument(
         "planner: occupied_threshold in (0, 100], inflation_radius >= inscribed_radius >= 0, "
         "min_frontier_cells >= 1, teammate_radius > 0, the other values >= 0");
@@ -114,19 +114,11 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
       if (g.contains(i + kDi[m], j + kDj[m]) && known.at(i + kDi[m], j + kDj[m]) < 0) return true;
     return false;
   };
-  // Whether a frontier cell borders a cell the map itself does not know (not only `known`).
-  auto bordersUnmapped = [&](int i, int j) {
-    for (int m = 0; m < 4; ++m)
-      if (g.contains(i + kDi[m], j + kDj[m]) && known.at(i + kDi[m], j + kDj[m]) < 0 && g.at(i + kDi[m], j + kDj[m]) < 0)
-        return true;
-    return false;
-  };
-  const double turn_clearance = params_.search_turn_clearance;
   std::vector<char> seen(n, 0);
   int best_goal = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   std::size_t best_size = 0;
-  bool best_narrow = true;  // a search frontier the robot cannot turn round at
+  bool best_narrow = true;  // a frontier the robot cannot turn round at
   std::vector<int> stack;
   for (int j = 0; j < g.height; ++j)
     for (int i = 0; i < g.width; ++i) {
@@ -134,7 +126,6 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
       if (seen[k0] || !isFrontier(i, j)) continue;
       std::size_t size = 0;
       int goal = -1, roomy_goal = -1;
-      bool unmapped = false;
       stack.assign(1, static_cast<int>(k0));
       seen[k0] = 1;
       while (!stack.empty()) {
@@ -149,8 +140,8 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
         const bool beyond = std::hypot(cx - robot_x, cy - robot_y) >= params_.min_goal_distance;
         auto cheaper = [&](int than) { return than < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(than)]; };
         if (beyond && cheaper(goal)) goal = k;
-        if (beyond && dist[static_cast<std::size_t>(k)] * res >= turn_clearance && cheaper(roomy_goal)) roomy_goal = k;
-        unmapped = unmapped || bordersUnmapped(ci, cj);
+        if (beyond && dist[static_cast<std::size_t>(k)] * res >= params_.turn_clearance && cheaper(roomy_goal))
+          roomy_goal = k;
         for (int m = 0; m < 8; ++m) {
           const int ni = ci + kDi[m], nj = cj + kDj[m];
           if (!g.contains(ni, nj)) continue;
@@ -159,9 +150,9 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
         }
       }
       if (static_cast<int>(size) < params_.min_frontier_cells || goal < 0) continue;
-      // A frontier only of cells not looked at is looked at from where the robot can turn round.
-      const bool narrow = !unmapped && turn_clearance > 0.0 && roomy_goal < 0;
-      if (!unmapped && roomy_goal >= 0) goal = roomy_goal;
+      // A frontier is looked at from where the robot can turn round, if it has such a cell.
+      const bool narrow = roomy_goal < 0;
+      if (!narrow) goal = roomy_goal;
       double gx, gy;
       g.centreOf(goal % g.width, goal / g.width, &gx, &gy);
       ++result.frontiers;
@@ -186,7 +177,7 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
         g.centreOf(first % g.width, first / g.width, &fx, &fy);
         c += params_.turn_cost * std::abs(normalizeAngle(std::atan2(fy - robot_y, fx - robot_x) - robot.yaw));
       }
-      // Narrow search frontiers come after every other; among the same kind, the cheapest wins.
+      // Narrow frontiers come after every other; among the same kind, the cheapest wins.
       const bool better = best_goal < 0 || (best_narrow && !narrow) ||
                           (narrow == best_narrow &&
                            (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size)));

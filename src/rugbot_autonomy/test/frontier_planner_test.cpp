@@ -220,7 +220,7 @@ TEST(FrontierPlanner, AFrontierAheadBeatsANearerOneBehind) {
 }
 
 // A room with a dead end 0.4 m wide off its west side, where the robot cannot turn round, and
-// its east end, both mapped and neither looked at ('?' in what the planner takes as explored).
+// its east end: each `dead_end` and `east` as drawn ('?' unknown).
 namespace {
 GridMap deadEndRoom(char dead_end, char east) {
   std::vector<std::string> rows = {
@@ -247,32 +247,30 @@ GridMap deadEndRoom(char dead_end, char east) {
 }
 }  // namespace
 
-TEST(FrontierPlanner, ASearchFrontierTooNarrowToTurnRoundInIsLeftForLast) {
+TEST(FrontierPlanner, AFrontierTooNarrowToTurnRoundAtIsLeftForLast) {
   FrontierPlannerParams params = smallPlanner();
-  params.search_turn_clearance = 0.35;
+  params.turn_clearance = 0.35;
   FrontierPlanner planner(params);
-  const double x = 1.45, y = 0.65;  // the dead end's unlooked part 0.7 m west, the east end's 1.5 m east
-  const GridMap g = deadEndRoom('.', '.');
+  const double x = 1.45, y = 0.65;  // the dead end's unknown part 0.7 m west, the east end's 1.5 m east
   const GridMap both = deadEndRoom('?', '?');
-  EXPECT_LT(FrontierPlanner(smallPlanner()).plan(g, x, y, 0.0, {}, &both).goal.x, x) << "off: the nearer";
-  const FrontierPlan roomy = planner.plan(g, x, y, 0.0, {}, &both);
+  EXPECT_LT(FrontierPlanner(smallPlanner()).plan(both, x, y).goal.x, x) << "off: the nearer";
+  const FrontierPlan roomy = planner.plan(both, x, y);
   ASSERT_TRUE(roomy.found);
   EXPECT_GT(roomy.goal.x, x) << "the east end first: the robot can turn round there";
   EXPECT_EQ(roomy.frontiers, 2);
-  const GridMap dead_end_only = deadEndRoom('?', '.');
-  const FrontierPlan last = planner.plan(g, x, y, 0.0, {}, &dead_end_only);
-  ASSERT_TRUE(last.found) << "the dead end is still looked into, once nothing else is left";
-  EXPECT_LT(last.goal.x, x);
-  // Unmapped, the dead end must be visited to be mapped at all: it is a frontier like any other.
-  const GridMap unmapped = deadEndRoom('?', '.');
-  const GridMap unmapped_east_unlooked = deadEndRoom('?', '?');
-  EXPECT_LT(planner.plan(unmapped, x, y, 0.0, {}, &unmapped_east_unlooked).goal.x, x);
-  // Where the frontier has room, its goal is a cell the robot can turn round at.
-  const FrontierPlan& p = roomy;
+  // Its goal is the cheapest frontier cell 0.35 m from the room's walls, not the nearest cell.
   int gi, gj;
-  g.cellOf(p.goal.x, p.goal.y, &gi, &gj);
+  both.cellOf(roomy.goal.x, roomy.goal.y, &gi, &gj);
+  EXPECT_EQ(gi, 29);
   EXPECT_GE(gj, 4);
-  EXPECT_LE(gj, 9) << "0.35 m from the room's walls";
-  params.search_turn_clearance = -0.1;
+  EXPECT_LE(gj, 9);
+  const FrontierPlan last = planner.plan(deadEndRoom('?', '.'), x, y);
+  ASSERT_TRUE(last.found) << "the dead end is still explored, once nothing else is left";
+  EXPECT_LT(last.goal.x, x);
+  // The same for the search coverage's frontiers: mapped cells not looked at.
+  const GridMap mapped = deadEndRoom('.', '.');
+  const GridMap unlooked = deadEndRoom('?', '?');
+  EXPECT_GT(planner.plan(mapped, x, y, 0.0, {}, &unlooked).goal.x, x);
+  params.turn_clearance = -0.1;
   EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
 }

@@ -35,7 +35,6 @@ inline FrontierPlannerParams smallPlanner() {
   p.min_goal_distance = 0.2;
   p.escape_radius = 0.0;
   p.turn_cost = 0.0;  // the tests that want them set them
-  p.search_turn_clearance = 0.0;
   return p;
 }
 

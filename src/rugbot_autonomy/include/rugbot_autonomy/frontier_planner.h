@@ -26,12 +26,11 @@ struct FrontierPlannerParams {
   /// [m per rad] a frontier whose path starts off the robot's heading costs this much more per
   /// radian of turn: turning in place is slow, and it is where a tracked robot's motors stall
   double turn_cost = 0.4;
-  /// [m] a frontier of cells mapped but not looked at (the search coverage's) needs no visit, only
-  /// a view: its goal is its cheapest cell this far from obstacles, where the robot can turn round
-  /// (its sweep radius and a margin). One without such a cell (a dead end narrower than a turn) is
-  /// chosen only when no other frontier is left: inside, the robot gets out only by reversing
-  /// (0: off; frontiers of unknown cells must be visited to be mapped and are never affected)
-  double search_turn_clearance = 0.75;
+  /// [m] a frontier needs a view, not a visit (the lasers and cameras see metres ahead): its goal
+  /// is its cheapest cell this far from obstacles, where the robot can turn round (its sweep
+  /// radius and a margin). One without such a cell (a dead end narrower than a turn) is chosen only
+  /// when no other is left: inside it, the robot gets out only by reversing (0: off)
+  double turn_clearance = 0.0;
   void validate() const;
 };
 

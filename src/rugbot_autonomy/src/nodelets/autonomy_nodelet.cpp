@@ -213,8 +213,7 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("planner/teammate_cost", planner_params_.teammate_cost, planner_params_.teammate_cost);
   pnh.param("planner/outside_area_cost", planner_params_.outside_area_cost, planner_params_.outside_area_cost);
   pnh.param("planner/turn_cost", planner_params_.turn_cost, planner_params_.turn_cost);
-  pnh.param("planner/search_turn_clearance", planner_params_.search_turn_clearance,
-            planner_params_.search_turn_clearance);
+  pnh.param("planner/turn_clearance", planner_params_.turn_clearance, planner_params_.turn_clearance);
   pnh.param("search/enabled", search_, search_);
   pnh.param("search/range", search_params_.range, search_params_.range);
   pnh.param("search/fov", search_params_.fov, search_params_.fov);
