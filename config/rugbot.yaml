@@ -193,9 +193,9 @@ autonomy:                   # rugbot_autonomy/autonomy
     blacklist_radius: 0.5   # [m]
     blacklist_time: 120.0   # [s] a failed goal is left out this long (0: for ever)
     turn_cost: 0.0          # [m per rad] of turning onto a frontier's path: goals ahead are cheaper (0.4 with search)
-    turn_clearance: 0.0     # [m] a frontier's goal is a cell this far from walls, where the robot turns round
-                            # (0.75 with search: 0.7 m sweep radius); one with none (a narrow dead end) waits
-                            # until no other frontier is left (0: off, the cheapest cell)
+    turn_clearance: 0.0     # [m] a frontier's goal is the last cell on the way to it this far from walls and
+                            # unexplored cells, where the robot turns round (0.75 with search: 0.7 m sweep
+                            # radius): a narrow dead end is looked into from its mouth (0: off)
   search:                   # where the victim cameras have looked; the planner also explores the rest
     enabled: false          # opt in: it finds the victims the lasers map from afar, but sends the robot into
                             # dead ends it cannot turn round in (docs/design-decisions.md, "Search coverage")

@@ -118,14 +118,17 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
   int best_goal = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   std::size_t best_size = 0;
-  bool best_narrow = true;  // a frontier the robot cannot turn round at
+  // Where the robot can turn round: this far from obstacles and from what is not explored.
+  std::vector<float> room;
+  if (params_.turn_clearance > 0.0)
+    room = chamferDistance(g, [&](std::size_t k) { return g.cells[k] >= params_.occupied_threshold || known.cells[k] < 0; });
   std::vector<int> stack;
   for (int j = 0; j < g.height; ++j)
     for (int i = 0; i < g.width; ++i) {
       const std::size_t k0 = static_cast<std::size_t>(g.index(i, j));
       if (seen[k0] || !isFrontier(i, j)) continue;
       std::size_t size = 0;
-      int goal = -1, roomy_goal = -1;
+      int goal = -1;
       stack.assign(1, static_cast<int>(k0));
       seen[k0] = 1;
       while (!stack.empty()) {
@@ -137,11 +140,9 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
         // (an unsearched room it stands at the edge of) is still a goal, farther in.
         double cx, cy;
         g.centreOf(ci, cj, &cx, &cy);
-        const bool beyond = std::hypot(cx - robot_x, cy - robot_y) >= params_.min_goal_distance;
-        auto cheaper = [&](int than) { return than < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(than)]; };
-        if (beyond && cheaper(goal)) goal = k;
-        if (beyond && dist[static_cast<std::size_t>(k)] * res >= params_.turn_clearance && cheaper(roomy_goal))
-          roomy_goal = k;
+        if (std::hypot(cx - robot_x, cy - robot_y) >= params_.min_goal_distance &&
+            (goal < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(goal)]))
+          goal = k;
         for (int m = 0; m < 8; ++m) {
           const int ni = ci + kDi[m], nj = cj + kDj[m];
           if (!g.contains(ni, nj)) continue;
@@ -150,12 +151,22 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
         }
       }
       if (static_cast<int>(size) < params_.min_frontier_cells || goal < 0) continue;
-      // A frontier is looked at from where the robot can turn round, if it has such a cell.
-      const bool narrow = roomy_goal < 0;
-      if (!narrow) goal = roomy_goal;
+      ++result.frontiers;
+      if (!room.empty()) {
+        // Looked at from the last cell on the way there where the robot can still turn round,
+        // reached facing it; standing there already, it has looked from here.
+        int view = -1;
+        for (int k = goal; k >= 0 && view < 0; k = parent[static_cast<std::size_t>(k)])
+          if (room[static_cast<std::size_t>(k)] * res >= params_.turn_clearance) view = k;
+        if (view >= 0) {
+          double vx, vy;
+          g.centreOf(view % g.width, view / g.width, &vx, &vy);
+          if (std::hypot(vx - robot_x, vy - robot_y) < params_.min_goal_distance) continue;
+          goal = view;
+        }
+      }
       double gx, gy;
       g.centreOf(goal % g.width, goal / g.width, &gx, &gy);
-      ++result.frontiers;
       if (isBlacklisted(gx, gy, time)) {
         ++result.blacklisted;
         continue;
@@ -177,11 +188,8 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
         g.centreOf(first % g.width, first / g.width, &fx, &fy);
         c += params_.turn_cost * std::abs(normalizeAngle(std::atan2(fy - robot_y, fx - robot_x) - robot.yaw));
       }
-      // Narrow frontiers come after every other; among the same kind, the cheapest wins.
-      const bool better = best_goal < 0 || (best_narrow && !narrow) ||
-                          (narrow == best_narrow &&
-                           (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size)));
-      if (better) best_cost = c, best_goal = goal, best_size = size, best_narrow = narrow;
+      if (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size))
+        best_cost = c, best_goal = goal, best_size = size;
     }
   if (best_goal < 0) return result;
 

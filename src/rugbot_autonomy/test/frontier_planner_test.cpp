@@ -247,30 +247,34 @@ GridMap deadEndRoom(char dead_end, char east) {
 }
 }  // namespace
 
-TEST(FrontierPlanner, AFrontierTooNarrowToTurnRoundAtIsLeftForLast) {
+TEST(FrontierPlanner, ADeadEndNarrowerThanATurnIsLookedIntoFromItsMouth) {
   FrontierPlannerParams params = smallPlanner();
   params.turn_clearance = 0.35;
   FrontierPlanner planner(params);
-  const double x = 1.45, y = 0.65;  // the dead end's unknown part 0.7 m west, the east end's 1.5 m east
+  const double x = 1.75, y = 0.65;  // the dead end's frontier (x 0.7) 1 m west, the east end's 1.2 m east
   const GridMap both = deadEndRoom('?', '?');
-  EXPECT_LT(FrontierPlanner(smallPlanner()).plan(both, x, y).goal.x, x) << "off: the nearer";
-  const FrontierPlan roomy = planner.plan(both, x, y);
-  ASSERT_TRUE(roomy.found);
-  EXPECT_GT(roomy.goal.x, x) << "the east end first: the robot can turn round there";
-  EXPECT_EQ(roomy.frontiers, 2);
-  // Its goal is the cheapest frontier cell 0.35 m from the room's walls, not the nearest cell.
-  int gi, gj;
-  both.cellOf(roomy.goal.x, roomy.goal.y, &gi, &gj);
-  EXPECT_EQ(gi, 29);
-  EXPECT_GE(gj, 4);
-  EXPECT_LE(gj, 9);
-  const FrontierPlan last = planner.plan(deadEndRoom('?', '.'), x, y);
-  ASSERT_TRUE(last.found) << "the dead end is still explored, once nothing else is left";
-  EXPECT_LT(last.goal.x, x);
+  EXPECT_LT(FrontierPlanner(smallPlanner()).plan(both, 1.25, y).goal.x, 1.0) << "off, at its mouth: into the dead end";
+  const FrontierPlan in = planner.plan(both, x, y);
+  ASSERT_TRUE(in.found);
+  EXPECT_GT(in.goal.x, 1.0) << "the last cell before the mouth where the robot can turn round";
+  EXPECT_LT(in.goal.x, x);
+  EXPECT_LT(in.path.size(), 7u);
+  // Standing there, it has looked in: the east end is next, up to where it can turn round.
+  const FrontierPlan next = planner.plan(both, 1.25, y);
+  ASSERT_TRUE(next.found);
+  EXPECT_GT(next.goal.x, 2.0);
+  EXPECT_LT(next.goal.x, 2.95) << "short of the frontier (x 2.95) by the clearance";
+  EXPECT_EQ(next.frontiers, 2);
+  const FrontierPlan done = planner.plan(deadEndRoom('?', '.'), 1.25, y);
+  EXPECT_FALSE(done.found) << "the dead end alone is left, and it was looked into from here";
+  EXPECT_EQ(done.frontiers, 1);
   // The same for the search coverage's frontiers: mapped cells not looked at.
   const GridMap mapped = deadEndRoom('.', '.');
   const GridMap unlooked = deadEndRoom('?', '?');
-  EXPECT_GT(planner.plan(mapped, x, y, 0.0, {}, &unlooked).goal.x, x);
+  const FrontierPlan look = planner.plan(mapped, x, y, 0.0, {}, &unlooked);
+  ASSERT_TRUE(look.found);
+  EXPECT_GT(look.goal.x, 1.0);
+  EXPECT_LT(look.goal.x, x);
   params.turn_clearance = -0.1;
   EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
 }

@@ -27,9 +27,11 @@ struct FrontierPlannerParams {
   /// radian of turn: turning in place is slow, and it is where a tracked robot's motors stall
   double turn_cost = 0.4;
   /// [m] a frontier needs a view, not a visit (the lasers and cameras see metres ahead): its goal
-  /// is its cheapest cell this far from obstacles, where the robot can turn round (its sweep
-  /// radius and a margin). One without such a cell (a dead end narrower than a turn) is chosen only
-  /// when no other is left: inside it, the robot gets out only by reversing (0: off)
+  /// is the last cell on the way to it this far from obstacles and from unexplored cells, where
+  /// the robot can still turn round (its sweep radius and a margin), reached facing the frontier.
+  /// A dead end narrower than a turn is looked into from its mouth, not entered: inside, the robot
+  /// gets out only by reversing. A frontier whose such cell is the robot's place has been looked
+  /// at from here and is left out (0: off, the frontier's cheapest cell)
   double turn_clearance = 0.0;
   void validate() const;
 };
