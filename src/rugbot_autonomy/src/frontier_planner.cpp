@@ -121,7 +121,8 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
   // Where the robot can turn round: this far from obstacles and from what is not explored.
   std::vector<float> room;
   if (params_.turn_clearance > 0.0)
-    room = chamferDistance(g, [&](std::size_t k) { return g.cells[k] >= params_.occupied_threshold || known.cells[k] < 0; });
+    room = chamferDistance(
+        g, [&](std::size_t k) { return g.cells[k] >= params_.occupied_threshold || known.cells[k] < 0; });
   std::vector<int> stack;
   for (int j = 0; j < g.height; ++j)
     for (int i = 0; i < g.width; ++i) {

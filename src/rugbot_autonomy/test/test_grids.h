@@ -34,7 +34,7 @@ inline FrontierPlannerParams smallPlanner() {
   p.min_frontier_cells = 2;
   p.min_goal_distance = 0.2;
   p.escape_radius = 0.0;
-  p.turn_cost = 0.0;  // the tests that want them set them
+  p.turn_cost = 0.0;  // the tests that want it set it
   return p;
 }
 

@@ -470,8 +470,8 @@ void AutonomyNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
   pose_.yaw = tf2::getYaw(msg->pose.pose.orientation);
   have_pose_ = true;
   trail_.add(pose_);
-  // A camera pose every few degrees or centimetres is enough for the coverage at its range.
   if (!search_) return;
+  // A camera pose every few degrees or centimetres is enough for the coverage at its range.
   if (views_.empty() || std::hypot(pose_.x - last_view_.x, pose_.y - last_view_.y) > 0.05 ||
       std::abs(normalizeAngle(pose_.yaw - last_view_.yaw)) > 0.05) {
     if (views_.size() < 10000) views_.push_back(pose_);  // a planner that is not running takes none
