@@ -430,7 +430,6 @@ TEST(MotionPlanner, AGoalWithoutProgressIsReportedAfterRepeatedRuns) {
   MotionPlanner mp;
   init(&mp, {{"max_failures", 2}, {"timeout", 1.0}, {"min_run_time", 0.5}});
   PlannerRig rig;
-  Situation& s = rig.s;
   Plan& plan = rig.plan;
   Failures& failures = rig.failures;
   BehaviourInput& in = rig.in;
