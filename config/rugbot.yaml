@@ -147,8 +147,13 @@ autonomy:                   # rugbot_autonomy/autonomy
     max_plan_age: 3.0       # [s] an older plan is not used
     timeout: 12.0           # [s] per run
     yield_severity: 0.6     # obstacle severity (front, left or right) that hands over to Obstacle Avoidance
+                            #   while following the path (the turn onto it does not yield)
     avoid_rate: 0.3         # [m/s] Eq. (2)-(3)'s turning term added to the path's command
     min_run_time: 2.0       # [s] a run that yields sooner was not a try at its goal
+    reverse_distance: 0.0   # [m] per run, backing along a path that leads behind where no turn fits
+                            #   (out of a dead end narrower than a turn); 0: off, it yields
+    reverse_speed: 0.25     # [m/s]
+    dead_end_range: 1.5     # [m] only where a wall is this close ahead (base_link); in the open it yields
     sweep_radius: 0.7       # [m] a turn in place needs this circle around base_link free
     min_progress: 0.15      # [m] closer to the goal per run, or the run failed
     max_failures: 2         # failed runs in a row on one goal blacklist it

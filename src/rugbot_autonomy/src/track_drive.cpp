@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rugbot_autonomy {
 
@@ -18,17 +19,33 @@ bool turnTowards(const TrackGeometry& g, const Pose2D& pose, double target_yaw, 
   return false;
 }
 
-bool turnInPlaceClear(const rugbot_perception::LaserScan& scan, const Pose2D& mount, double radius) {
-  const double r2 = radius * radius, c = std::cos(mount.yaw), s = std::sin(mount.yaw);
+namespace {
+/** @brief Calls f(x, y) with each measured return of the scan in base_link (the laser at `mount`). */
+template <typename F>
+void forEachReturn(const rugbot_perception::LaserScan& scan, const Pose2D& mount, F f) {
+  const double c = std::cos(mount.yaw), s = std::sin(mount.yaw);
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const float d = scan.distance(i);
     if (std::isnan(d) || std::isinf(d)) continue;
     const double a = scan.angle_min + scan.angle_increment * static_cast<double>(i);
     const double lx = d * std::cos(a), ly = d * std::sin(a);
-    const double x = mount.x + c * lx - s * ly, y = mount.y + s * lx + c * ly;
-    if (x * x + y * y < r2) return false;
+    f(mount.x + c * lx - s * ly, mount.y + s * lx + c * ly);
   }
-  return true;
+}
+}  // namespace
+
+bool turnInPlaceClear(const rugbot_perception::LaserScan& scan, const Pose2D& mount, double radius) {
+  bool clear = true;
+  forEachReturn(scan, mount, [&](double x, double y) { clear = clear && x * x + y * y >= radius * radius; });
+  return clear;
+}
+
+double clearAhead(const rugbot_perception::LaserScan& scan, const Pose2D& mount, double half_width) {
+  double nearest = std::numeric_limits<double>::infinity();
+  forEachReturn(scan, mount, [&](double x, double y) {
+    if (x > 0.0 && std::abs(y) < half_width) nearest = std::min(nearest, x);
+  });
+  return nearest;
 }
 
 bool PathFollower::reached(const Pose2D& pose, double tolerance) const {

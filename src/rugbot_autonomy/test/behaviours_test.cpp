@@ -426,6 +426,94 @@ struct PlannerRig {
 };
 }  // namespace
 
+TEST(MotionPlanner, AWallInFrontDoesNotCutTheTurnOntoThePathShort) {
+  // The plan leads up +y, the robot faces +x and a wall close ahead. Yielding mid-turn would leave
+  // Obstacle Avoidance facing half-way, to drive on that way; the turn in place ends first, then
+  // following yields to the wall, which is now at the side.
+  MotionPlanner mp;
+  init(&mp, {{"yield_severity", 0.6}});
+  PlannerRig rig;
+  rig.plan.path.clear();
+  for (int k = 0; k <= 40; ++k) rig.plan.path.push_back(Pose2D{0.0, 0.05 * k, 0.0});
+  rig.plan.goal = rig.plan.path.back();
+  auto& obstacle = rig.s[Flag::kObstacle];
+  obstacle.set = true;
+  obstacle[Direction::kFront] = 0.8;
+  TrackCommand c;
+  Status st = mp.start(rig.in, &c);
+  EXPECT_EQ(mp.phase(), MotionPlanner::Phase::kTurning);
+  for (int n = 0; st == Status::kRunning && n < 100; ++n) {
+    drive(c, 0.1, &rig.pose);
+    rig.in.time += 0.1;
+    if (std::abs(normalizeAngle(rig.pose.yaw)) > 0.8) {  // the wall now on the right
+      obstacle[Direction::kFront] = 0.2;
+      obstacle[Direction::kRight] = 0.8;
+    }
+    st = mp.step(rig.in, &c);
+  }
+  EXPECT_EQ(st, Status::kDeclined);
+  EXPECT_NEAR(rig.pose.yaw, M_PI / 2, 0.3) << "turned onto the path before yielding";
+  EXPECT_LT(std::hypot(rig.pose.x, rig.pose.y), 0.05) << "yielded before driving on";
+}
+
+TEST(MotionPlanner, WhereNoTurnFitsItBacksAlongAPathThatLeadsBehind) {
+  // A dead end 1.3 m wide from x = 0 to 2.2 m: no turn in place fits inside (0.7 m sweep), and its
+  // end is closer than dead_end_range (1.5 m). The
+  // robot faces its end; the plan leads back out and on to x = -2. It backs out, turns, follows
+  // (the run's follow_distance counts the backing too).
+  bool end_wall = true;  // false: a corridor as narrow, open ahead
+  auto scanAt = [&end_wall](const Pose2D& p) {
+    return scanOf([&end_wall, p](double a) {
+      if (p.x < 0.0) return 5.0f;
+      const double s = std::abs(std::sin(a)), c = std::cos(a);
+      double r = s > 0.05 ? 0.65 / s : 5.0;
+      if (end_wall && c > 0.05) r = std::min(r, (2.2 - p.x) / c);
+      return static_cast<float>(std::min(5.0, r));
+    });
+  };
+  auto run = [&](double reverse_distance, double* min_x, double* last_yaw) {
+    MotionPlanner mp;
+    init(&mp, {{"reverse_distance", reverse_distance}, {"follow_distance", 3.0}, {"timeout", 60.0}});
+    PlannerRig rig;
+    rig.pose = Pose2D{1.5, 0.0, 0.0};
+    rig.plan.path.clear();
+    for (int k = 0; k <= 70; ++k) rig.plan.path.push_back(Pose2D{1.5 - 0.05 * k, 0.0, M_PI});
+    rig.plan.goal = rig.plan.path.back();
+    LaserScan scan = scanAt(rig.pose);
+    rig.in.front_scan = &scan;
+    TrackCommand c;
+    Status st = mp.start(rig.in, &c);
+    *min_x = rig.pose.x;
+    int n = 0;
+    for (; st == Status::kRunning && n < 600; ++n) {
+      if (rig.pose.x > 0.0) {
+        EXPECT_FALSE(std::abs(c.left + c.right) < 1e-9 && std::abs(c.left - c.right) > 1e-9)
+            << "a turn in place inside the dead end, at x = " << rig.pose.x;
+      }
+      drive(c, 0.1, &rig.pose);
+      *min_x = std::min(*min_x, rig.pose.x);
+      scan = scanAt(rig.pose);
+      rig.in.time += 0.1;
+      st = mp.step(rig.in, &c);
+    }
+    *last_yaw = rig.pose.yaw;
+    return n;
+  };
+  double min_x = 0.0, yaw = 0.0;
+  EXPECT_EQ(run(0.0, &min_x, &yaw), 0) << "off: it yields at once, as before";
+  EXPECT_DOUBLE_EQ(min_x, 1.5);
+  run(2.5, &min_x, &yaw);
+  EXPECT_LT(min_x, -1.0) << "backed out, turned and followed the path on";
+  EXPECT_LT(std::abs(normalizeAngle(yaw - M_PI)), 0.3) << "facing along the path";
+  run(1.0, &min_x, &yaw);
+  EXPECT_NEAR(min_x, 0.5, 0.1) << "no further back than reverse_distance";
+  end_wall = false;
+  EXPECT_EQ(run(2.5, &min_x, &yaw), 0) << "with room ahead it yields: Obstacle Avoidance drives on";
+  MotionPlanner bad;
+  EXPECT_THROW(init(&bad, {{"reverse_distance", -1.0}}), std::invalid_argument);
+  EXPECT_THROW(init(&bad, {{"reverse_speed", 0.0}}), std::invalid_argument);
+}
+
 TEST(MotionPlanner, AGoalWithoutProgressIsReportedAfterRepeatedRuns) {
   MotionPlanner mp;
   init(&mp, {{"max_failures", 2}, {"timeout", 1.0}, {"min_run_time", 0.5}});
@@ -477,6 +565,21 @@ TEST(MotionPlanner, RunsCutShortByAYieldAreNotCountedAsFailures) {
   in.time += 0.1;
   mp.step(in, &c);
   EXPECT_EQ(failures.goals.size(), 1u);
+}
+
+TEST(TrackDrive, ClearAheadIsTheNearestReturnInTheBodysStrip) {
+  // Walls 0.65 m either side, one 2 m ahead of the laser, which sits 0.2 m ahead of base_link.
+  const LaserScan scan = scanOf([](double a) {
+    const double s = std::abs(std::sin(a)), c = std::cos(a);
+    double r = s > 0.05 ? 0.65 / s : 5.0;
+    if (c > 0.05) r = std::min(r, 2.0 / c);
+    return static_cast<float>(r);
+  });
+  const Pose2D mount{0.2, 0.0, 0.0};
+  EXPECT_NEAR(clearAhead(scan, mount, 0.32), 2.2, 0.01);
+  EXPECT_LT(clearAhead(scan, mount, 0.7), 0.3) << "the side walls, once in the strip";
+  EXPECT_NEAR(clearAhead(scanOf([](double) { return 5.0f; }), mount, 0.32), 5.2, 0.01);
+  EXPECT_TRUE(std::isinf(clearAhead(scanOf([](double) { return NAN; }), mount, 0.32)));
 }
 
 TEST(TrackDrive, PathFollowerReversesAlongAPath) {

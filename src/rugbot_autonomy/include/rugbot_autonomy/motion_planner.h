@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <optional>
+
 #include "rugbot_autonomy/behaviour.h"
 #include "rugbot_autonomy/track_drive.h"
 
@@ -13,10 +15,15 @@ namespace rugbot_autonomy {
  * front obstacle severity, steered away from the sides by `avoid_rate` [m/s] times their
  * severities (Eq. 2-3's turning term). It yields at once when a critical flag is set (Ditch,
  * RollPitch, Stuck, MotorsStalling, a victim flag), an obstacle severity in front or at a side
- * reaches `yield_severity`, or a turn in place would swing a corner into something.
+ * reaches `yield_severity` while it follows the path, or a turn in place would swing a corner
+ * into something (the turn onto the path does not yield to the severities: it moves towards
+ * nothing).
  * A goal the robot does not get `min_progress` [m] closer to in `max_failures` runs in a row is
  * reported failed, so the planner leaves it for a while. A run that yields within `min_run_time`
- * [s] was not given a chance (a flag, a near wall) and is not counted. Interruptible.
+ * [s] was not given a chance (a flag, a near wall) and is not counted. Where no turn in place
+ * fits (the scan's sweep), a wall is closer ahead than `dead_end_range` [m] and the path leads
+ * behind the robot, it backs along the path at `reverse_speed` [m/s] for up to
+ * `reverse_distance` [m] (0: off, it yields) until one does. Interruptible.
  */
 class MotionPlanner : public Behaviour {
  public:
@@ -38,16 +45,20 @@ class MotionPlanner : public Behaviour {
   Status finish(const BehaviourInput& in, TrackCommand* cmd);
   /** @brief Books a run's progress towards its goal; reports the goal after repeated failures. */
   void finishRun(const BehaviourInput* in);
+  /** @brief Backs along a path that leads behind, no turn fitting here; false: it cannot. */
+  bool reverseToTurn(const BehaviourInput& in, double bearing, TrackCommand* cmd);
 
   double speed_ = 0.35, follow_distance_ = 1.5, lookahead_ = 0.4, max_turn_rate_ = 0.8;
   double turn_tolerance_ = 0.25, goal_tolerance_ = 0.3, max_plan_age_ = 3.0, timeout_ = 12.0;
   double yield_severity_ = 0.6, min_progress_ = 0.15, avoid_rate_ = 0.3, min_run_time_ = 2.0;
+  double reverse_distance_ = 0.0, reverse_speed_ = 0.25, dead_end_range_ = 1.5;
   int max_failures_ = 2;
   TrackGeometry geometry_;
 
   Phase phase_ = Phase::kIdle;
   PathFollower follower_;
   Pose2D goal_, start_pose_;
+  std::optional<Pose2D> reverse_from_;  ///< where this run began backing to find room to turn
   double started_ = 0.0, start_goal_distance_ = 0.0, last_time_ = 0.0;
   double last_goal_distance_ = 0.0;
   Pose2D failing_goal_;

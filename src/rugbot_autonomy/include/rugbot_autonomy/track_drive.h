@@ -37,6 +37,12 @@ bool turnTowards(const TrackGeometry& g, const Pose2D& pose, double target_yaw, 
 bool turnInPlaceClear(const rugbot_perception::LaserScan& scan, const Pose2D& mount, double radius);
 
 /**
+ * @brief How far ahead the front scan is clear in a strip `half_width` [m] either side of
+ * base_link's x axis: the x of the nearest return in it (infinity if none).
+ */
+double clearAhead(const rugbot_perception::LaserScan& scan, const Pose2D& mount, double half_width);
+
+/**
  * Pure pursuit along a polyline, forwards or backwards: the carrot is the first point at least
  * `lookahead` [m] ahead along the path from the point nearest the robot, and the arc through it
  * sets the turn rate for body speed `speed` [m/s] (negative: reversing).

@@ -11,6 +11,9 @@ using rugbot_perception::Direction;
 using rugbot_perception::Flag;
 
 namespace {
+// [m] The body's half width, flippers included (urdf; the collision guard's box).
+constexpr double kBodyHalfWidth = 0.32;
+
 bool critical(const rugbot_perception::Situation& s) {
   for (Flag f : {Flag::kDitch, Flag::kRollPitch, Flag::kStuck, Flag::kMotorsStalling, Flag::kIrDetectedVictim,
                  Flag::kMotionDetectorDetectedVictim, Flag::kDetectedVictimWaitingForUser})
@@ -35,13 +38,16 @@ void MotionPlanner::onInitialize(const ParameterSource& params) {
   geometry_.sweep_radius = params.get("sweep_radius", geometry_.sweep_radius);
   avoid_rate_ = params.get("avoid_rate", avoid_rate_);
   min_run_time_ = params.get("min_run_time", min_run_time_);
+  reverse_distance_ = params.get("reverse_distance", reverse_distance_);
+  reverse_speed_ = params.get("reverse_speed", reverse_speed_);
+  dead_end_range_ = params.get("dead_end_range", dead_end_range_);
   if (!(speed_ > 0.0 && follow_distance_ >= 0.0 && lookahead_ > 0.0 && max_turn_rate_ > 0.0 &&
         turn_tolerance_ > 0.0 && goal_tolerance_ > 0.0 && max_plan_age_ > 0.0 && timeout_ > 0.0 &&
         yield_severity_ > 0.0 && yield_severity_ <= 1.0 && min_progress_ >= 0.0 && max_failures_ >= 1 &&
         avoid_rate_ >= 0.0 && min_run_time_ >= 0.0 && geometry_.sweep_radius > 0.0 &&
-        geometry_.track_width > 0.0))
+        geometry_.track_width > 0.0 && reverse_distance_ >= 0.0 && reverse_speed_ > 0.0 && dead_end_range_ > 0.0))
     throw std::invalid_argument(name() + ": speeds, distances, times must be > 0, yield_severity in (0, 1], "
-                                         "max_failures >= 1, min_run_time >= 0");
+                                         "max_failures >= 1, min_run_time >= 0, reverse_distance >= 0");
 }
 
 Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
@@ -56,6 +62,7 @@ Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   started_ = last_time_ = in.time;
   start_goal_distance_ = last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
   phase_ = Phase::kTurning;
+  reverse_from_.reset();
   return onRunning(in, cmd);
 }
 
@@ -94,8 +101,12 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
   if (critical(*in.situation) || in.time - started_ > timeout_ || follower_.reached(*in.pose, goal_tolerance_))
     return finish(in, cmd);
-  // Close to something on any side the reactive Obstacle Avoidance knows better.
-  if (std::max({front, left, right}) >= yield_severity_) return finish(in, cmd);
+  // Driving close to something on any side, the reactive Obstacle Avoidance knows better. A turn
+  // in place moves towards nothing: its sweep (below) and the guard check it. Cut short by the
+  // wall it turns away from, it had left Obstacle Avoidance facing half-way, which drove the
+  // robot on that way (in the yellow arena, into the north dead end, the goal behind it).
+  if (phase_ == Phase::kFollowing && std::max({front, left, right}) >= yield_severity_)
+    return finish(in, cmd);
   const bool can_turn = !in.front_scan || turnInPlaceClear(*in.front_scan, in.laser_mount, geometry_.sweep_radius);
 
   double lx = 0.0, ly = 0.0;
@@ -105,8 +116,10 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
     if (turnTowards(geometry_, *in.pose, in.pose->yaw + bearing, max_turn_rate_, 0.3, turn_tolerance_, cmd)) {
       phase_ = Phase::kFollowing;
       if (follow_distance_ <= 0.0) return finish(in, cmd);  // the paper's behaviour: turn only
+    } else if (can_turn) {
+      return Status::kRunning;
     } else {
-      return can_turn ? Status::kRunning : finish(in, cmd);
+      return reverseToTurn(in, bearing, cmd) ? Status::kRunning : finish(in, cmd);
     }
   }
   const double travelled = std::hypot(in.pose->x - start_pose_.x, in.pose->y - start_pose_.y);
@@ -117,6 +130,21 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   cmd->left -= avoid_rate_ * right;
   cmd->right -= avoid_rate_ * left;
   return Status::kRunning;
+}
+
+bool MotionPlanner::reverseToTurn(const BehaviourInput& in, double bearing, TrackCommand* cmd) {
+  // Where the path leads back the way the robot came (out of a dead end narrower than a turn),
+  // backing along it is the way out: Obstacle Avoidance would drive on, deeper in.
+  if (reverse_distance_ <= 0.0 || std::abs(bearing) < M_PI / 2) return false;
+  if (!reverse_from_) {
+    // Only where a wall ahead leaves no room to turn either: in the open, Obstacle Avoidance
+    // drives on into room (backing in the yellow arena's start corner had gone deeper into it).
+    if (in.front_scan && clearAhead(*in.front_scan, in.laser_mount, kBodyHalfWidth) >= dead_end_range_) return false;
+    reverse_from_ = *in.pose;
+  }
+  if (std::hypot(in.pose->x - reverse_from_->x, in.pose->y - reverse_from_->y) >= reverse_distance_) return false;
+  *cmd = follower_.command(geometry_, *in.pose, lookahead_, -reverse_speed_, max_turn_rate_);
+  return !in.safe || in.safe(*cmd);
 }
 
 }  // namespace rugbot_autonomy
