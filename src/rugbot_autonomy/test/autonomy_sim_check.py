@@ -16,6 +16,7 @@ from nav_msgs.msg import Odometry
 from rugbot_msgs.msg import AutonomyState, AutonomyTrace, SimEvent, TrackCommand, VictimArray, Victim
 from rugbot_msgs.srv import ConfirmVictim
 from std_srvs.srv import Trigger
+from rugbot_mission.waiting import wait_until
 
 EVENT_NAMES = {SimEvent.COLLISION: "collision", SimEvent.FALL: "fall", SimEvent.TIP_OVER: "tip-over"}
 
@@ -96,18 +97,8 @@ class Scenario(unittest.TestCase):
 
     def wait_for(self, condition, what, sim_timeout, wall_timeout=None):
         """Waits until condition() holds (under the lock); fails after sim_timeout sim seconds."""
-        wall_end = time.time() + (wall_timeout or 4.0 * sim_timeout + 30.0)
-        sim_end = None
-        while not rospy.is_shutdown() and time.time() < wall_end:
-            with self.lock:
-                if condition():
-                    return
-            now = self.now()
-            if now > 0:
-                sim_end = sim_end or now + sim_timeout
-                if now > sim_end:
-                    break
-            time.sleep(0.01)
+        if wait_until(condition, sim_timeout, wall_timeout or 4.0 * sim_timeout + 30.0, lock=self.lock, poll=0.01):
+            return
         with self.lock:
             self.fail("timed out waiting for " + what + "\nthe last cycles:\n" + "\n".join(self.recent))
 

@@ -21,6 +21,7 @@ from std_srvs.srv import Trigger
 from rugbot_mission import scorecard
 from rugbot_mission.coverage import MapGrid, ReachableArea
 from rugbot_mission.scorecard import MissionLog, Pose2D
+from rugbot_mission.waiting import wait_until
 
 EVENT_KINDS = {SimEvent.COLLISION: "collision", SimEvent.FALL: "fall", SimEvent.TIP_OVER: "tip-over"}
 STATE_NAMES = {Victim.PENDING: "pending", Victim.CONFIRMED: "confirmed", Victim.DISCARDED: "discarded"}
@@ -131,19 +132,9 @@ class Mission:
         return rospy.Time.now().to_sec()
 
     def wait_for(self, condition, what, sim_timeout, wall_timeout=None):
-        wall_end = time.time() + (wall_timeout if wall_timeout is not None else 4.0 * sim_timeout + 60.0)
-        sim_end = None
-        while not rospy.is_shutdown() and time.time() < wall_end:
-            with self.lock:
-                if condition():
-                    return
-            now = self.now()
-            if now > 0:
-                sim_end = sim_end or now + sim_timeout
-                if now > sim_end:
-                    break
-            time.sleep(0.02)
-        raise MissionError("timed out waiting for " + what)
+        wall = wall_timeout if wall_timeout is not None else 4.0 * sim_timeout + 60.0
+        if not wait_until(condition, sim_timeout, wall, lock=self.lock):
+            raise MissionError("timed out waiting for " + what)
 
     def progress(self, text):
         print("mission%s: %s" % (" " + self.robot if self.robot else "", text), flush=True)
