@@ -147,7 +147,7 @@ autonomy:                   # rugbot_autonomy/autonomy
     max_plan_age: 3.0       # [s] an older plan is not used
     timeout: 12.0           # [s] per run
     yield_severity: 0.6     # obstacle severity (front, left or right) that hands over to Obstacle Avoidance
-                            #   while following the path (the turn onto it does not yield)
+    yield_while_turning: 1  # 0: only while following the path (the turn onto it does not yield)
     avoid_rate: 0.3         # [m/s] Eq. (2)-(3)'s turning term added to the path's command
     min_run_time: 2.0       # [s] a run that yields sooner was not a try at its goal
     reverse_distance: 0.0   # [m] per run, backing along a path that leads behind where no turn fits

@@ -431,7 +431,7 @@ TEST(MotionPlanner, AWallInFrontDoesNotCutTheTurnOntoThePathShort) {
   // Obstacle Avoidance facing half-way, to drive on that way; the turn in place ends first, then
   // following yields to the wall, which is now at the side.
   MotionPlanner mp;
-  init(&mp, {{"yield_severity", 0.6}});
+  init(&mp, {{"yield_severity", 0.6}, {"yield_while_turning", 0.0}});
   PlannerRig rig;
   rig.plan.path.clear();
   for (int k = 0; k <= 40; ++k) rig.plan.path.push_back(Pose2D{0.0, 0.05 * k, 0.0});

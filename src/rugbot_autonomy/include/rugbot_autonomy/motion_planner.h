@@ -15,9 +15,8 @@ namespace rugbot_autonomy {
  * front obstacle severity, steered away from the sides by `avoid_rate` [m/s] times their
  * severities (Eq. 2-3's turning term). It yields at once when a critical flag is set (Ditch,
  * RollPitch, Stuck, MotorsStalling, a victim flag), an obstacle severity in front or at a side
- * reaches `yield_severity` while it follows the path, or a turn in place would swing a corner
- * into something (the turn onto the path does not yield to the severities: it moves towards
- * nothing).
+ * reaches `yield_severity` (while it follows the path only, with `yield_while_turning` 0: a
+ * turn in place moves towards nothing), or a turn in place would swing a corner into something.
  * A goal the robot does not get `min_progress` [m] closer to in `max_failures` runs in a row is
  * reported failed, so the planner leaves it for a while. A run that yields within `min_run_time`
  * [s] was not given a chance (a flag, a near wall) and is not counted. Where no turn in place
@@ -52,6 +51,7 @@ class MotionPlanner : public Behaviour {
   double turn_tolerance_ = 0.25, goal_tolerance_ = 0.3, max_plan_age_ = 3.0, timeout_ = 12.0;
   double yield_severity_ = 0.6, min_progress_ = 0.15, avoid_rate_ = 0.3, min_run_time_ = 2.0;
   double reverse_distance_ = 0.0, reverse_speed_ = 0.25, dead_end_range_ = 1.5;
+  bool yield_while_turning_ = true;  ///< false: the turn onto the path ignores the severities
   int max_failures_ = 2;
   TrackGeometry geometry_;
 

@@ -41,6 +41,7 @@ void MotionPlanner::onInitialize(const ParameterSource& params) {
   reverse_distance_ = params.get("reverse_distance", reverse_distance_);
   reverse_speed_ = params.get("reverse_speed", reverse_speed_);
   dead_end_range_ = params.get("dead_end_range", dead_end_range_);
+  yield_while_turning_ = params.get("yield_while_turning", yield_while_turning_ ? 1.0 : 0.0) != 0.0;
   if (!(speed_ > 0.0 && follow_distance_ >= 0.0 && lookahead_ > 0.0 && max_turn_rate_ > 0.0 &&
         turn_tolerance_ > 0.0 && goal_tolerance_ > 0.0 && max_plan_age_ > 0.0 && timeout_ > 0.0 &&
         yield_severity_ > 0.0 && yield_severity_ <= 1.0 && min_progress_ >= 0.0 && max_failures_ >= 1 &&
@@ -105,7 +106,7 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   // in place moves towards nothing: its sweep (below) and the guard check it. Cut short by the
   // wall it turns away from, it had left Obstacle Avoidance facing half-way, which drove the
   // robot on that way (in the yellow arena, into the north dead end, the goal behind it).
-  if (phase_ == Phase::kFollowing && std::max({front, left, right}) >= yield_severity_)
+  if ((phase_ == Phase::kFollowing || yield_while_turning_) && std::max({front, left, right}) >= yield_severity_)
     return finish(in, cmd);
   const bool can_turn = !in.front_scan || turnInPlaceClear(*in.front_scan, in.laser_mount, geometry_.sweep_radius);
 
