@@ -102,10 +102,11 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
   if (critical(*in.situation) || in.time - started_ > timeout_ || follower_.reached(*in.pose, goal_tolerance_))
     return finish(in, cmd);
-  // Driving close to something on any side, the reactive Obstacle Avoidance knows better. A turn
-  // in place moves towards nothing: its sweep (below) and the guard check it. Cut short by the
-  // wall it turns away from, it had left Obstacle Avoidance facing half-way, which drove the
-  // robot on that way (in the yellow arena, into the north dead end, the goal behind it).
+  // Driving close to something on any side, the reactive Obstacle Avoidance knows better. With
+  // yield_while_turning off, a turn in place does not yield: it moves towards nothing, and its
+  // sweep (below) and the guard check it. Cut short by the wall it turns away from, it had left
+  // Obstacle Avoidance facing half-way, which drove the robot on that way (in the yellow arena,
+  // into the north dead end, the goal behind it). On (the default), it yields like following.
   if ((phase_ == Phase::kFollowing || yield_while_turning_) && std::max({front, left, right}) >= yield_severity_)
     return finish(in, cmd);
   const bool can_turn = !in.front_scan || turnInPlaceClear(*in.front_scan, in.laser_mount, geometry_.sweep_radius);
