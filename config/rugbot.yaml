@@ -176,6 +176,8 @@ autonomy:                   # rugbot_autonomy/autonomy
     stuck_after: 2.0        # [s] the guard holding the robot (nothing, or under 2 cm/s), or an interruptible
                             # behaviour standing still, this long raises Stuck
     victim_radius: 0.4      # [m] found victims (not rejected) are kept off as discs this wide (0: off)
+    map_wall_radius: 2.5    # [m] the SLAM map's walls this near are kept off too where the latest scan does
+                            # not look: the memory ends after memory_distance, the map does not (0: off)
     # What lies below the front laser's plane (a victim not yet found, a low box): the SwissRanger's
     # points on steep surfaces between these heights, remembered beside the scans. "" turns it off.
     depth_cloud: swissranger/points

@@ -34,20 +34,12 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
   have_laser_ = true;
   expire(time);
   // Older points where this scan looks (and keeps points) are superseded by it: pruned once here,
-  // not every cycle.
-  const double fov_min = scan.angle_min,
-               fov_max = scan.angle_min + scan.angle_increment * static_cast<double>(scan.ranges.size());
+  // not every cycle. So are the map's walls.
   for (Memory& old : scans_) {
     if (old.depth) continue;  // the laser's plane is 0.4 m up: it cannot vouch for what lies lower
-    old.dropWhere([&](std::size_t k) {
-      double sx, sy;
-      toLocal(laser, old.x[k], old.y[k], &sx, &sy);
-      // Only where this scan keeps what it sees (within max_range) does it have the say.
-      const bool seen = sx * sx + sy * sy <= params_.max_range * params_.max_range;
-      const double bearing = std::atan2(sy, sx);
-      return seen && bearing >= fov_min && bearing <= fov_max;
-    });
+    old.dropWhere([&](std::size_t k) { return inLatestView(old.x[k], old.y[k]); });
   }
+  dropWallsInView();
   Memory m;
   m.time = time;
   m.odometer = odometer_;
@@ -61,6 +53,42 @@ void CollisionGuard::addScan(const rugbot_perception::LaserScan& scan, const Pos
     m.y.push_back(laser.y + s * lx + c * ly);
   }
   scans_.push_back(std::move(m));
+}
+
+bool CollisionGuard::inLatestView(double x, double y) const {
+  if (!have_laser_ || !(last_scan_.angle_increment > 0.0f)) return false;
+  const rugbot_perception::LaserScan& scan = last_scan_;
+  const double fov_min = scan.angle_min,
+               fov_max = scan.angle_min + scan.angle_increment * static_cast<double>(scan.ranges.size());
+  double sx, sy;
+  toLocal(last_laser_, x, y, &sx, &sy);
+  // Only where this scan keeps what it sees (within max_range) does it have the say.
+  if (sx * sx + sy * sy > params_.max_range * params_.max_range) return false;
+  const double bearing = std::atan2(sy, sx);
+  return bearing >= fov_min && bearing <= fov_max;
+}
+
+void CollisionGuard::dropWallsInView() {
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < wall_x_.size(); ++k) {
+    if (inLatestView(wall_x_[k], wall_y_[k])) continue;
+    wall_x_[kept] = wall_x_[k];
+    wall_y_[kept] = wall_y_[k];
+    ++kept;
+  }
+  wall_x_.resize(kept);
+  wall_y_.resize(kept);
+}
+
+void CollisionGuard::setMapWalls(const std::vector<rugbot_perception::Point3>& walls) {
+  wall_x_.clear();
+  wall_y_.clear();
+  for (const rugbot_perception::Point3& w : walls) {
+    if (!std::isfinite(w.x) || !std::isfinite(w.y)) continue;
+    wall_x_.push_back(w.x);
+    wall_y_.push_back(w.y);
+  }
+  dropWallsInView();
 }
 
 void CollisionGuard::expire(double time) {
@@ -148,6 +176,7 @@ std::vector<rugbot_perception::Point3> CollisionGuard::obstacles() const {
     for (std::size_t k = 0; k < m.x.size(); ++k) out.push_back({m.x[k], m.y[k], m.depth ? m.z[k] : kLaserPlane});
   for (std::size_t k = 0; k < mate_x_.size(); ++k) out.push_back({mate_x_[k], mate_y_[k], 0.0});
   for (std::size_t k = 0; k < victim_x_.size(); ++k) out.push_back({victim_x_[k], victim_y_[k], 0.0});
+  for (std::size_t k = 0; k < wall_x_.size(); ++k) out.push_back({wall_x_[k], wall_y_[k], kLaserPlane});
   return out;
 }
 
@@ -201,6 +230,7 @@ std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, dou
   }
   for (std::size_t k = 0; k < mate_x_.size(); ++k) consider(mate_x_[k], mate_y_[k], p.teammate_margin);
   for (std::size_t k = 0; k < victim_x_.size(); ++k) consider(victim_x_[k], victim_y_[k], 0.0);
+  for (std::size_t k = 0; k < wall_x_.size(); ++k) consider(wall_x_[k], wall_y_[k], 0.0);
   // A hair less than the gap, so that the pose itself is clear and keeping the distance is too.
   constexpr double kHair = 1e-3;
   auto shrink = [](double g) { return std::max(0.0, g - kHair); };

@@ -212,9 +212,9 @@ class Scenario(unittest.TestCase):
         feeder = threading.Thread(target=feed)
         feeder.start()
         try:
-            # The command is forwarded at once; the state says TELEOP at the next cycle. Passing runs
-            # took 0.11 s, and a fresh-clone CI once took over 0.15 s (the first message's way
-            # through ROS on two busy cores): two cycles.
+            # The command and a TELEOP state go out at once. Passing runs took 0.11 s while the state
+            # waited for the next cycle, and a fresh-clone CI once took over 0.15 s (the first
+            # message's way through ROS on two busy cores): two cycles.
             self.wait_for(lambda: self.state.mode == AutonomyState.TELEOP and self.cmds[-1][1].left == -0.12,
                           "teleop taking over", 2 * cycle + 0.05)
             t_took = self.now()

@@ -379,3 +379,49 @@ TEST(CollisionGuard, ACloudStampedJustBeforeTheLatestScanKeepsTheMemoryTimeGoing
   guard.addScan(emptyScan(), Pose2D{0.0, 0.0, M_PI}, 2.0);  // a bag replayed from its start
   EXPECT_EQ(guard.points(), 0u);
 }
+
+TEST(CollisionGuard, AMapWallBesideTheRobotStopsATurnAfterTheMemoryEnded) {
+  CollisionGuard guard;
+  TrackGeometry g;
+  const Pose2D pose{0.0, 0.0, 0.0};
+  const TrackCommand turn = g.command(0.0, -1.0), ahead = g.command(0.3, 0.0);
+  // The laser, 0.2 m ahead of base_link, sees nothing; its memory of the wall beside is gone.
+  guard.addScan(emptyScan(), Pose2D{0.2, 0.0, 0.0}, 0.0);
+  EXPECT_TRUE(guard.safe(turn, pose));
+  // The map has a wall 0.42 m to the left, along the body, every 5 cm. The scan looks at its part
+  // ahead (and drops it); the part beside the tail, behind the laser's 240 degrees, stays.
+  std::vector<rugbot_perception::Point3> wall;
+  for (double x = -1.0; x <= 1.0; x += 0.05) wall.push_back({x, 0.42, 0.0});
+  guard.setMapWalls(wall);
+  EXPECT_FALSE(guard.safe(turn, pose)) << "turning right swings the rear-left corner into the map's wall";
+  EXPECT_TRUE(guard.safe(ahead, pose)) << "driving along it keeps its distance";
+  EXPECT_EQ(guard.points(), 0u) << "map walls are not remembered points";
+  EXPECT_FALSE(guard.obstacles().empty()) << "rviz shows them";
+  // The memory's forget() is for slip; the map is corrected for it, so its walls stay.
+  const std::size_t walls = guard.obstacles().size();
+  guard.forget();
+  EXPECT_EQ(guard.obstacles().size(), walls);
+  guard.setMapWalls({});
+  EXPECT_TRUE(guard.safe(ahead, pose));
+}
+
+TEST(CollisionGuard, WhereTheLatestScanLooksItHasTheSayOverTheMap) {
+  CollisionGuard guard;
+  TrackGeometry g;
+  // A map wall (the map lags: a door since opened, or cells smeared by SLAM) 0.7 m ahead, which the
+  // latest scan looks straight at and does not see: dropped.
+  guard.addScan(emptyScan(), Pose2D{0.2, 0.0, 0.0}, 0.0);
+  std::vector<rugbot_perception::Point3> ahead_wall, behind_wall;
+  for (double y = -0.6; y <= 0.6; y += 0.05) {
+    ahead_wall.push_back({0.9, y, 0.0});
+    behind_wall.push_back({-0.5, y, 0.0});
+  }
+  guard.setMapWalls(ahead_wall);
+  EXPECT_TRUE(guard.safe(g.command(0.4, 0.0), Pose2D{}));
+  // Behind the robot, where the laser cannot look, the map's wall stops reversing.
+  guard.setMapWalls(behind_wall);
+  EXPECT_FALSE(guard.safe(g.command(-0.4, 0.0), Pose2D{}));
+  // Turned round, the next scan looks at it, sees nothing there, and drops it.
+  guard.addScan(emptyScan(), Pose2D{-0.2, 0.0, M_PI}, 0.1);
+  EXPECT_TRUE(guard.safe(g.command(0.4, 0.0), Pose2D{0.0, 0.0, M_PI}));
+}

@@ -278,3 +278,25 @@ TEST(FrontierPlanner, ADeadEndNarrowerThanATurnIsLookedIntoFromItsMouth) {
   params.turn_clearance = -0.1;
   EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
 }
+
+TEST(GridMap, ForEachOccupiedWithinVisitsTheWallCellsInTheDiscOnly) {
+  // 0.1 m cells; a wall along the top row, an unknown cell and one half-occupied (40 %) cell.
+  GridMap g = draw({"##########",  //
+                     "....?.....",  //
+                     "..........",  //
+                     ".........."});
+  g.cells[static_cast<std::size_t>(g.index(0, 0))] = 40;
+  std::vector<std::pair<double, double>> seen;
+  // Centred on cell (2, 1): the wall row (y 0.35) lies 0.2 m up; within 0.25 m only cells 1..3 of it.
+  forEachOccupiedWithin(g, 0.25, 0.15, 0.25, 50, [&](double x, double y) { seen.emplace_back(x, y); });
+  ASSERT_EQ(seen.size(), 3u);
+  for (const auto& [x, y] : seen) {
+    EXPECT_NEAR(y, 0.35, 1e-9);
+    EXPECT_LE(std::hypot(x - 0.25, y - 0.15), 0.25 + 1e-9);
+  }
+  std::size_t all = 0;
+  forEachOccupiedWithin(g, 0.5, 0.2, 10.0, 40, [&](double, double) { ++all; });
+  EXPECT_EQ(all, 11u) << "the wall's 10 and the 40 % cell at threshold 40; unknown never";
+  forEachOccupiedWithin(g, 50.0, 50.0, 1.0, 50, [&](double, double) { ++all; });
+  EXPECT_EQ(all, 11u) << "a disc off the grid visits nothing";
+}

@@ -100,17 +100,27 @@ class CollisionGuard {
    * Back Off reverses) nothing else shows it. Replaced at every call, as the map corrects them.
    */
   void setVictims(const std::vector<rugbot_perception::Point3>& positions_in_odom);
-  /** @brief Remembered scan and depth points (teammates and victims not counted). */
+  /**
+   * @brief The map's walls near the robot now (x, y in odom). The guard's own memory ends with
+   * travel (`memory_distance`) or a forget(), and Back Off reverses and turns into exactly that
+   * blind side; the SLAM map still holds what the lasers saw there. Kept off like remembered
+   * points, with no drift margin (the map is corrected for drift). Where the latest scan looks, it
+   * has the say, as over older scans: the map lags and its cells are coarse. Replaced at every call.
+   */
+  void setMapWalls(const std::vector<rugbot_perception::Point3>& walls_in_odom);
+  /** @brief Remembered scan and depth points (teammates, victims and map walls not counted). */
   std::size_t points() const;
   /**
    * @brief Everything the guard keeps the body off now, in odom, for a viewer: remembered scan
-   * points (z 0.4, the laser's plane), depth points (their z), teammates' and victims' outlines (z 0).
+   * points and map walls (z 0.4, the laser's plane), depth points (their z), teammates' and
+   * victims' outlines (z 0).
    */
   std::vector<rugbot_perception::Point3> obstacles() const;
   /** @brief The remembered depth points alone (odom): what lies below the laser, off the map. */
   std::vector<rugbot_perception::Point3> depthObstacles() const;
   /**
-   * @brief Forgets every remembered scan (after slip the memory may hold the world shifted). Until
+   * @brief Forgets every remembered scan (after slip the memory may hold the world shifted; the
+   * map's walls stay, the map is corrected for slip). Until
    * the laser has driven `relearn_distance` forward, only forward arcs count as safe: reversing or
    * turning on the spot would swing the body into space nothing vouches for, and the forgotten
    * wall may well be real.
@@ -168,6 +178,10 @@ class CollisionGuard {
       if (depth) z.resize(kept);
     }
   };
+  /** @brief Whether (x, y) in odom lies where the latest scan looks, within `max_range`. */
+  bool inLatestView(double x, double y) const;
+  /** @brief Drops the map's walls where the latest scan looks. */
+  void dropWallsInView();
   /** @brief Drops memories too old or too far travelled. */
   void expire(double time);
   double odometer_ = 0.0;      ///< [m] the laser's travel so far
@@ -181,6 +195,7 @@ class CollisionGuard {
   std::deque<Memory> scans_;
   std::vector<double> mate_x_, mate_y_;  ///< the teammates' outlines, odom frame
   std::vector<double> victim_x_, victim_y_;  ///< the found victims' discs' outlines, odom frame
+  std::vector<double> wall_x_, wall_y_;      ///< the map's walls the latest scan does not see, odom frame
 };
 
 }  // namespace rugbot_autonomy

@@ -112,6 +112,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
   void mapCb(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg);
+  /** The names of the Situation's flags set now; under mutex_. */
+  std::vector<std::string> flagsSet() const;
   bool startCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool stopCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   void watchdog(const ros::TimerEvent& e);
@@ -150,6 +152,9 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   bool have_depth_mount_ = false;  ///< depth callback only
   TrackGeometry geometry_;
   double guard_stuck_after_ = 2.0;  ///< [s] blocked by the guard this long raises Stuck
+  /// [m] the map's walls within this of the robot are the guard's too (0: off): its reach (1.1 m)
+  /// plus what the robot drives between two maps (1 Hz), with room
+  double map_wall_radius_ = 2.5;
   std::vector<std::string> teammate_frames_;  ///< other robots' base frames, for the guard and planner
   std::vector<Pose2D> teammate_trail_;        ///< where they have been (odom frame), 0.5 m apart; planner thread
   std::vector<ros::Subscriber> teammate_map_subs_;
@@ -263,9 +268,11 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
       (search_area_.size() != 4 || !(search_area_[0] < search_area_[2] && search_area_[1] < search_area_[3])))
     throw std::invalid_argument("search_area: [min_x, min_y, max_x, max_y] with min < max, or [] for none");
   pnh.param("guard/stuck_after", guard_stuck_after_, guard_stuck_after_);
+  pnh.param("guard/map_wall_radius", map_wall_radius_, map_wall_radius_);
   pnh.param("track_width", geometry_.track_width, geometry_.track_width);
   guard_params_.validate();
   if (!(guard_stuck_after_ > 0.0)) throw std::invalid_argument("guard/stuck_after must be > 0 s");
+  if (!(map_wall_radius_ >= 0.0)) throw std::invalid_argument("guard/map_wall_radius must be >= 0 m (0: off)");
   if (!(geometry_.track_width > 0.0)) throw std::invalid_argument("track_width must be > 0 m");
   if (!(rate_ > 0.0 && rate_ <= 100.0)) throw std::invalid_argument("rate must be in (0, 100] Hz");
   if (!(planner_period_ > 0.0)) throw std::invalid_argument("planner/period must be > 0 s");
@@ -520,6 +527,20 @@ void AutonomyNodelet::plannerLoop() {
       // lasers, ends with the guard holding the robot in front of it, again and again.
       GridMap grid = gridOf(*map);
       const Transform2D map_from_odom = odom_from_map.inverse();
+      // The map's walls near the robot, for the guard: its own memory of the blind side ends with
+      // travel, and Back Off reverses into it. Taken before the victims are stamped in (the guard
+      // keeps them off itself).
+      std::vector<rugbot_perception::Point3> walls;
+      if (map_wall_radius_ > 0.0)
+        forEachOccupiedWithin(grid, robot.x, robot.y, map_wall_radius_, planner_params_.occupied_threshold,
+                              [&](double x, double y) {
+                                const Pose2D w = odom_from_map.apply(Pose2D{x, y, 0.0});
+                                walls.push_back(rugbot_perception::Point3{w.x, w.y, 0.0});
+                              });
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        guard_->setMapWalls(walls);
+      }
       // The cameras look over a lying victim (0.25 m high, the thermal camera 0.30 m up): they
       // see the map as the lasers made it, before the victims are stamped in. Seen through the
       // stamped map, the floor behind victim 2 was never looked at, and the robot kept going back.
@@ -609,15 +630,30 @@ void AutonomyNodelet::goalFailed(const Pose2D& goal_in_odom) {
 }
 
 void AutonomyNodelet::teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
+  rugbot_msgs::AutonomyState::Ptr state;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (supervisor_->mode() != Supervisor::Mode::kTeleop) {
       NODELET_INFO("autonomy: teleop took over; autonomy resumes on autonomy/start");
       selector_->reset();
       supervisor_->teleop();
+      // The operator sees the take-over with the command, not a cycle later.
+      state.reset(new rugbot_msgs::AutonomyState);
+      state->header.stamp = ros::Time::now();
+      state->mode = rugbot_msgs::AutonomyState::TELEOP;
+      state->message = help_;
+      state->flags_set = flagsSet();
     }
   }
   cmd_pub_.publish(*msg);  // at once, not at the next cycle
+  if (state) state_pub_.publish(state);
+}
+
+std::vector<std::string> AutonomyNodelet::flagsSet() const {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < rugbot_perception::kNumFlags; ++i)
+    if (situation_.flags[i].set) names.push_back(rugbot_perception::flagName(static_cast<rugbot_perception::Flag>(i)));
+  return names;
 }
 
 bool AutonomyNodelet::startCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
@@ -719,9 +755,7 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
   auto& timer_flag = situation_[rugbot_perception::Flag::kPlannerTimer];
   timer_flag.set = mode == Supervisor::Mode::kRunning && now >= planner_due_;
   timer_flag.severity = timer_flag.set ? 1.0 : 0.0;
-  for (std::size_t i = 0; i < rugbot_perception::kNumFlags; ++i)
-    if (situation_.flags[i].set)
-      state->flags_set.push_back(rugbot_perception::flagName(static_cast<rugbot_perception::Flag>(i)));
+  state->flags_set = flagsSet();
   trace->flags_set = state->flags_set;
   TrackCommand command;
   bool drive = mode == Supervisor::Mode::kStale;  // zero speed on stale data
