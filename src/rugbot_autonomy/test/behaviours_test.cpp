@@ -657,6 +657,48 @@ TEST(BackOff, ATurnTheCollisionGuardRefusesSendsItFurtherBackLikeOneTheScanRefus
   EXPECT_GT(std::abs(normalizeAngle(r.pose.yaw)), 1.0) << "it turned round";
 }
 
+TEST(BackOff, BoxedInByTheGuardItEndsAtOnceAndLeavesTheWayForwardToTheOthers) {
+  // A pocket: the guard (the map's walls behind and beside) lets only forward motion through. Back
+  // Off's run used to push into it for max_time, and Stuck, raised by the hold, brought it back.
+  BackOffRig r;
+  for (int k = 0; k <= 60; ++k) r.trail.add(Pose2D{-2.0 + 0.05 * k, 0.0, 0.0});
+  r.pose = Pose2D{1.0, 0.0, 0.0};
+  r.scan = scanOf([](double) { return 5.0f; });
+  int asked = 0;
+  r.in.safe = [&asked](const TrackCommand& c) {
+    ++asked;
+    return c.left > 0.0 && c.right > 0.0;
+  };
+  TrackCommand c;
+  EXPECT_EQ(r.b.start(r.in, &c), Status::kDeclined) << "no way back and no turn: it ends in its first cycle";
+  EXPECT_EQ(c.left, 0.0);
+  EXPECT_EQ(c.right, 0.0);
+  EXPECT_GT(asked, 0);
+  // Stuck is still set: started again every cycle, it declines without moving, and never counts
+  // these as tries that failed (the operator is asked for runs that moved).
+  for (int k = 0; k < 20; ++k) {
+    r.in.time += 0.1;
+    EXPECT_EQ(r.b.start(r.in, &c), Status::kDeclined);
+    EXPECT_EQ(c.left, 0.0);
+  }
+  EXPECT_TRUE(r.b.helpRequest().empty());
+  // Driven 0.4 m forward by the others, the pocket is behind it and it may try again: the trail
+  // now leads back the way it came, and the guard allows that.
+  r.pose = Pose2D{1.4, 0.0, 0.0};
+  for (int k = 0; k <= 8; ++k) r.trail.add(Pose2D{1.0 + 0.05 * k, 0.0, 0.0});
+  r.in.safe = [](const TrackCommand&) { return true; };
+  EXPECT_EQ(r.b.start(r.in, &c), Status::kRunning);
+  EXPECT_LT(c.left + c.right, 0.0) << "reversing";
+  r.b.halt();
+  // Boxed again, the same place after the retry window (30 s) counts as new.
+  r.in.safe = [](const TrackCommand& cmd) { return cmd.left > 0.0 && cmd.right > 0.0; };
+  EXPECT_EQ(r.b.start(r.in, &c), Status::kDeclined);
+  r.in.safe = [](const TrackCommand&) { return true; };
+  EXPECT_EQ(r.b.start(r.in, &c), Status::kDeclined) << "within the window, near where it was boxed";
+  r.in.time += 31.0;
+  EXPECT_EQ(r.b.start(r.in, &c), Status::kRunning);
+}
+
 TEST(Trail, BackingAlongItRetracesIt) {
   Trail t(0.05, 3.0);
   for (int k = 0; k <= 20; ++k) t.add(Pose2D{0.06 * k, 0.0, 0.0});

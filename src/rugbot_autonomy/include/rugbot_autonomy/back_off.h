@@ -16,6 +16,8 @@ namespace rugbot_autonomy {
  * it only turns. Bounded: reversing ends after `distance` or `max_time` [s], the turn after its own timeout; a turn that would swing a
  * corner into something reverses another `distance`, up to `max_distance` in all; and the
  * start after 1 + retries starts within `retry_window` [s] stands still and asks the operator for help.
+ * Where the guard lets neither a way back nor a turn through, the run ends at once, boxed in, and
+ * Back Off declines to start again near there (within `retry_window`): forward is the way out.
  * Interruptible at every cycle.
  * Parameters: distance, max_distance, speed [m/s], max_time, lookahead [m of trail beyond distance],
  * max_turn_rate [rad/s], retries, retry_window, exclude_half [rad], track_width, opening/<LargestOpeningParams>.
@@ -54,6 +56,10 @@ class BackOff : public Behaviour {
   PathFollower follower_;
   OpeningTurn turn_;
   std::deque<double> starts_;  ///< start times within retry_window
+  bool refused_ = false;       ///< the guard let no way back through in this reversing
+  bool boxed_ = false;         ///< the last run ended boxed in, at boxed_pose_ and boxed_time_
+  Pose2D boxed_pose_;
+  double boxed_time_ = 0.0;
 };
 
 }  // namespace rugbot_autonomy

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,8 @@ constexpr Flag kHandled[] = {Flag::kStuck, Flag::kDitch, Flag::kRollPitch, Flag:
 constexpr double kDirectionBearing[] = {0.0, 1.3, -1.3, M_PI};
 // [m] Less trail than this is no way back: turn on the spot instead.
 constexpr double kMinReverse = 0.05;
+// [m, rad] A run that ended boxed in is not tried again this near its end pose and heading.
+constexpr double kBoxedRadius = 0.3, kBoxedYaw = 0.35;
 }  // namespace
 
 double BackOff::defaultFlagPriority(Flag f) const {
@@ -54,6 +57,16 @@ double BackOff::troubleBearing(const rugbot_perception::Situation& s) {
 
 Status BackOff::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   *cmd = TrackCommand{};
+  // Boxed in here a moment ago: the same run would only be held again (the Stuck flag it raised
+  // brings it back every cycle), so forward, the default behaviour's way, is the way out. Not
+  // counted as a start: it asks the operator only for runs that moved.
+  if (boxed_ && in.pose && in.time - boxed_time_ <= retry_window_ &&
+      std::hypot(in.pose->x - boxed_pose_.x, in.pose->y - boxed_pose_.y) < kBoxedRadius &&
+      std::abs(normalizeAngle(in.pose->yaw - boxed_pose_.yaw)) < kBoxedYaw) {
+    phase_ = Phase::kIdle;
+    return Status::kDeclined;
+  }
+  boxed_ = false;
   while (!starts_.empty() && in.time - starts_.front() > retry_window_) starts_.pop_front();
   starts_.push_back(in.time);
   if (static_cast<int>(starts_.size()) > retries_ + 1) {
@@ -70,6 +83,7 @@ Status BackOff::onStart(const BehaviourInput& in, TrackCommand* cmd) {
 
 Status BackOff::startReversing(const BehaviourInput& in, TrackCommand* cmd) {
   reversed_ += distance_;  // first: a blocked turn without odometry must not come back here for ever
+  refused_ = false;
   if (!in.pose) return startTurn(in, cmd);  // no odometry: nothing to measure the distance by
   start_pose_ = *in.pose;
   phase_start_ = in.time;
@@ -114,15 +128,34 @@ Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
     if (in.safe && !in.safe(*cmd)) {
       // The trail's poses are odometry's; where slip shifted them into a wall, straight back may
       // still be free.
-      const TrackCommand straight = opening_params_.geometry.command(-speed_, 0.0);
-      if (in.safe(straight)) *cmd = straight;
+      const TrackGeometry& g = opening_params_.geometry;
+      const TrackCommand straight = g.command(-speed_, 0.0);
+      if (in.safe(straight)) {
+        *cmd = straight;
+      } else {
+        // The guard's own alternatives that still reverse: less turn, then less speed.
+        const double v = 0.5 * (cmd->left + cmd->right), w = (cmd->right - cmd->left) / g.track_width;
+        const TrackCommand ways[] = {g.command(v, 0.5 * w), g.command(0.5 * v, 0.5 * w), g.command(-0.5 * speed_, 0.0)};
+        if (std::none_of(std::begin(ways), std::end(ways), in.safe)) {
+          // The guard lets no way back through (a wall behind that the map keeps): it would hold
+          // the robot here for max_time. Turn instead.
+          refused_ = true;
+          return startTurn(in, cmd);
+        }
+      }
     }
     return Status::kRunning;
   }
   if (phase_ == Phase::kTurning) {
     const Status s = turn_.step(in, opening_params_, cmd);
-    if (s == Status::kDeclined && turn_.blocked() && reversed_ + distance_ <= max_distance_ + 1e-9)
-      return startReversing(in, cmd);  // no room to turn here: further back along the trail
+    if (s == Status::kDeclined && turn_.blocked()) {
+      if (reversed_ + distance_ <= max_distance_ + 1e-9) return startReversing(in, cmd);  // further back along the trail
+      if (refused_ && in.pose) {  // no way back and no turn: boxed in
+        boxed_ = true;
+        boxed_pose_ = *in.pose;
+        boxed_time_ = in.time;
+      }
+    }
     if (s != Status::kRunning) phase_ = Phase::kIdle;
     return s;
   }
