@@ -1,7 +1,7 @@
 # The two commands of the README. Both install what is missing (Debian packages), then build.
 #   make run    a timed autonomous mission and its scorecard:
 #               make run [WORLD=file.world] [OUT=dir] [MINUTES=10] [START="x y yaw"] [SPEED=2]
-#                        [ROBOTS=2 [START2="x y yaw"]]
+#                        [ROBOTS=2 [START2="x y yaw"]] [SEARCH=0]
 #   make test   every gtest, package rostest and top-level test/*.test; ends `N passed, N failed`
 .PHONY: all deps build test run bench fuzz clean
 
@@ -21,7 +21,7 @@ test: build
 	@scripts/run-tests
 
 run: build
-	@WORLD="$(WORLD)" OUT="$(OUT)" MINUTES="$(MINUTES)" START="$(START)" SPEED="$(SPEED)" ROBOTS="$(ROBOTS)" START2="$(START2)" scripts/run-main
+	@WORLD="$(WORLD)" OUT="$(OUT)" MINUTES="$(MINUTES)" START="$(START)" SPEED="$(SPEED)" ROBOTS="$(ROBOTS)" START2="$(START2)" SEARCH="$(SEARCH)" scripts/run-main
 
 # Benchmarks (not tests): each prints its ratio against a baseline measured in the same run.
 bench: build

@@ -205,7 +205,8 @@ autonomy:                   # rugbot_autonomy/autonomy
                             # radius): a narrow dead end is looked into from its mouth (0: off)
   search:                   # where the victim cameras have looked; the planner also explores the rest
     enabled: false          # opt in: it finds the victims the lasers map from afar, but sends the robot into
-                            # dead ends it cannot turn round in (docs/design-decisions.md, "Search coverage")
+                            # dead ends it cannot turn round in (docs/design-decisions.md, "Search coverage");
+                            # config/search.yaml turns it on with the planner's rules for it (make run does)
     range: 3.5              # [m] the detectors find a victim this far off (a torso is 300 px of the
                             # thermal image at 4 m; the SwissRanger places it to 5 m)
     fov: 0.785              # [rad] the thermal camera's (every victim is warm; the webcam's is wider)

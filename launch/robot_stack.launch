@@ -4,6 +4,7 @@
        nodelets in a manager of its own. The simulator, shared by all, drives it.
        name:=robot2        the namespace, and the prefix of its frames
        profile:=arena      a speed profile from config/profiles/ (default: none)
+       search:=true        the search mission's settings, config/search.yaml (default: false)
        victims_report:=DIR its victims report's folder (default: $ROS_HOME/rugbot/victims/<time>)
        teammates:="[robot1/base_link]"  the other robots' base frames: the collision guard keeps
                            them off (behind the robot no laser sees one come), and the victim
@@ -14,6 +15,7 @@
                            [min_x, min_y, max_x, max_y]: it searches there first (default: all) -->
   <arg name="name"/>
   <arg name="profile" default=""/>
+  <arg name="search" default="false"/>
   <arg name="victims_report" default=""/>
   <arg name="teammates" default="[]"/>
   <arg name="teammate_maps" default="[]"/>
@@ -21,6 +23,7 @@
 
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
   <rosparam if="$(eval profile != '')" command="load" file="$(dirname)/../config/profiles/$(arg profile).yaml"/>
+  <rosparam if="$(arg search)" command="load" file="$(dirname)/../config/search.yaml"/>
   <include file="$(dirname)/robot_model.launch">
     <arg name="tf_prefix" value="$(arg name)"/>
   </include>

@@ -11,6 +11,7 @@
        seed:=1            every noise source of the simulator derives from it
        start_x:= start_y:= start_yaw:=  the robot's start pose [m, rad] (default: the world's)
        profile:=arena     a speed profile from config/profiles/ over Table I's values (default: none)
+       search:=true       the search mission's settings (config/search.yaml) over both (default: false)
        rviz:=true         an rviz window (needs a display; use the screenshot tool off-screen)
        record:=FILE.bag   record the sensor topics (lz4) for replay.launch (default: no bag)
        victims_report:=DIR  the victims report's folder (default: $ROS_HOME/rugbot/victims/<time>)
@@ -29,6 +30,7 @@
   <arg name="seed" default="1"/>
   <arg name="rviz" default="false"/>
   <arg name="profile" default=""/>
+  <arg name="search" default="false"/>
   <arg name="start_x" default=""/>
   <arg name="start_y" default=""/>
   <arg name="start_yaw" default=""/>
@@ -46,6 +48,7 @@
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
   <rosparam if="$(eval profile != '')" command="load" file="$(dirname)/../config/profiles/$(arg profile).yaml"/>
+  <rosparam if="$(arg search)" command="load" file="$(dirname)/../config/search.yaml"/>
   <include if="$(eval robots == 1)" file="$(dirname)/robot_model.launch"/>
   <param if="$(eval robots != 1)" name="robot_description" textfile="$(dirname)/../urdf/rugbot.urdf"/>
 
@@ -100,6 +103,7 @@
       <arg name="teammate_maps" value="[/robot2/map]"/>
       <arg name="search_area" value="$(arg area1)"/>
       <arg name="profile" value="$(arg profile)"/>
+      <arg name="search" value="$(arg search)"/>
       <arg name="victims_report" value="$(eval victims_report + '/robot1' if victims_report else '')"/>
     </include>
     <include ns="robot2" file="$(dirname)/robot_stack.launch">
@@ -108,6 +112,7 @@
       <arg name="teammate_maps" value="[/robot1/map]"/>
       <arg name="search_area" value="$(arg area2)"/>
       <arg name="profile" value="$(arg profile)"/>
+      <arg name="search" value="$(arg search)"/>
       <arg name="victims_report" value="$(eval victims_report + '/robot2' if victims_report else '')"/>
     </include>
     <node pkg="nodelet" type="nodelet" name="victim_merger" args="standalone rugbot_victims/victim_merger" output="screen">
