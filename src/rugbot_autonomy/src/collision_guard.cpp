@@ -69,24 +69,16 @@ bool CollisionGuard::inLatestView(double x, double y) const {
 }
 
 void CollisionGuard::dropWallsInView() {
-  std::size_t kept = 0;
-  for (std::size_t k = 0; k < wall_x_.size(); ++k) {
-    if (inLatestView(wall_x_[k], wall_y_[k])) continue;
-    wall_x_[kept] = wall_x_[k];
-    wall_y_[kept] = wall_y_[k];
-    ++kept;
-  }
-  wall_x_.resize(kept);
-  wall_y_.resize(kept);
+  walls_.dropWhere([&](std::size_t k) { return inLatestView(walls_.x[k], walls_.y[k]); });
 }
 
 void CollisionGuard::setMapWalls(const std::vector<rugbot_perception::Point3>& walls) {
-  wall_x_.clear();
-  wall_y_.clear();
+  walls_.x.clear();
+  walls_.y.clear();
   for (const rugbot_perception::Point3& w : walls) {
     if (!std::isfinite(w.x) || !std::isfinite(w.y)) continue;
-    wall_x_.push_back(w.x);
-    wall_y_.push_back(w.y);
+    walls_.x.push_back(w.x);
+    walls_.y.push_back(w.y);
   }
   dropWallsInView();
 }
@@ -176,7 +168,7 @@ std::vector<rugbot_perception::Point3> CollisionGuard::obstacles() const {
     for (std::size_t k = 0; k < m.x.size(); ++k) out.push_back({m.x[k], m.y[k], m.depth ? m.z[k] : kLaserPlane});
   for (std::size_t k = 0; k < mate_x_.size(); ++k) out.push_back({mate_x_[k], mate_y_[k], 0.0});
   for (std::size_t k = 0; k < victim_x_.size(); ++k) out.push_back({victim_x_[k], victim_y_[k], 0.0});
-  for (std::size_t k = 0; k < wall_x_.size(); ++k) out.push_back({wall_x_[k], wall_y_[k], kLaserPlane});
+  for (std::size_t k = 0; k < walls_.x.size(); ++k) out.push_back({walls_.x[k], walls_.y[k], kLaserPlane});
   return out;
 }
 
@@ -230,7 +222,7 @@ std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, dou
   }
   for (std::size_t k = 0; k < mate_x_.size(); ++k) consider(mate_x_[k], mate_y_[k], p.teammate_margin);
   for (std::size_t k = 0; k < victim_x_.size(); ++k) consider(victim_x_[k], victim_y_[k], 0.0);
-  for (std::size_t k = 0; k < wall_x_.size(); ++k) consider(wall_x_[k], wall_y_[k], 0.0);
+  for (std::size_t k = 0; k < walls_.x.size(); ++k) consider(walls_.x[k], walls_.y[k], 0.0);
   // A hair less than the gap, so that the pose itself is clear and keeping the distance is too.
   constexpr double kHair = 1e-3;
   auto shrink = [](double g) { return std::max(0.0, g - kHair); };

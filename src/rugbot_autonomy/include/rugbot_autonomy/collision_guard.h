@@ -193,9 +193,9 @@ class CollisionGuard {
   CollisionGuardParams params_;
   TrackGeometry geometry_;
   std::deque<Memory> scans_;
+  Memory walls_{};  ///< the map's walls the latest scan does not see, odom frame
   std::vector<double> mate_x_, mate_y_;  ///< the teammates' outlines, odom frame
   std::vector<double> victim_x_, victim_y_;  ///< the found victims' discs' outlines, odom frame
-  std::vector<double> wall_x_, wall_y_;      ///< the map's walls the latest scan does not see, odom frame
 };
 
 }  // namespace rugbot_autonomy
