@@ -7,6 +7,7 @@ time with a wall-clock bound; nothing sleeps for a result."""
 import math
 import os
 import subprocess
+import sys
 import threading
 import time
 
@@ -24,6 +25,7 @@ from rugbot_mission.scorecard import MissionLog, Pose2D
 from rugbot_mission.waiting import wait_until
 
 EVENT_KINDS = {SimEvent.COLLISION: "collision", SimEvent.FALL: "fall", SimEvent.TIP_OVER: "tip-over"}
+_PRINT_LOCK = threading.Lock()
 STATE_NAMES = {Victim.PENDING: "pending", Victim.CONFIRMED: "confirmed", Victim.DISCARDED: "discarded"}
 
 
@@ -137,7 +139,11 @@ class Mission:
             raise MissionError("timed out waiting for " + what)
 
     def progress(self, text):
-        print("mission%s: %s" % (" " + self.robot if self.robot else "", text), flush=True)
+        # One write per line, under a lock: a team's missions print from their own threads, and
+        # print() writes the text and its newline apart.
+        with _PRINT_LOCK:
+            sys.stdout.write("mission%s: %s\n" % (" " + self.robot if self.robot else "", text))
+            sys.stdout.flush()
 
     def world_from_map_now(self):
         """Where the map frame lies in the world: the true pose times the inverse of the map's pose
