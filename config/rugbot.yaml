@@ -178,8 +178,6 @@ autonomy:                   # rugbot_autonomy/autonomy
     victim_radius: 0.4      # [m] found victims (not rejected) are kept off as discs this wide (0: off)
     map_wall_radius: 2.5    # [m] the SLAM map's walls this near are kept off too where the latest scan does
                             # not look: the memory ends after memory_distance, the map does not (0: off)
-    unseen_radius: 1.5      # [m] the map's unknown cells this near keep the body out when it backs up (not
-                            # along its trail): both lasers look ahead, at the start nothing saw behind (0: off)
     # What lies below the front laser's plane (a victim not yet found, a low box): the SwissRanger's
     # points on steep surfaces between these heights, remembered beside the scans. "" turns it off.
     depth_cloud: swissranger/points

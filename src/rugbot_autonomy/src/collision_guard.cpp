@@ -69,30 +69,17 @@ bool CollisionGuard::inLatestView(double x, double y) const {
 }
 
 void CollisionGuard::dropWallsInView() {
-  for (Memory* m : {&walls_, &unseen_}) m->dropWhere([&](std::size_t k) { return inLatestView(m->x[k], m->y[k]); });
+  walls_.dropWhere([&](std::size_t k) { return inLatestView(walls_.x[k], walls_.y[k]); });
 }
-
-namespace {
-/** @brief Replaces `m`'s points with the finite ones of `points` (their x, y). */
-template <class Memory>
-void assignPoints(const std::vector<rugbot_perception::Point3>& points, Memory* m) {
-  m->x.clear();
-  m->y.clear();
-  for (const rugbot_perception::Point3& p : points) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-    m->x.push_back(p.x);
-    m->y.push_back(p.y);
-  }
-}
-}  // namespace
 
 void CollisionGuard::setMapWalls(const std::vector<rugbot_perception::Point3>& walls) {
-  assignPoints(walls, &walls_);
-  dropWallsInView();
-}
-
-void CollisionGuard::setUnseen(const std::vector<rugbot_perception::Point3>& unseen) {
-  assignPoints(unseen, &unseen_);
+  walls_.x.clear();
+  walls_.y.clear();
+  for (const rugbot_perception::Point3& w : walls) {
+    if (!std::isfinite(w.x) || !std::isfinite(w.y)) continue;
+    walls_.x.push_back(w.x);
+    walls_.y.push_back(w.y);
+  }
   dropWallsInView();
 }
 
@@ -236,23 +223,13 @@ std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, dou
   for (std::size_t k = 0; k < mate_x_.size(); ++k) consider(mate_x_[k], mate_y_[k], p.teammate_margin);
   for (std::size_t k = 0; k < victim_x_.size(); ++k) consider(victim_x_[k], victim_y_[k], 0.0);
   for (std::size_t k = 0; k < walls_.x.size(); ++k) consider(walls_.x[k], walls_.y[k], 0.0);
-  const std::size_t seen = pts.size();
-  // Unseen cells keep the body itself out when backing up: they set no margin.
-  for (std::size_t k = 0; k < unseen_.x.size(); ++k) {
-    double lx, ly;
-    toLocal(pose, unseen_.x[k], unseen_.y[k], &lx, &ly);
-    if (lx * lx + ly * ly > reach * reach) continue;
-    if (lx >= p.min_x && lx <= p.max_x && ly >= p.min_y && ly <= p.max_y) continue;  // under the body now
-    pts.push_back(Near{lx, ly, 0.0, true});
-  }
   // A hair less than the gap, so that the pose itself is clear and keeping the distance is too.
   constexpr double kHair = 1e-3;
   auto shrink = [](double g) { return std::max(0.0, g - kHair); };
   *box = Box{p.min_x - (back < m ? shrink(back) : m), p.max_x + (front < m ? shrink(front) : m),
              p.min_y - (right < m ? shrink(right) : m), p.max_y + (left < m ? shrink(left) : m)};
   // The drift margin, like the margin, may keep a gap but not close it.
-  for (std::size_t k = 0; k < seen; ++k) {
-    Near& n = pts[k];
+  for (Near& n : pts) {
     const double gap = std::max({n.x - box->max_x, box->min_x - n.x, n.y - box->max_y, box->min_y - n.y});
     n.extra = std::clamp(std::min(n.extra, gap - kHair), 0.0, n.extra);
   }
@@ -333,20 +310,12 @@ bool CollisionGuard::clear(const std::vector<Near>& pts, const Box& box, double 
   if (relearning() && !(v > 0.0 && std::abs(w) * params_.relearn_radius <= v) &&
       !(trail && withinTrail(*trail, pose, v, w)))
     return false;
-  const CollisionGuardParams& p = params_;
-  int along_trail = -1;  // whether the motion stays within the trail's footprints; decided when needed
-  for (double t = p.step; t <= p.horizon + 1e-9; t += p.step) {
+  for (double t = params_.step; t <= params_.horizon + 1e-9; t += params_.step) {
     const Pose2D a = alongArc(v, w, t);
     const double px = a.x, py = a.y, c = std::cos(a.yaw), s = std::sin(a.yaw);
     for (const Near& n : pts) {
       const double dx = n.x - px, dy = n.y - py;
       const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
-      if (n.unseen) {
-        if (!(v < 0.0) || lx <= p.min_x || lx >= p.max_x || ly <= p.min_y || ly >= p.max_y) continue;
-        if (along_trail < 0) along_trail = trail && withinTrail(*trail, pose, v, w) ? 1 : 0;
-        if (along_trail) continue;
-        return false;
-      }
       if (lx > box.min_x - n.extra && lx < box.max_x + n.extra && ly > box.min_y - n.extra &&
           ly < box.max_y + n.extra)
         return false;

@@ -425,39 +425,3 @@ TEST(CollisionGuard, WhereTheLatestScanLooksItHasTheSayOverTheMap) {
   guard.addScan(emptyScan(), Pose2D{-0.2, 0.0, M_PI}, 0.1);
   EXPECT_TRUE(guard.safe(g.command(0.4, 0.0), Pose2D{0.0, 0.0, M_PI}));
 }
-
-TEST(CollisionGuard, BackingUpIntoWhatNoLaserHasSeenIsRefusedUnlessAlongTheTrail) {
-  CollisionGuard guard;
-  TrackGeometry g;
-  // At the start the map knows the 240 degrees the laser (0.2 m ahead of base_link) sees; the
-  // cells behind the body, every 5 cm up to 1.2 m back, are unknown. Nothing is remembered there.
-  guard.addScan(emptyScan(), Pose2D{0.2, 0.0, 0.0}, 0.0);
-  std::vector<rugbot_perception::Point3> unseen;
-  for (double x = -1.5; x <= 0.6; x += 0.05)
-    for (double y = -1.0; y <= 1.0; y += 0.05) unseen.push_back({x, y, 0.0});
-  const TrackCommand back = g.command(-0.3, 0.0), back_turning = g.command(-0.3, 0.5);
-  EXPECT_TRUE(guard.safe(back, Pose2D{})) << "before the map: nothing known";
-  guard.setUnseen(unseen);
-  EXPECT_FALSE(guard.safe(back, Pose2D{})) << "straight back is blind";
-  EXPECT_FALSE(guard.safe(back_turning, Pose2D{}));
-  // Those the scan looks at (ahead, within its reach) are its to judge: forward and on the spot go.
-  EXPECT_TRUE(guard.safe(g.command(0.3, 0.0), Pose2D{}));
-  EXPECT_TRUE(guard.safe(g.command(0.0, 0.8), Pose2D{})) << "a turn on the spot does not back up";
-  EXPECT_EQ(guard.points(), 0u);
-  bool blocked = false;
-  const TrackCommand c = guard.guard(back, Pose2D{}, &blocked);
-  EXPECT_TRUE(blocked) << "every alternative of a reverse command backs up";
-  EXPECT_DOUBLE_EQ(c.left, 0.0);
-  // Having driven 1 m along +x to here, it may back along the way it came: it was there.
-  Trail trail;
-  for (int k = 0; k <= 20; ++k) trail.add(Pose2D{-1.0 + 0.05 * k, 0.0, 0.0});
-  EXPECT_TRUE(guard.safe(back, Pose2D{}, &trail));
-  EXPECT_FALSE(guard.safe(back_turning, Pose2D{}, &trail)) << "a turning reverse swings the tail off the trail";
-  // Cells beside the body, not in its way back, do not stop it.
-  std::vector<rugbot_perception::Point3> beside;
-  for (double x = -1.5; x <= 0.0; x += 0.05) beside.push_back({x, 0.36, 0.0});
-  guard.setUnseen(beside);
-  EXPECT_TRUE(guard.safe(back, Pose2D{}));
-  guard.setUnseen({});
-  EXPECT_TRUE(guard.safe(back_turning, Pose2D{}));
-}

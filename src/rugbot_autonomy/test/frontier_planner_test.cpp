@@ -299,11 +299,4 @@ TEST(GridMap, ForEachOccupiedWithinVisitsTheWallCellsInTheDiscOnly) {
   EXPECT_EQ(all, 11u) << "the wall's 10 and the 40 % cell at threshold 40; unknown never";
   forEachOccupiedWithin(g, 50.0, 50.0, 1.0, 50, [&](double, double) { ++all; });
   EXPECT_EQ(all, 11u) << "a disc off the grid visits nothing";
-  std::vector<std::pair<double, double>> unknown;
-  forEachUnknownWithin(g, 0.5, 0.2, 10.0, [&](double x, double y) { unknown.emplace_back(x, y); });
-  ASSERT_EQ(unknown.size(), 1u) << "the one unknown cell";
-  EXPECT_NEAR(unknown[0].first, 0.45, 1e-9);
-  EXPECT_NEAR(unknown[0].second, 0.25, 1e-9);
-  forEachUnknownWithin(g, 0.05, 0.05, 0.2, [&](double x, double y) { unknown.emplace_back(x, y); });
-  EXPECT_EQ(unknown.size(), 1u) << "not within 0.2 m of the corner";
 }

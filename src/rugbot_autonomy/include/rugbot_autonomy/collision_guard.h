@@ -108,15 +108,7 @@ class CollisionGuard {
    * has the say, as over older scans: the map lags and its cells are coarse. Replaced at every call.
    */
   void setMapWalls(const std::vector<rugbot_perception::Point3>& walls_in_odom);
-  /**
-   * @brief The map's cells near the robot that no laser has seen yet (x, y in odom). Both lasers
-   * look ahead, so backing up goes into what neither has seen unless the robot once faced it: at
-   * the start, the space behind it. Only motions that back up keep the body itself (no margin)
-   * off them, and one that stays within the trail's footprints may go: the robot was there. Where
-   * the latest scan looks, it has the say. Replaced at every call.
-   */
-  void setUnseen(const std::vector<rugbot_perception::Point3>& unseen_in_odom);
-  /** @brief Remembered scan and depth points (teammates, victims, map walls and unseen cells not counted). */
+  /** @brief Remembered scan and depth points (teammates, victims and map walls not counted). */
   std::size_t points() const;
   /**
    * @brief Everything the guard keeps the body off now, in odom, for a viewer: remembered scan
@@ -148,13 +140,9 @@ class CollisionGuard {
   struct Box {
     double min_x, max_x, min_y, max_y;
   };
-  /**
-   * @brief A remembered point in base_link, and how much farther than `box` it must stay; an
-   * unseen one is kept out of the body itself, and only by motions that back up.
-   */
+  /** @brief A remembered point in base_link, and how much farther than `box` it must stay. */
   struct Near {
     double x, y, extra;
-    bool unseen = false;
   };
   /**
    * @brief Remembered points within reach of the body at `speed` [m/s], in base_link, outside the
@@ -192,7 +180,7 @@ class CollisionGuard {
   };
   /** @brief Whether (x, y) in odom lies where the latest scan looks, within `max_range`. */
   bool inLatestView(double x, double y) const;
-  /** @brief Drops the map's walls and unseen cells where the latest scan looks. */
+  /** @brief Drops the map's walls where the latest scan looks. */
   void dropWallsInView();
   /** @brief Drops memories too old or too far travelled. */
   void expire(double time);
@@ -206,7 +194,6 @@ class CollisionGuard {
   TrackGeometry geometry_;
   std::deque<Memory> scans_;
   Memory walls_{};  ///< the map's walls the latest scan does not see, odom frame
-  Memory unseen_{};  ///< the map's cells no laser has seen, out of the latest scan's view, odom frame
   std::vector<double> mate_x_, mate_y_;  ///< the teammates' outlines, odom frame
   std::vector<double> victim_x_, victim_y_;  ///< the found victims' discs' outlines, odom frame
 };

@@ -87,33 +87,21 @@ inline void fillDisc(GridMap* grid, double x, double y, double radius, int8_t va
 }
 
 /**
- * @brief Calls `visit(x, y)` with the centre of every cell of `grid` whose value `keep(value)`
- * accepts and whose centre lies within `radius` [m] of (x, y).
+ * @brief Calls `visit(x, y)` with the centre of every cell of `grid` at or above `threshold` [%]
+ * whose centre lies within `radius` [m] of (x, y): the walls near the robot.
  */
-template <typename Keep, typename Visit>
-void forEachCellWithin(const GridMap& grid, double x, double y, double radius, Keep keep, Visit visit) {
+template <typename Visit>
+void forEachOccupiedWithin(const GridMap& grid, double x, double y, double radius, int threshold, Visit visit) {
   int ci, cj;
   grid.cellOf(x, y, &ci, &cj);
   const int r = static_cast<int>(std::ceil(radius / grid.resolution));
   for (int j = std::max(0, cj - r); j <= std::min(grid.height - 1, cj + r); ++j)
     for (int i = std::max(0, ci - r); i <= std::min(grid.width - 1, ci + r); ++i) {
-      if (!keep(grid.at(i, j))) continue;
+      if (grid.at(i, j) < threshold) continue;  // unknown (-1) too
       double cx, cy;
       grid.centreOf(i, j, &cx, &cy);
       if (std::hypot(cx - x, cy - y) <= radius) visit(cx, cy);
     }
-}
-
-/** @brief forEachCellWithin for the cells at or above `threshold` [%]: the walls near the robot. */
-template <typename Visit>
-void forEachOccupiedWithin(const GridMap& grid, double x, double y, double radius, int threshold, Visit visit) {
-  forEachCellWithin(grid, x, y, radius, [threshold](int v) { return v >= threshold; }, visit);  // unknown is -1
-}
-
-/** @brief forEachCellWithin for the unknown cells (-1): where no laser has looked near the robot. */
-template <typename Visit>
-void forEachUnknownWithin(const GridMap& grid, double x, double y, double radius, Visit visit) {
-  forEachCellWithin(grid, x, y, radius, [](int v) { return v < 0; }, visit);
 }
 
 }  // namespace rugbot_autonomy

@@ -155,9 +155,6 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   /// [m] the map's walls within this of the robot are the guard's too (0: off): its reach (1.1 m)
   /// plus what the robot drives between two maps (1 Hz), with room
   double map_wall_radius_ = 2.5;
-  /// [m] the map's unknown cells within this of the robot are kept off when backing up (0: off):
-  /// the guard's reach plus what the robot backs between two maps
-  double unseen_radius_ = 1.5;
   std::vector<std::string> teammate_frames_;  ///< other robots' base frames, for the guard and planner
   std::vector<Pose2D> teammate_trail_;        ///< where they have been (odom frame), 0.5 m apart; planner thread
   std::vector<ros::Subscriber> teammate_map_subs_;
@@ -272,12 +269,10 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
     throw std::invalid_argument("search_area: [min_x, min_y, max_x, max_y] with min < max, or [] for none");
   pnh.param("guard/stuck_after", guard_stuck_after_, guard_stuck_after_);
   pnh.param("guard/map_wall_radius", map_wall_radius_, map_wall_radius_);
-  pnh.param("guard/unseen_radius", unseen_radius_, unseen_radius_);
   pnh.param("track_width", geometry_.track_width, geometry_.track_width);
   guard_params_.validate();
   if (!(guard_stuck_after_ > 0.0)) throw std::invalid_argument("guard/stuck_after must be > 0 s");
   if (!(map_wall_radius_ >= 0.0)) throw std::invalid_argument("guard/map_wall_radius must be >= 0 m (0: off)");
-  if (!(unseen_radius_ >= 0.0)) throw std::invalid_argument("guard/unseen_radius must be >= 0 m (0: off)");
   if (!(geometry_.track_width > 0.0)) throw std::invalid_argument("track_width must be > 0 m");
   if (!(rate_ > 0.0 && rate_ <= 100.0)) throw std::invalid_argument("rate must be in (0, 100] Hz");
   if (!(planner_period_ > 0.0)) throw std::invalid_argument("planner/period must be > 0 s");
@@ -535,22 +530,16 @@ void AutonomyNodelet::plannerLoop() {
       // The map's walls near the robot, for the guard: its own memory of the blind side ends with
       // travel, and Back Off reverses into it. Taken before the victims are stamped in (the guard
       // keeps them off itself).
-      // And where no laser has looked yet: both look ahead, so backing up goes there blind.
-      std::vector<rugbot_perception::Point3> walls, unseen;
-      auto inOdom = [&](std::vector<rugbot_perception::Point3>* out) {
-        return [&odom_from_map, out](double x, double y) {
-          const Pose2D w = odom_from_map.apply(Pose2D{x, y, 0.0});
-          out->push_back(rugbot_perception::Point3{w.x, w.y, 0.0});
-        };
-      };
+      std::vector<rugbot_perception::Point3> walls;
       if (map_wall_radius_ > 0.0)
         forEachOccupiedWithin(grid, robot.x, robot.y, map_wall_radius_, planner_params_.occupied_threshold,
-                              inOdom(&walls));
-      if (unseen_radius_ > 0.0) forEachUnknownWithin(grid, robot.x, robot.y, unseen_radius_, inOdom(&unseen));
+                              [&](double x, double y) {
+                                const Pose2D w = odom_from_map.apply(Pose2D{x, y, 0.0});
+                                walls.push_back(rugbot_perception::Point3{w.x, w.y, 0.0});
+                              });
       {
         std::lock_guard<std::mutex> lock(mutex_);
         guard_->setMapWalls(walls);
-        guard_->setUnseen(unseen);
       }
       // The cameras look over a lying victim (0.25 m high, the thermal camera 0.30 m up): they
       // see the map as the lasers made it, before the victims are stamped in. Seen through the
