@@ -471,10 +471,11 @@ TEST(MotionPlanner, WhereNoTurnFitsItBacksAlongAPathThatLeadsBehind) {
       return static_cast<float>(std::min(5.0, r));
     });
   };
-  auto run = [&](double reverse_distance, double* min_x, double* last_yaw) {
+  auto run = [&](double reverse_distance, double* min_x, double* last_yaw, const Trail* trail = nullptr) {
     MotionPlanner mp;
     init(&mp, {{"reverse_distance", reverse_distance}, {"follow_distance", 3.0}, {"timeout", 60.0}});
     PlannerRig rig;
+    rig.in.trail = trail;
     rig.pose = Pose2D{1.5, 0.0, 0.0};
     rig.plan.path.clear();
     for (int k = 0; k <= 70; ++k) rig.plan.path.push_back(Pose2D{1.5 - 0.05 * k, 0.0, M_PI});
@@ -507,6 +508,14 @@ TEST(MotionPlanner, WhereNoTurnFitsItBacksAlongAPathThatLeadsBehind) {
   EXPECT_LT(std::abs(normalizeAngle(yaw - M_PI)), 0.3) << "facing along the path";
   run(1.0, &min_x, &yaw);
   EXPECT_NEAR(min_x, 0.5, 0.1) << "no further back than reverse_distance";
+  // It came 0.6 m into the dead end: it backs no farther than that. Having come nowhere (the
+  // start), it does not back at all: nothing has seen behind it.
+  Trail trail;
+  for (int k = 0; k <= 12; ++k) trail.add(Pose2D{0.9 + 0.05 * k, 0.0, 0.0});
+  run(2.5, &min_x, &yaw, &trail);
+  EXPECT_NEAR(min_x, 0.9, 0.1) << "no further back than the trail";
+  Trail none;
+  EXPECT_EQ(run(2.5, &min_x, &yaw, &none), 0) << "no trail: it yields at once";
   end_wall = false;
   EXPECT_EQ(run(2.5, &min_x, &yaw), 0) << "with room ahead it yields: Obstacle Avoidance drives on";
   MotionPlanner bad;

@@ -59,6 +59,7 @@ class MotionPlanner : public Behaviour {
   PathFollower follower_;
   Pose2D goal_, start_pose_;
   std::optional<Pose2D> reverse_from_;  ///< where this run began backing to find room to turn
+  double reverse_limit_ = 0.0;           ///< [m] and how far it may back: no farther than it came
   double started_ = 0.0, start_goal_distance_ = 0.0, last_time_ = 0.0;
   double last_goal_distance_ = 0.0;
   Pose2D failing_goal_;

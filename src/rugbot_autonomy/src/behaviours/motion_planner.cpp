@@ -13,6 +13,7 @@ using rugbot_perception::Flag;
 namespace {
 // [m] The body's half width, flippers included (urdf; the collision guard's box).
 constexpr double kBodyHalfWidth = 0.32;
+constexpr double kMinReverse = 0.1;  ///< [m] less trail than this is no way back
 
 bool critical(const rugbot_perception::Situation& s) {
   for (Flag f : {Flag::kDitch, Flag::kRollPitch, Flag::kStuck, Flag::kMotorsStalling, Flag::kIrDetectedVictim,
@@ -142,9 +143,20 @@ bool MotionPlanner::reverseToTurn(const BehaviourInput& in, double bearing, Trac
     // Only where a wall ahead leaves no room to turn either: in the open, Obstacle Avoidance
     // drives on into room (backing in the yellow arena's start corner had gone deeper into it).
     if (in.front_scan && clearAhead(*in.front_scan, in.laser_mount, kBodyHalfWidth) >= dead_end_range_) return false;
+    // No farther back than the trail reaches, as Back Off: the lasers look forward, and what lies
+    // behind the way the robot came nothing has seen. At the start (no trail yet) it had backed
+    // blind from a team robot's start corner into the wall behind it.
+    reverse_limit_ = reverse_distance_;
+    if (in.trail) {
+      const auto& pts = in.trail->points();
+      double length = 0.0;
+      for (std::size_t k = 1; k < pts.size(); ++k) length += std::hypot(pts[k].x - pts[k - 1].x, pts[k].y - pts[k - 1].y);
+      reverse_limit_ = std::min(reverse_distance_, length);
+    }
+    if (reverse_limit_ < kMinReverse) return false;
     reverse_from_ = *in.pose;
   }
-  if (std::hypot(in.pose->x - reverse_from_->x, in.pose->y - reverse_from_->y) >= reverse_distance_) return false;
+  if (std::hypot(in.pose->x - reverse_from_->x, in.pose->y - reverse_from_->y) >= reverse_limit_) return false;
   *cmd = follower_.command(geometry_, *in.pose, lookahead_, -reverse_speed_, max_turn_rate_);
   return !in.safe || in.safe(*cmd);
 }
