@@ -36,7 +36,7 @@ def merged_twice(cards, robots=("robot1", "robot2"), radius=1.0):
 class TwoRobotMissionTest(unittest.TestCase):
     def test_team_finds_more_than_either_robot_alone(self):
         out = rospy.get_param("~out")
-        env = dict(os.environ, OUT=out, MINUTES=str(rospy.get_param("~minutes", 2.5)))
+        env = dict(os.environ, OUT=out, MINUTES=str(rospy.get_param("~minutes", 5)))
         rc = subprocess.call([os.path.join(ROOT, "scripts", "team-vs-alone")], env=env)
         self.check(out, rc)
 
@@ -62,8 +62,8 @@ class TwoRobotMissionTest(unittest.TestCase):
             self.assertEqual(c["collisions"], 0, k)
         self.assertGreater(team["coverage"]["team"], max(cards["robot1_alone"]["coverage"]["final"],
                                                          cards["robot2_alone"]["coverage"]["final"]))
-        # The 16 m team arena fills the picture's width at half the one-robot picture's scale: its
-        # walls, two pixels wide, are 0.8-0.9 % of it (2.7 % in a one-robot picture).
+        # The 24 m team site fills the picture's width (rviz/two_robots.rviz, 35 px a metre, 0.7 of
+        # the one-robot picture's scale), so its walls are a smaller share of it.
         check_screenshot(self, os.path.join(out, "team", "screenshots", "team.png"), min_walls=0.004)
 
 

@@ -99,24 +99,32 @@ class World:
             f.write("\n".join(text))
 
 
-def yellow_maze(w, dx=0.0, first_victim=1, decoy="heater_decoy"):
-    """The yellow arena's walls, victims and decoy inside an 8 x 6 m box centred at (dx, 0)."""
+def yellow_maze(w, dx=0.0, first_victim=1, decoy="heater_decoy", mirror=False):
+    """The yellow arena's walls, victims and decoy inside an 8 x 6 m box centred at (dx, 0);
+    `mirror`: mirrored east for west, so that its start corner is the south-east one."""
+    sx = -1.0 if mirror else 1.0
+
+    def wall(x1, y1, x2, y2):
+        w.wall(dx + sx * x1, y1, dx + sx * x2, y2)
+
+    def victim(name, x, y, yaw, *args, **kwargs):
+        w.victim(name, dx + sx * x, y, yaw if not mirror else math.pi - yaw, *args, **kwargs)
     # NIST's arenas are built on a 1.2 m grid: every gap between walls is 1.2 m clear, so the
     # 0.64 m wide robot has 28 cm each side (walls are 10 cm thick; wall() adds 5 cm at each end).
-    w.wall(dx - 2, -3, dx - 2, 1)
-    w.wall(dx - 2, 1, dx - 1.3, 1)
-    w.wall(dx + 0, -1, dx + 0, 3)
-    w.wall(dx + 0, -1, dx + 0.7, -1)
-    w.wall(dx + 2, -3, dx + 2, 0.2)
-    w.wall(dx + 2, 1.5, dx + 4, 1.5)
-    w.wall(dx - 4, 1.8, dx - 3, 1.8)
-    w.wall(dx - 3, 1.8, dx - 3, 2.3)
+    wall(-2, -3, -2, 1)
+    wall(-2, 1, -1.3, 1)
+    wall(0, -1, 0, 3)
+    wall(0, -1, 0.7, -1)
+    wall(2, -3, 2, 0.2)
+    wall(2, 1.5, 4, 1.5)
+    wall(-4, 1.8, -3, 1.8)
+    wall(-3, 1.8, -3, 2.3)
     # Voids: victims behind short walls, seen through the gaps.
     n = first_victim
-    w.victim("victim_%d" % n, dx - 3.5, 2.45, 0.0, 36.5, 0.04, 1500)
-    w.victim("victim_%d" % (n + 1), dx + 1.0, 2.5, math.pi, 34.0, 0.0, 0)
-    w.victim("victim_%d" % (n + 2), dx + 3.4, -2.5, math.pi / 2, 37.5, 0.08, 800, period=1.2)
-    w.include("heater", decoy, (dx - 1.0, -2.8, 0, 0, 0, 0))
+    victim("victim_%d" % n, -3.5, 2.45, 0.0, 36.5, 0.04, 1500)
+    victim("victim_%d" % (n + 1), 1.0, 2.5, math.pi, 34.0, 0.0, 0)
+    victim("victim_%d" % (n + 2), 3.4, -2.5, math.pi / 2, 37.5, 0.08, 800, period=1.2)
+    w.include("heater", decoy, (dx + sx * -1.0, -2.8, 0, 0, 0, 0))
 
 
 def yellow():
@@ -137,6 +145,22 @@ def team():
     w.wall(0, 0.65, 0, 3)
     yellow_maze(w, -4.0, 1, "heater_decoy_west")
     yellow_maze(w, 4.0, 4, "heater_decoy_east")
+    return w
+
+
+def team_site():
+    """Three yellow arenas in a row, joined by 1.2 m doors, the east one mirrored: more than one
+    robot searches in the mission's time, so that two find more than either alone. Robot1 starts
+    in the west arena's yellow start corner, robot2 in its mirror image in the east arena."""
+    w = World("team_site", "Team site: three yellow arenas in a row, joined by doors, the east one mirrored (24 x 6 m, 9 victims).",
+              (0.85, 0.75, 0.20), (-11.3, -2.3, 0, 0, 0, 0))
+    w.outer(12, 3)
+    for x in (-4, 4):  # the doors: 1.2 m clear between the walls' ends
+        w.wall(x, -3, x, -0.65)
+        w.wall(x, 0.65, x, 3)
+    yellow_maze(w, -8.0, 1, "heater_decoy_west")
+    yellow_maze(w, 0.0, 4, "heater_decoy_middle")
+    yellow_maze(w, 8.0, 7, "heater_decoy_east", mirror=True)
     return w
 
 
@@ -221,7 +245,7 @@ def tests():
 
 
 def main():
-    for w in (yellow(), orange(), red(), team()):
+    for w in (yellow(), orange(), red(), team(), team_site()):
         w.write(os.path.join(HERE, w.name + ".world"))
     for w in tests():
         w.write(os.path.join(HERE, "test", w.name + ".world"))

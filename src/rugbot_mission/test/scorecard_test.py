@@ -131,6 +131,24 @@ class Scorecard(unittest.TestCase):
             from PIL import Image
             img = np.asarray(Image.open(p).convert("RGB"))
             self.assertGreater(len(np.unique(img.reshape(-1, 3), axis=0)), 10, name)
+        # A team's missions draw at the same moment from their own threads: every picture is made.
+        import threading
+        errors = []
+
+        def both(k):
+            try:
+                scorecard.plot(card, os.path.join(self.dir, "card%d.png" % k))
+                scorecard.plot_map(grid, log, card, os.path.join(self.dir, "map%d.png" % k))
+            except Exception as e:  # reported below
+                errors.append(e)
+        threads = [threading.Thread(target=both, args=(k,)) for k in range(4)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        self.assertEqual(errors, [])
+        for k in range(4):
+            self.assertTrue(os.path.exists(os.path.join(self.dir, "map%d.png" % k)))
 
     def test_the_team_scorecard_counts_a_victim_two_robots_saw_once(self):
         def card(found, collisions=0):

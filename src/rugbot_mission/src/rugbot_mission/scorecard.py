@@ -1,7 +1,9 @@
 """The mission scorecard: what a mission log adds up to against the simulator's ground truth, as
 a dict (written as YAML), a text summary, and two pictures (the map with the path and numbered
 victims; coverage over time and the share of time per behaviour). ROS-free."""
+import functools
 import math
+import threading
 
 import numpy as np
 import yaml
@@ -174,6 +176,20 @@ def write_yaml(card, path):
         yaml.safe_dump(card, f, sort_keys=False, default_flow_style=None)
 
 
+# pyplot and its mathtext parser keep global state: a team's missions finish in their own
+# threads at the same sim time, and two pictures drawn at once failed to parse "m$^2$".
+_PLOT_LOCK = threading.Lock()
+
+
+def _one_at_a_time(draw):
+    @functools.wraps(draw)
+    def locked(*args, **kwargs):
+        with _PLOT_LOCK:
+            return draw(*args, **kwargs)
+    return locked
+
+
+@_one_at_a_time
 def plot(card, path):
     """Coverage over time and the share of time per behaviour."""
     import matplotlib
@@ -198,6 +214,7 @@ def plot(card, path):
     plt.close(fig)
 
 
+@_one_at_a_time
 def plot_map(grid, log, card, path, bounds=None):
     """The 2D map in the world frame with the driven path, the numbered reported victims and the
     true ones. `grid` is a coverage.MapGrid (or None); `bounds` (x0, x1, y0, y1) [m, world] crops
