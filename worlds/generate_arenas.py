@@ -127,6 +127,13 @@ def yellow_maze(w, dx=0.0, first_victim=1, decoy="heater_decoy", mirror=False):
     w.include("heater", decoy, (dx + sx * -1.0, -2.8, 0, 0, 0, 0))
 
 
+def door_wall(w, x):
+    """A wall across the 6 m arenas at `x` with a door in its middle, 1.2 m clear between the
+    walls' ends: how the team worlds join their yellow arenas."""
+    w.wall(x, -3, x, -0.65)
+    w.wall(x, 0.65, x, 3)
+
+
 def yellow():
     w = World("yellow_arena", "Yellow arena: a maze of walls, victims in voids, a heater decoy (8 x 6 m).",
               (0.85, 0.75, 0.20), (-3.3, -2.3, 0, 0, 0, 0))
@@ -141,8 +148,7 @@ def team():
     w = World("team_arena", "Team arena: two yellow arenas side by side, joined by a door (16 x 6 m, 6 victims).",
               (0.85, 0.75, 0.20), (-7.3, -2.3, 0, 0, 0, 0))
     w.outer(8, 3)
-    w.wall(0, -3, 0, -0.65)  # the door: 1.2 m clear between the walls' ends
-    w.wall(0, 0.65, 0, 3)
+    door_wall(w, 0)
     yellow_maze(w, -4.0, 1, "heater_decoy_west")
     yellow_maze(w, 4.0, 4, "heater_decoy_east")
     return w
@@ -155,9 +161,8 @@ def team_site():
     w = World("team_site", "Team site: three yellow arenas in a row, joined by doors, the east one mirrored (24 x 6 m, 9 victims).",
               (0.85, 0.75, 0.20), (-11.3, -2.3, 0, 0, 0, 0))
     w.outer(12, 3)
-    for x in (-4, 4):  # the doors: 1.2 m clear between the walls' ends
-        w.wall(x, -3, x, -0.65)
-        w.wall(x, 0.65, x, 3)
+    for x in (-4, 4):
+        door_wall(w, x)
     yellow_maze(w, -8.0, 1, "heater_decoy_west")
     yellow_maze(w, 0.0, 4, "heater_decoy_middle")
     yellow_maze(w, 8.0, 7, "heater_decoy_east", mirror=True)
