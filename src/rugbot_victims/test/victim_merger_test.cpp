@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "rugbot_victims/victim_merger.h"
@@ -91,13 +93,14 @@ TEST(VictimMerger, IdsAreStableAsReportsMoveAndStatesFollowTheOperators) {
   m.update(0, {at(1, 2.0, 2.0)});
   m.update(1, {at(4, 2.3, 2.0)});
   ASSERT_EQ(m.victims().size(), 1u);
-  // Robot 0's estimate drifts 0.6 m away: it stays in victim 1 (a link is kept, not re-decided).
-  m.update(0, {at(1, 2.9, 2.0, VictimState::kConfirmed, 5)});
+  // Robot 0's estimate moves 0.4 m: still within merge_distance of robot 1's, still victim 1.
+  m.update(0, {at(1, 2.7, 2.0, VictimState::kConfirmed, 5)});
   ASSERT_EQ(m.victims().size(), 1u);
+  EXPECT_EQ(m.victims()[0].id, 1u);
   EXPECT_EQ(m.victims()[0].state, VictimState::kConfirmed) << "one operator's yes is enough";
   EXPECT_EQ(m.victims()[0].best.detections, 5u);
   // Both discard: discarded. Only one discards: still pending.
-  m.update(0, {at(1, 2.9, 2.0, VictimState::kDiscarded)});
+  m.update(0, {at(1, 2.7, 2.0, VictimState::kDiscarded)});
   EXPECT_EQ(m.victims()[0].state, VictimState::kPending);
   m.update(1, {at(4, 2.3, 2.0, VictimState::kDiscarded)});
   EXPECT_EQ(m.victims()[0].state, VictimState::kDiscarded);
@@ -107,6 +110,70 @@ TEST(VictimMerger, IdsAreStableAsReportsMoveAndStatesFollowTheOperators) {
   m.update(1, {});
   ASSERT_EQ(m.victims().size(), 1u);
   EXPECT_NEAR(m.victims()[0].x, 2.3, 1e-9);
+  EXPECT_TRUE(m.reportsOf(1).empty()) << "no tracker holds it now";
+}
+
+TEST(VictimMerger, ReportsThatMoveApartSplitAndTheOldIdStaysWithTheFirst) {
+  VictimMerger m(2);
+  m.update(0, {at(1, 2.0, 2.0)});
+  m.update(1, {at(4, 2.3, 2.0)});
+  m.update(0, {at(1, 2.9, 2.0)});  // 0.6 m from robot 1's: two places now
+  ASSERT_EQ(m.victims().size(), 2u);
+  EXPECT_EQ(m.victims()[0].id, 1u);
+  EXPECT_EQ(m.victims()[0].robots, std::vector<std::size_t>{0});
+  EXPECT_EQ(m.victims()[1].id, 2u);
+  EXPECT_EQ(m.victims()[1].robots, std::vector<std::size_t>{1});
+  // Back together, the older id names them again and the other goes.
+  m.update(0, {at(1, 2.5, 2.0)});
+  ASSERT_EQ(m.victims().size(), 1u);
+  EXPECT_EQ(m.victims()[0].id, 1u);
+  EXPECT_EQ(m.reportsOf(1).size(), 2u);
+  EXPECT_TRUE(m.reportsOf(2).empty());
+}
+
+TEST(VictimMerger, TheMergedListDependsOnTheListsNotOnTheOrderTheirReportsCameIn) {
+  // A team mission's case: robot 1 reported a phantom near victim 5, robot 0's report of victim 5
+  // came near the phantom, the phantom's estimate moved beyond the wall, and then robot 1 reported
+  // victim 5 itself near robot 0's report. Joined to the nearest merged victim as each came, robot
+  // 0's report stayed with the phantom and robot 1's made victim 5 a second time.
+  VictimMerger late(2);
+  late.update(1, {at(1, 0.50, 2.90)});
+  late.update(0, {at(1, 0.66, 2.59)});
+  ASSERT_EQ(late.victims().size(), 1u) << "0.35 m apart: one so far";
+  late.update(1, {at(1, 0.37, 3.03), at(2, 0.96, 2.42)});
+  // All at once, in either order, the same two: victim 5 from both robots, and the phantom.
+  VictimMerger at_once(2), reversed(2);
+  at_once.update(0, {at(1, 0.66, 2.59)});
+  at_once.update(1, {at(1, 0.37, 3.03), at(2, 0.96, 2.42)});
+  reversed.update(1, {at(1, 0.37, 3.03), at(2, 0.96, 2.42)});
+  reversed.update(0, {at(1, 0.66, 2.59)});
+  for (const VictimMerger* m : {&late, &at_once, &reversed}) {
+    ASSERT_EQ(m->victims().size(), 2u);
+    const auto five = std::find_if(m->victims().begin(), m->victims().end(),
+                                   [](const MergedVictim& v) { return v.robots.size() == 2; });
+    ASSERT_NE(five, m->victims().end()) << "victim 5 from both robots";
+    EXPECT_NEAR(five->x, 0.81, 1e-9);
+    EXPECT_NEAR(five->y, 2.505, 1e-9);
+    const auto phantom = five == m->victims().begin() ? m->victims().end() - 1 : m->victims().begin();
+    EXPECT_EQ(phantom->robots, std::vector<std::size_t>{1});
+    EXPECT_NEAR(phantom->y, 3.03, 1e-9);
+  }
+  EXPECT_EQ(late.victims()[0].id, 1u) << "victim 5 keeps the id robot 0's report had";
+  EXPECT_EQ(late.victims()[0].robots.size(), 2u);
+  EXPECT_EQ(late.victims()[1].id, 2u);
+}
+
+TEST(VictimMerger, AGoneIdIsNotReused) {
+  VictimMerger m(2);
+  m.update(0, {at(1, 0.0, 0.0)});
+  m.update(1, {at(1, 0.8, 0.0)});
+  ASSERT_EQ(m.victims().size(), 2u);
+  m.update(1, {at(1, 0.4, 0.0)});  // the same victim after all
+  ASSERT_EQ(m.victims().size(), 1u);
+  EXPECT_EQ(m.victims()[0].id, 1u);
+  m.update(1, {at(1, 0.4, 0.0), at(2, 5.0, 0.0)});
+  ASSERT_EQ(m.victims().size(), 2u);
+  EXPECT_EQ(m.victims()[1].id, 3u) << "2 named another victim on the operator's screen";
 }
 
 TEST(VictimMerger, FarApartReportsStaySeparateAndBadInputIsRefused) {

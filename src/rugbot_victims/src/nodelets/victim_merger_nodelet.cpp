@@ -170,6 +170,11 @@ void VictimMergerNodelet::publish() {
   array.header.stamp = ros::Time::now();
   array.header.frame_id = frame_;
   visualization_msgs::MarkerArray markers;
+  // Two merged victims can become one, so the last list's markers go before this one's.
+  visualization_msgs::Marker clear;
+  clear.header = array.header;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  markers.markers.push_back(clear);
   std::vector<Victim> report;
   for (const MergedVictim& m : merger_->victims()) {
     Victim v = m.best;
