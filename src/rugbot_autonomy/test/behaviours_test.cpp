@@ -715,4 +715,7 @@ TEST(Trail, BackingAlongItRetracesIt) {
   for (int k = 19; k >= 10; --k) t.add(Pose2D{0.06 * k + 0.01, 0.0, 0.0});
   EXPECT_EQ(t.points().size(), 11u);
   EXPECT_NEAR(t.points().back().x, 0.6, 1e-9);
+  EXPECT_NEAR(t.length(), 0.6, 1e-9) << "how far back the way it came is known";
+  t.clear();
+  EXPECT_EQ(t.length(), 0.0);
 }

@@ -48,6 +48,13 @@ class Trail {
   }
   void clear() { points_.clear(); }
   const std::deque<Pose2D>& points() const { return points_; }
+  /** @brief [m] Along the points: how far back the way the robot came is known. */
+  double length() const {
+    double sum = 0.0;
+    for (std::size_t k = 1; k < points_.size(); ++k)
+      sum += std::hypot(points_[k].x - points_[k - 1].x, points_[k].y - points_[k - 1].y);
+    return sum;
+  }
 
  private:
   double spacing_, length_;

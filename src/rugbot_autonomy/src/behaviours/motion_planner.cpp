@@ -146,13 +146,7 @@ bool MotionPlanner::reverseToTurn(const BehaviourInput& in, double bearing, Trac
     // No farther back than the trail reaches, as Back Off: the lasers look forward, and what lies
     // behind the way the robot came nothing has seen. At the start (no trail yet) it had backed
     // blind from a team robot's start corner into the wall behind it.
-    reverse_limit_ = reverse_distance_;
-    if (in.trail) {
-      const auto& pts = in.trail->points();
-      double length = 0.0;
-      for (std::size_t k = 1; k < pts.size(); ++k) length += std::hypot(pts[k].x - pts[k - 1].x, pts[k].y - pts[k - 1].y);
-      reverse_limit_ = std::min(reverse_distance_, length);
-    }
+    reverse_limit_ = in.trail ? std::min(reverse_distance_, in.trail->length()) : reverse_distance_;
     if (reverse_limit_ < kMinReverse) return false;
     reverse_from_ = *in.pose;
   }
