@@ -63,12 +63,15 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
     return false;
   }
   if (scans_.empty()) {
-    graph_.addNode(Pose2D{});
+    // The map frame starts as the odometry frame, at the robot's start pose (ROS's convention,
+    // and what tf world -> robotN/map assumes), not at its laser's first pose: two robots' maps
+    // had lain 0.2 m (the laser's mount) off their places in the world, and so had their victims.
+    graph_.addNode(odometry);
     scans_.push_back(pts);
-    local_.insert(pts, Pose2D{});
+    local_.insert(pts, odometry);
     if (params_.matching) recent_ = lines(0, 0);
     records_.push_back({time, 0, Pose2D{}});
-    last_pose_ = Pose2D{};
+    last_pose_ = odometry;
     last_odometry_ = odometry;
     return true;
   }

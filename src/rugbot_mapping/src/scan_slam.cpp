@@ -52,8 +52,9 @@ bool ScanSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time, 
   }
   Pose2D pose;
   if (trajectory_.empty()) {
-    pose = Pose2D{};  // the map frame starts at the first pose
-    map_to_odom_ = odometry;
+    // The map frame starts as the odometry frame, at the robot's start pose (ROS's convention,
+    // and what tf world -> robotN/map assumes), not at its laser's first pose.
+    pose = odometry;
   } else {
     const Pose2D prior = last_pose_ * last_odometry_.between(odometry);
     pose = matcher_.match(map_, pts, prior);

@@ -265,6 +265,22 @@ TEST(GraphSlam, LeavesAStaleScanOutOfTheMap) {
   EXPECT_NEAR(got.theta, 0.6, 0.01) << "the prior bridged the stale scan";
 }
 
+TEST(GraphSlam, TheMapFrameStartsAsTheOdometryFrame) {
+  // The laser sits 0.2 m ahead of base_link: its first pose is the mount, and the map frame is the
+  // robot's start pose (tf world -> robotN/map is the start pose), not the laser's.
+  std::mt19937 rng(5);
+  GraphSlam slam{GraphSlamParams{}};
+  for (int i = 0; i < 10; ++i) {
+    const Pose2D laser{0.2 + 0.05 * i, 0.1, 0.0};
+    ASSERT_TRUE(slam.add(roomScan(laser, 360, 2 * M_PI, &rng), laser, 0.1 * i));
+  }
+  const auto trajectory = slam.trajectory();
+  EXPECT_NEAR(trajectory.front().pose.x, 0.2, 1e-9);
+  EXPECT_NEAR(trajectory.front().pose.y, 0.1, 1e-9);
+  EXPECT_NEAR(trajectory.back().pose.x, 0.65, 0.01) << "and the scans match in the odometry's frame";
+  EXPECT_NEAR(trajectory.back().pose.y, 0.1, 0.01);
+}
+
 TEST(GraphSlam, ClosesALoopInARoomAndKeepsEveryScansPose) {
   // Drive around the room's pillar twice with odometry that drifts in heading; the second lap's
   // scans find the first lap's keyframes.

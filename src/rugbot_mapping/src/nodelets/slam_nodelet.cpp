@@ -132,7 +132,7 @@ void SlamNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
     if (!slam_->add(scan, laser, msg->header.stamp.toSec(), tilt)) return;
     const Pose2D laser_in_map = slam_->trajectory().back().pose;
     // map -> odom, so that map -> odom -> base_link -> laser puts the laser where SLAM says (the
-    // map frame is the laser's first pose).
+    // map frame starts as the odometry frame).
     map_to_odom_ = laser_in_map * laser.inverse();
     geometry_msgs::TransformStamped t;
     t.header.stamp = msg->header.stamp;
