@@ -63,9 +63,10 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
     return false;
   }
   if (scans_.empty()) {
-    // The map frame starts as the odometry frame, at the robot's start pose (ROS's convention,
-    // and what tf world -> robotN/map assumes), not at its laser's first pose: two robots' maps
-    // had lain 0.2 m (the laser's mount) off their places in the world, and so had their victims.
+    // The first scan lies at its odometry pose: the map frame is the odometry's frame, not the
+    // laser's first pose (the SLAM nodelet gives odometry from the robot's start pose, where tf
+    // world -> robotN/map puts the map; from the laser's pose, a team's two maps and their
+    // victims had lain 0.2 m off in the world).
     graph_.addNode(odometry);
     scans_.push_back(pts);
     local_.insert(pts, odometry);

@@ -52,8 +52,8 @@ bool ScanSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time, 
   }
   Pose2D pose;
   if (trajectory_.empty()) {
-    // The map frame starts as the odometry frame, at the robot's start pose (ROS's convention,
-    // and what tf world -> robotN/map assumes), not at its laser's first pose.
+    // The first scan lies at its odometry pose: the map frame is the odometry's frame (as
+    // GraphSlam's).
     pose = odometry;
   } else {
     const Pose2D prior = last_pose_ * last_odometry_.between(odometry);

@@ -3,7 +3,7 @@
 maps it. The SLAM's pose stays within ~max_pose_error of ground truth all the way, and the
 map's occupied cells lie within ~max_wall_error of the world's walls (their ~wall_quantile).
 
-The map frame starts as the odometry frame; it is tied to the world by the first SLAM pose and the
+The map frame is the robot's pose at the SLAM's first scan; it is tied to the world by the first SLAM pose and the
 ground truth at its stamp. Waits are on sim time with wall-clock deadlines."""
 import bisect
 import math

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include <geometry_msgs/PoseStamped.h>
@@ -54,6 +55,7 @@ class SlamNodelet : public nodelet::Nodelet {
   double tilt_ = 0.0;
   std::unique_ptr<GraphSlam> slam_;  // used on the nodelet's single-threaded queue only
   Pose2D map_to_odom_;
+  std::optional<Pose2D> start_;  // base_link in odom at the first scan: the map frame's origin
 };
 
 namespace {
@@ -123,16 +125,19 @@ void SlamNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
     const auto base = tf_buffer_->lookupTransform(odom_frame_, base_frame_, msg->header.stamp, ros::Duration(0.1));
     const auto mount = tf_buffer_->lookupTransform(base_frame_, msg->header.frame_id, ros::Time(0));
     const Pose2D laser = planar(base.transform) * planar(mount.transform);
+    // The map frame is the robot's pose when the SLAM started (world -> robotN/map is the start
+    // pose), not the laser's, nor odom's: the simulator's odometry takes its yaw from the gyro, so
+    // a robot put down facing west starts at odom yaw pi. So the SLAM gets odometry from there.
+    if (!start_) start_ = planar(base.transform);
     const PlanarScan scan = planarScan(*msg);
     double tilt;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       tilt = tilt_;
     }
-    if (!slam_->add(scan, laser, msg->header.stamp.toSec(), tilt)) return;
+    if (!slam_->add(scan, start_->inverse() * laser, msg->header.stamp.toSec(), tilt)) return;
     const Pose2D laser_in_map = slam_->trajectory().back().pose;
-    // map -> odom, so that map -> odom -> base_link -> laser puts the laser where SLAM says (the
-    // map frame starts as the odometry frame).
+    // map -> odom, so that map -> odom -> base_link -> laser puts the laser where SLAM says.
     map_to_odom_ = laser_in_map * laser.inverse();
     geometry_msgs::TransformStamped t;
     t.header.stamp = msg->header.stamp;
