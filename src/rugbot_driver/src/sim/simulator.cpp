@@ -102,6 +102,7 @@ struct RobotUnit {
   Eigen::Vector3d last_velocity = Eigen::Vector3d::Zero();
   double last_imu_time = 0.0;
   ImuSample last_imu;
+  bool have_imu = false;  ///< last_imu holds a reading
 };
 
 /** What other robots' sensors see of a Rugbot: its base's footprint, up to its sensor head. */
@@ -223,14 +224,19 @@ void Simulator::sense(size_t robot, double t, double dt) {
     out.imu_sample = u.imu.sample(q, out.robot.angular_velocity, accel, t - u.last_imu_time);
     u.last_imu_time = t;
     u.last_imu = out.imu_sample;
+    u.have_imu = true;
   }
   out.odom = due(params_.odom_rate);
   {
-    // The odometry integrates every step, with the latest gyro reading (as the Cube does).
-    const Eigen::Matrix3d r = u.last_imu.orientation.toRotationMatrix() * params_.mounts.imu.rotation().transpose();
-    const double yaw = std::atan2(r(1, 0), r(0, 0));
-    const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-    u.odometry.update(out.robot.left.belt_speed, out.robot.right.belt_speed, yaw, pitch, dt);
+    // The odometry integrates every step, with the latest gyro reading (as the Cube does), from
+    // the first one on: the first step comes before it, and its heading of 0 had made odom's yaw
+    // the start yaw (a robot put down facing west started at odom yaw pi, not 0).
+    if (u.have_imu) {
+      const Eigen::Matrix3d r = u.last_imu.orientation.toRotationMatrix() * params_.mounts.imu.rotation().transpose();
+      const double yaw = std::atan2(r(1, 0), r(0, 0));
+      const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+      u.odometry.update(out.robot.left.belt_speed, out.robot.right.belt_speed, yaw, pitch, dt);
+    }
     out.odometry = OdometrySample{u.odometry.x(), u.odometry.y(), u.odometry.yaw(), u.odometry.linear(),
                                   u.odometry.angular()};
   }

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "rugbot_driver/sim/world_loader.h"
@@ -69,6 +71,16 @@ TEST(Simulator, EverySensorAtItsRate) {
   EXPECT_EQ(thermal, 10);
   EXPECT_EQ(co2, 4);
   EXPECT_NEAR(sim.time(), 2.0, 1e-12);
+}
+
+TEST(Simulator, OdometryStartsAtTheStartPoseWhateverItsHeading) {
+  // Put down facing west, the robot's odometry starts at yaw 0 (the Cube integrates its gyro
+  // from power-on); the first physics step comes before the first gyro reading.
+  const Eigen::Isometry3d west = Eigen::Translation3d(0.0, 0.0, 0.0) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ());
+  Simulator sim(arena("yellow_arena.world"), testing::quietParams(true), {Eigen::Translation3d(-3.3, -2.3, 0.0) * west});
+  for (int i = 0; i < 100; ++i) sim.step();
+  EXPECT_NEAR(sim.output(0).odometry.yaw, 0.0, 0.02);
+  EXPECT_NEAR(sim.output(0).odometry.x, 0.0, 0.01);
 }
 
 TEST(Simulator, RefusesBadParameters) {

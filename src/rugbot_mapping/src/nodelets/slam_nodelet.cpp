@@ -126,8 +126,9 @@ void SlamNodelet::scanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
     const auto mount = tf_buffer_->lookupTransform(base_frame_, msg->header.frame_id, ros::Time(0));
     const Pose2D laser = planar(base.transform) * planar(mount.transform);
     // The map frame is the robot's pose when the SLAM started (world -> robotN/map is the start
-    // pose), not the laser's, nor odom's: the simulator's odometry takes its yaw from the gyro, so
-    // a robot put down facing west starts at odom yaw pi. So the SLAM gets odometry from there.
+    // pose), not the laser's, nor odom's: odometry need not start there (a restarted SLAM, a gyro
+    // with a heading of its own; the simulator's had started at the start yaw). So the SLAM gets
+    // odometry from there.
     if (!start_) start_ = planar(base.transform);
     const PlanarScan scan = planarScan(*msg);
     double tilt;
