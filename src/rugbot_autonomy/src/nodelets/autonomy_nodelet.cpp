@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <condition_variable>
 #include <map>
 #include <memory>
@@ -116,6 +117,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   std::vector<std::string> flagsSet() const;
   bool startCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool stopCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  /** The state for `mode` now, published at once by stop and teleop; the caller holds mutex_. */
+  rugbot_msgs::AutonomyState::Ptr stateNow(std::uint8_t mode) const;
   void watchdog(const ros::TimerEvent& e);
   /** One cycle of selection at `now`; the callers guard it. */
   void cycle(const ros::Time& now);
@@ -637,16 +640,22 @@ void AutonomyNodelet::teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
       NODELET_INFO("autonomy: teleop took over; autonomy resumes on autonomy/start");
       selector_->reset();
       supervisor_->teleop();
-      // The operator sees the take-over with the command, not a cycle later.
-      state.reset(new rugbot_msgs::AutonomyState);
-      state->header.stamp = ros::Time::now();
-      state->mode = rugbot_msgs::AutonomyState::TELEOP;
-      state->message = help_;
-      state->flags_set = flagsSet();
+      state = stateNow(rugbot_msgs::AutonomyState::TELEOP);
     }
   }
   cmd_pub_.publish(*msg);  // at once, not at the next cycle
   if (state) state_pub_.publish(state);
+}
+
+rugbot_msgs::AutonomyState::Ptr AutonomyNodelet::stateNow(std::uint8_t mode) const {
+  // The operator sees a stop or a take-over with its command, not a cycle later (a cycle can be
+  // late on a loaded machine: the package arena rostest once waited past its 0.15 s for it).
+  rugbot_msgs::AutonomyState::Ptr state(new rugbot_msgs::AutonomyState);
+  state->header.stamp = ros::Time::now();
+  state->mode = mode;
+  state->message = help_;
+  state->flags_set = flagsSet();
+  return state;
 }
 
 std::vector<std::string> AutonomyNodelet::flagsSet() const {
@@ -668,12 +677,15 @@ bool AutonomyNodelet::startCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Re
 }
 
 bool AutonomyNodelet::stopCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  rugbot_msgs::AutonomyState::Ptr state;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     supervisor_->stop();
     selector_->reset();
+    state = stateNow(rugbot_msgs::AutonomyState::STOPPED);
   }
   publishCommand(TrackCommand{}, ros::Time::now());  // stop now, not at the driver's deadman
+  state_pub_.publish(state);
   res.success = true;
   res.message = "autonomy stopped";
   return true;
