@@ -55,7 +55,7 @@ std::vector<VictimMerger::Report> VictimMerger::reportsOf(std::uint32_t id) cons
 
 void VictimMerger::recluster() {
   std::vector<Node> nodes;
-  std::set<std::uint32_t> held;  // merged ids some report still had
+  std::set<std::uint32_t> previous;  // every merged id a node had: those of reports, then of the orphans
   for (std::size_t r = 0; r < reports_.size(); ++r)
     for (const Victim& v : reports_[r]) {
       const auto it = ids_[r].find(v.id);
@@ -63,11 +63,11 @@ void VictimMerger::recluster() {
       n.report = &v;
       n.robot = r;
       n.previous = it == ids_[r].end() ? 0 : it->second;
-      if (n.previous) held.insert(n.previous);
+      if (n.previous) previous.insert(n.previous);
       nodes.push_back(n);
     }
   for (const MergedVictim& m : merged_)
-    if (!held.count(m.id)) {
+    if (previous.insert(m.id).second) {  // no report holds it any more
       Node n;
       n.left = &m;
       n.previous = m.id;
@@ -92,9 +92,6 @@ void VictimMerger::recluster() {
 
   // Ids, oldest first: each to the cluster not yet named that holds most of its nodes.
   std::vector<std::uint32_t> id_of(clusters.size(), 0);
-  std::set<std::uint32_t> previous;
-  for (const Node& n : nodes)
-    if (n.previous) previous.insert(n.previous);
   for (const std::uint32_t id : previous) {
     std::vector<int> count(clusters.size(), 0);
     for (std::size_t i = 0; i < nodes.size(); ++i)
