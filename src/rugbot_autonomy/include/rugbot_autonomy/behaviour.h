@@ -27,6 +27,7 @@ struct BehaviourInput {
   double time = 0.0;                                          ///< [s]
   const Pose2D* pose = nullptr;      ///< odometry pose; may be null
   Pose2D laser_mount;                ///< the front laser in base_link (from tf)
+  double body_half_width = 0.32;     ///< [m] flippers included: the collision guard's box
   const Trail* trail = nullptr;      ///< the way the robot came (odometry frame); may be null
   const Plan* plan = nullptr;        ///< the motion planner's latest plan; may be null
   PlanFeedback* planner = nullptr;   ///< where failed goals go; may be null

@@ -11,8 +11,6 @@ using rugbot_perception::Direction;
 using rugbot_perception::Flag;
 
 namespace {
-// [m] The body's half width, flippers included (urdf; the collision guard's box).
-constexpr double kBodyHalfWidth = 0.32;
 constexpr double kMinReverse = 0.1;  ///< [m] less trail than this is no way back
 
 bool critical(const rugbot_perception::Situation& s) {
@@ -142,7 +140,7 @@ bool MotionPlanner::reverseToTurn(const BehaviourInput& in, double bearing, Trac
   if (!reverse_from_) {
     // Only where a wall ahead leaves no room to turn either: in the open, Obstacle Avoidance
     // drives on into room (backing in the yellow arena's start corner had gone deeper into it).
-    if (in.front_scan && clearAhead(*in.front_scan, in.laser_mount, kBodyHalfWidth) >= dead_end_range_) return false;
+    if (in.front_scan && clearAhead(*in.front_scan, in.laser_mount, in.body_half_width) >= dead_end_range_) return false;
     // No farther back than the trail reaches, as Back Off: the lasers look forward, and what lies
     // behind the way the robot came nothing has seen. At the start (no trail yet) it had backed
     // blind from a team robot's start corner into the wall behind it.

@@ -794,6 +794,7 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     in.time = now;
     in.pose = have_pose_ ? &pose_ : nullptr;
     in.laser_mount = laser_mount_;
+    in.body_half_width = std::max(-guard_params_.min_y, guard_params_.max_y);
     in.trail = &trail_;
     in.plan = &plan_;
     in.planner = this;
