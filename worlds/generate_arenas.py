@@ -155,17 +155,19 @@ def team():
 
 
 def team_site():
-    """Three yellow arenas in a row, joined by 1.2 m doors, the east one mirrored: more than one
-    robot searches in the mission's time, so that two find more than either alone. Robot1 starts
+    """Four yellow arenas in a row, joined by 1.2 m doors, the east two mirrored: the site is its
+    own mirror image about x = 0, so each half is the same search, and a robot alone searches
+    about one half in the mission's time, so that two find more than either alone. Robot1 starts
     in the west arena's yellow start corner, robot2 in its mirror image in the east arena."""
-    w = World("team_site", "Team site: three yellow arenas in a row, joined by doors, the east one mirrored (24 x 6 m, 9 victims).",
-              (0.85, 0.75, 0.20), (-11.3, -2.3, 0, 0, 0, 0))
-    w.outer(12, 3)
-    for x in (-4, 4):
+    w = World("team_site", "Team site: four yellow arenas in a row, joined by doors, the east two mirrored (32 x 6 m, 12 victims).",
+              (0.85, 0.75, 0.20), (-15.3, -2.3, 0, 0, 0, 0))
+    w.outer(16, 3)
+    for x in (-8, 0, 8):
         door_wall(w, x)
-    yellow_maze(w, -8.0, 1, "heater_decoy_west")
-    yellow_maze(w, 0.0, 4, "heater_decoy_middle")
-    yellow_maze(w, 8.0, 7, "heater_decoy_east", mirror=True)
+    yellow_maze(w, -12.0, 1, "heater_decoy_west")
+    yellow_maze(w, -4.0, 4, "heater_decoy_middle_west")
+    yellow_maze(w, 4.0, 7, "heater_decoy_middle_east", mirror=True)
+    yellow_maze(w, 12.0, 10, "heater_decoy_east", mirror=True)
     return w
 
 
