@@ -146,6 +146,29 @@ TEST(BlobLocator, TheDepthBehindTheBlobPlacesIt) {
   EXPECT_NEAR(beyond->position.normalized().dot(l->position.normalized()), 1.0f, 1e-5);
 }
 
+TEST(BlobLocator, TheWallTheDepthCameraSeesPastTheBodyDoesNotPlaceIt) {
+  const Pinhole cam = Pinhole::fromFov(160, 120, 0.785);
+  // A head 1.5 m ahead (a few points: the depth camera sees little of it from beside the image's
+  // camera) and the wall 0.5 m behind it, which that camera sees past the head's outline.
+  std::vector<Eigen::Vector3f> points;
+  for (float y = -0.05f; y <= 0.05f; y += 0.02f)
+    for (float z = -0.05f; z <= 0.05f; z += 0.02f) points.emplace_back(1.5f, y, z);
+  for (float y = -0.1f; y <= 0.1f; y += 0.01f)
+    for (float z = -0.1f; z <= 0.1f; z += 0.01f) points.emplace_back(2.0f, y, z);
+  cv::Point c;
+  ASSERT_TRUE(cam.project(Eigen::Vector3f(1.5f, 0.0f, 0.0f), &c));
+  cv::Mat mask(120, 160, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, c, 6, cv::Scalar(255), cv::FILLED);
+  const auto l = locateBlob(mask, cam, points);
+  ASSERT_TRUE(l);
+  EXPECT_NEAR(l->position.x(), 1.5, 0.01) << "the head, not the wall";
+  EXPECT_LE(l->support, 36) << "the head's points only";
+  // Without the cut the wall's points outnumber the head's.
+  const auto all = locateBlob(mask, cam, points, 5, 0.0, 10.0);
+  ASSERT_TRUE(all);
+  EXPECT_NEAR(all->position.x(), 2.0, 0.01);
+}
+
 TEST(Co2Monitor, ARiseAboveTheBackgroundIsEvidenceAndTheBackgroundClimbsSlowly) {
   Co2Monitor m{Co2Params()};
   EXPECT_DOUBLE_EQ(m.update(420, 0.0), 0.0);
