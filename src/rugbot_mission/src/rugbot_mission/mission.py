@@ -70,10 +70,11 @@ class Mission:
         self.target_coverage = float(g("~target_coverage", 0.8))
         self.max_help = int(g("~max_help", -1))
         self.robot_radius = float(g("~robot_radius", 0.33))
+        self.silence_limit = float(g("~silence_limit", 10.0))  # [sim s] without autonomy/trace ends the mission
         if not os.path.isfile(self.world):
             raise MissionError("~world: no such file: %s" % self.world)
-        if not self.duration > 0 or not self.progress_period > 0 or self.screenshot_period < 0:
-            raise MissionError("~duration and ~progress_period must be > 0, ~screenshot_period >= 0")
+        if not self.duration > 0 or not self.progress_period > 0 or self.screenshot_period < 0 or not self.silence_limit > 0:
+            raise MissionError("~duration, ~progress_period and ~silence_limit must be > 0, ~screenshot_period >= 0")
         os.makedirs(os.path.join(self.out, "screenshots"), exist_ok=True)
         self.lock = threading.Lock()
         self.truth = self.state = self.trace = self.map_msg = self.sim_victims = self.victims = None
@@ -272,6 +273,14 @@ class Mission:
                     waiting = self.trace is not None and self.trace.winner == "victim_found"
                     mode, message = self.state.mode, self.state.message
                     behaviour = self.trace.winner if self.trace else ""
+                    last_trace = self._prev_trace if self._prev_trace is not None else log.t_start
+                # The autonomy traces every cycle: silence is a stack that died (the base stops
+                # on its own), and a mission that drove on would score a robot standing still.
+                if now - last_trace > self.silence_limit:
+                    log.ended_because = ("the autonomy went silent: no %sautonomy/trace for %.0f sim s (did its "
+                                         "nodelet manager die? see the launch log)" % (self.ns, now - last_trace))
+                    self.progress("%s %s" % (self.clock(elapsed), log.ended_because))
+                    break
                 # The operator looks at the pictures a few seconds, then answers.
                 for vid in pending:
                     looked_since.setdefault(vid, now)
