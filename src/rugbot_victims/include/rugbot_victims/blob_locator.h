@@ -38,7 +38,9 @@ struct Location {
  * a small blob (a head at the image's edge) they were most of them, and a victim was reported a
  * second time on the wall behind it. The body's points are the near ones: those within
  * `body_depth` [m] of the nearest (the 2nd percentile of the ranges: a stray point does not
- * decide, and the background may be most of the points).
+ * decide, and the background may be most of the points). What hides part of the body (a wall's
+ * end in front of it) is seen as itself, outside the blob, but its points land on the blob's
+ * rim, so the rim is left out (a 3 x 3 erosion) where enough points remain without it.
  *
  * Those points are the body's near side; its centre lies about half a body's thickness farther,
  * so the result is moved `beyond` [m] further along the ray from the camera (a victim seen
