@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
-
 namespace rugbot_victims {
 
 Pinhole Pinhole::fromFov(int width, int height, double horizontal_fov) {
@@ -26,47 +24,22 @@ bool Pinhole::project(const Eigen::Vector3f& p, cv::Point* pixel) const {
   return true;
 }
 
-namespace {
-
-/** @brief The points that project into `mask` (which may be a reduction of the camera's image). */
-std::vector<Eigen::Vector3f> pointsIn(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points) {
+std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,
+                                   int min_support, double beyond) {
+  if (mask.empty() || mask.type() != CV_8UC1 || camera.width <= 0 || camera.height <= 0) return {};
+  // The mask may be a reduction of the image (the motion detector works on a smaller one).
   const double sx = static_cast<double>(mask.cols) / camera.width, sy = static_cast<double>(mask.rows) / camera.height;
-  std::vector<Eigen::Vector3f> inside;
+  std::vector<float> xs, ys, zs;
   cv::Point px;
   for (const Eigen::Vector3f& p : points) {
     if (!p.allFinite() || !camera.project(p, &px)) continue;
     const int mx = std::min(mask.cols - 1, static_cast<int>(px.x * sx)), my = std::min(mask.rows - 1, static_cast<int>(px.y * sy));
-    if (mask.at<uint8_t>(my, mx)) inside.push_back(p);
+    if (!mask.at<uint8_t>(my, mx)) continue;
+    xs.push_back(p.x());
+    ys.push_back(p.y());
+    zs.push_back(p.z());
   }
-  return inside;
-}
-
-}  // namespace
-
-std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,
-                                   int min_support, double beyond, double body_depth) {
-  if (mask.empty() || mask.type() != CV_8UC1 || camera.width <= 0 || camera.height <= 0) return {};
-  const std::size_t needed = static_cast<std::size_t>(std::max(1, min_support));
-  // The blob's rim, eroded off, is where the points of what hides part of the body (a wall's end
-  // in front of it) land; a blob too small to lose it keeps it.
-  cv::Mat core;
-  cv::erode(mask, core, cv::Mat());
-  std::vector<Eigen::Vector3f> inside = pointsIn(core, camera, points);
-  if (inside.size() < needed) inside = pointsIn(mask, camera, points);
-  if (inside.size() < needed) return {};
-  std::vector<float> ranges(inside.size());
-  std::transform(inside.begin(), inside.end(), ranges.begin(), [](const Eigen::Vector3f& p) { return p.norm(); });
-  const std::size_t nearest = ranges.size() / 50;  // the 2nd percentile
-  std::nth_element(ranges.begin(), ranges.begin() + nearest, ranges.end());
-  const float farthest = ranges[nearest] + static_cast<float>(body_depth);
-  std::vector<float> xs, ys, zs;
-  for (const Eigen::Vector3f& p : inside)
-    if (p.norm() <= farthest) {
-      xs.push_back(p.x());
-      ys.push_back(p.y());
-      zs.push_back(p.z());
-    }
-  if (xs.size() < needed) return {};
+  if (static_cast<int>(xs.size()) < std::max(1, min_support)) return {};
   auto median = [](std::vector<float>& v) {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];

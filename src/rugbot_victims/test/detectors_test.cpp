@@ -146,52 +146,6 @@ TEST(BlobLocator, TheDepthBehindTheBlobPlacesIt) {
   EXPECT_NEAR(beyond->position.normalized().dot(l->position.normalized()), 1.0f, 1e-5);
 }
 
-TEST(BlobLocator, TheWallTheDepthCameraSeesPastTheBodyDoesNotPlaceIt) {
-  const Pinhole cam = Pinhole::fromFov(160, 120, 0.785);
-  // A head 1.5 m ahead (a few points: the depth camera sees little of it from beside the image's
-  // camera) and the wall 0.5 m behind it, which that camera sees past the head's outline.
-  std::vector<Eigen::Vector3f> points;
-  for (float y = -0.05f; y <= 0.05f; y += 0.02f)
-    for (float z = -0.05f; z <= 0.05f; z += 0.02f) points.emplace_back(1.5f, y, z);
-  for (float y = -0.1f; y <= 0.1f; y += 0.01f)
-    for (float z = -0.1f; z <= 0.1f; z += 0.01f) points.emplace_back(2.0f, y, z);
-  cv::Point c;
-  ASSERT_TRUE(cam.project(Eigen::Vector3f(1.5f, 0.0f, 0.0f), &c));
-  cv::Mat mask(120, 160, CV_8UC1, cv::Scalar(0));
-  cv::circle(mask, c, 6, cv::Scalar(255), cv::FILLED);
-  const auto l = locateBlob(mask, cam, points);
-  ASSERT_TRUE(l);
-  EXPECT_NEAR(l->position.x(), 1.5, 0.01) << "the head, not the wall";
-  EXPECT_LE(l->support, 36) << "the head's points only";
-  // Without the cut the wall's points outnumber the head's.
-  const auto all = locateBlob(mask, cam, points, 5, 0.0, 10.0);
-  ASSERT_TRUE(all);
-  EXPECT_NEAR(all->position.x(), 2.0, 0.01);
-}
-
-TEST(BlobLocator, AWallEndInFrontOfTheBodyDoesNotPlaceIt) {
-  const Pinhole cam = Pinhole::fromFov(160, 120, 0.785);
-  // Seen through the image: a wall's end 1.0 m ahead up to column 70, the body 1.5 m ahead right
-  // of it, warm in columns 70-90 (the wall's points land on the blob's rim column).
-  std::vector<Eigen::Vector3f> points;
-  auto at = [&cam](double u, double v, double range) {
-    return Eigen::Vector3f(range, (cam.cx - u) * range / cam.f, (cam.cy - v) * range / cam.f);
-  };
-  for (double u = 60.0; u <= 95.0; u += 0.5)
-    for (double v = 50.0; v <= 70.0; v += 0.5) points.push_back(at(u, v, u <= 70.4 ? 1.0 : 1.5));
-  cv::Mat mask(120, 160, CV_8UC1, cv::Scalar(0));
-  cv::rectangle(mask, cv::Point(70, 50), cv::Point(90, 70), cv::Scalar(255), cv::FILLED);
-  const auto l = locateBlob(mask, cam, points);
-  ASSERT_TRUE(l);
-  EXPECT_NEAR(l->position.x(), 1.5, 0.01) << "the body, not the wall's end";
-  // A blob of one pixel has no rim to leave out: its own points place it.
-  cv::Mat dot(120, 160, CV_8UC1, cv::Scalar(0));
-  dot.at<uint8_t>(60, 80) = 255;
-  const auto d = locateBlob(dot, cam, points, 1);
-  ASSERT_TRUE(d);
-  EXPECT_NEAR(d->position.x(), 1.5, 0.01);
-}
-
 TEST(Co2Monitor, ARiseAboveTheBackgroundIsEvidenceAndTheBackgroundClimbsSlowly) {
   Co2Monitor m{Co2Params()};
   EXPECT_DOUBLE_EQ(m.update(420, 0.0), 0.0);

@@ -30,23 +30,12 @@ struct Location {
 /**
  * Locates an image blob in 3D from a depth cloud already in the camera's frame (the SwissRanger
  * cloud moved there with tf): the per-axis median of the points that project into the blob's
- * mask (which may be a reduction of the camera's image) and lie on the body. Needs at least
- * `min_support` of them; a blob nothing was measured behind has no place.
- *
- * The depth camera looks from beside the image's camera, so past a body's outline it sees what
- * lies behind (a wall 0.5 m behind a victim), and those points project into the blob too; with
- * a small blob (a head at the image's edge) they were most of them, and a victim was reported a
- * second time on the wall behind it. The body's points are the near ones: those within
- * `body_depth` [m] of the nearest (the 2nd percentile of the ranges: a stray point does not
- * decide, and the background may be most of the points). What hides part of the body (a wall's
- * end in front of it) is seen as itself, outside the blob, but its points land on the blob's
- * rim, so the rim is left out (a 3 x 3 erosion) where enough points remain without it.
- *
+ * mask (which may be a reduction of the camera's image). Needs at least `min_support` of them; a blob nothing was measured behind has no place.
  * Those points are the body's near side; its centre lies about half a body's thickness farther,
  * so the result is moved `beyond` [m] further along the ray from the camera (a victim seen
  * head-first through a gap was placed on its head, 0.35-0.5 m from its centre).
  */
 std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,
-                                   int min_support = 5, double beyond = 0.0, double body_depth = 0.35);
+                                   int min_support = 5, double beyond = 0.0);
 
 }  // namespace rugbot_victims
