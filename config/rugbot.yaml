@@ -222,6 +222,7 @@ victim_tracker:             # rugbot_victims/victim_tracker
   map_frame: map            # victims on the SLAM's map: odometry's drift would move them
   merge_distance: 0.5       # [m]
   min_detections: 2         # a place detected this often is a victim (one detection is mostly noise)
+  sight_depth: 1.0          # [m] a blob on a victim's line of sight this near it is that victim (0: off)
   co2_radius: 1.5           # [m] CO2 at the robot supports victims this close to it
   report_directory: ""      # "" = $ROS_HOME/rugbot/victims/<start time>/ (victims.md and images)
 

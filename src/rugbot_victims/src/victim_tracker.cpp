@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rugbot_victims/victim_tracker.h"
 
+#include "rugbot_victims/sight_line.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -11,6 +13,8 @@ void TrackerParams::validate() const {
   if (!(std::isfinite(merge_distance) && merge_distance > 0.0))
     throw std::invalid_argument("merge_distance must be a positive number of metres");
   if (min_detections < 1) throw std::invalid_argument("min_detections must be at least 1");
+  if (!(std::isfinite(sight_depth) && sight_depth >= 0.0))
+    throw std::invalid_argument("sight_depth must be a number of metres >= 0 (0: off)");
 }
 
 VictimTracker::VictimTracker(const TrackerParams& params) : params_(params) { params_.validate(); }
@@ -26,6 +30,32 @@ std::size_t nearest(const std::vector<Victim>& victims, double x, double y, doub
   return best;
 }
 
+/**
+ * The index of the victim whose line of sight `d` lies on (across within `across`, along within
+ * `depth` of it, nearer or farther), the one nearest that line; victims.size() if none or if `d`
+ * has no view.
+ */
+std::size_t onSightLine(const std::vector<Victim>& victims, const Detection& d, double across, double depth) {
+  const SightLine line(d.view_x, d.view_y, d.x, d.y);
+  std::size_t best = victims.size();
+  if (!(depth > 0.0) || !line.valid()) return best;
+  for (std::size_t i = 0; i < victims.size(); ++i) {
+    const double off = line.across(victims[i].x, victims[i].y), at = line.along(victims[i].x, victims[i].y);
+    if (at > 0.0 && std::abs(at - line.range()) <= depth && off <= across) across = off, best = i;
+  }
+  return best;
+}
+
+/** `d`'s evidence for `v`, leaving its place alone. */
+void strengthen(const Detection& d, Victim* v) {
+  const double confidence = std::min(std::max(d.confidence, 1e-3), 1.0);
+  double& e = v->evidence[static_cast<std::size_t>(d.source)];
+  e = 1.0 - (1.0 - e) * (1.0 - confidence);
+  ++v->detections;
+  if (!std::isnan(d.temperature) && !(v->temperature >= d.temperature)) v->temperature = d.temperature;
+  v->last_seen = std::max(v->last_seen, d.time);
+}
+
 void join(const Detection& d, Victim* v, double* weight) {
   const double confidence = std::min(std::max(d.confidence, 1e-3), 1.0);
   double& w = *weight;
@@ -33,12 +63,9 @@ void join(const Detection& d, Victim* v, double* weight) {
   v->y = (v->y * w + d.y * confidence) / (w + confidence);
   v->z = (v->z * w + d.z * confidence) / (w + confidence);
   w += confidence;
-  double& e = v->evidence[static_cast<std::size_t>(d.source)];
-  e = 1.0 - (1.0 - e) * (1.0 - confidence);
-  ++v->detections;
-  if (!std::isnan(d.temperature) && !(v->temperature >= d.temperature)) v->temperature = d.temperature;
-  v->last_seen = std::max(v->last_seen, d.time);
+  strengthen(d, v);
 }
+
 /** `from`'s detections (summed confidence `from_weight`) joined into `v`. */
 void fold(const Victim& from, double from_weight, Victim* v, double* weight) {
   double& w = *weight;
@@ -63,6 +90,12 @@ std::uint32_t VictimTracker::add(const Detection& d) {
     return victims_[victim].id;
   }
   if (candidate == candidates_.size()) {
+    // Near nothing: the blob of a victim in view, placed at another depth?
+    const std::size_t seen = onSightLine(victims_, d, params_.merge_distance, params_.sight_depth);
+    if (seen < victims_.size()) {
+      strengthen(d, &victims_[seen]);
+      return victims_[seen].id;
+    }
     Victim v;
     v.first_seen = d.time;
     candidates_.push_back(v);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Wiring of the victim tracker nodelet: detections in, numbered victims and markers out,
-// the operator's confirm.
+// the operator's confirm, the line of sight from the detection's frame.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <ros/topic.h>
@@ -59,6 +59,30 @@ TEST(VictimTrackerNodelet, DetectionsBecomeNumberedVictimsTheOperatorConfirms) {
   c.request.id = 7;
   ASSERT_TRUE(ros::service::call("victims/confirm", c));
   EXPECT_FALSE(c.response.success);
+
+  // From a camera at (0, -1) in map (the test's static tf), a blob placed 0.9 m beyond victim 1
+  // on the line of sight is victim 1 again; one 0.9 m across that line is a second victim.
+  d.header.frame_id = "camera";
+  auto publishTwice = [&](double x, double y) {
+    d.position.x = x;
+    d.position.y = y;
+    pub.publish(d);
+    pub.publish(d);
+  };
+  auto waitFor = [&](auto done) {
+    victims.reset();
+    for (int i = 0; i < 50 && !(victims && done(*victims)); ++i)
+      victims = ros::topic::waitForMessage<rugbot_msgs::VictimArray>("victims", nh, ros::Duration(1.0));
+    return victims && done(*victims);
+  };
+  publishTwice(2.9, 0.1);
+  ASSERT_TRUE(waitFor([](const rugbot_msgs::VictimArray& a) { return a.victims[0].detections == 4; }));
+  EXPECT_EQ(victims->victims.size(), 1u) << "the blob beyond victim 1 made a victim of its own";
+  EXPECT_NEAR(victims->victims[0].position.x, 2.05, 1e-6) << "and moved victim 1";
+  publishTwice(2.9, 1.5);
+  ASSERT_TRUE(waitFor([](const rugbot_msgs::VictimArray& a) { return a.victims.size() == 2; }));
+  EXPECT_NEAR(victims->victims[1].position.x, 2.9, 1e-6);
+  EXPECT_NEAR(victims->victims[1].position.y, 0.5, 1e-6);
 }
 
 int main(int argc, char** argv) {

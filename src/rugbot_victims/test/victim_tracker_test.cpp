@@ -20,6 +20,14 @@ Detection at(double x, double y, Source s = Source::kThermal, double confidence 
   return d;
 }
 
+/** A detection seen by a camera at (view_x, view_y). */
+Detection seen(double x, double y, double view_x, double view_y, double t = 0.0) {
+  Detection d = at(x, y, Source::kThermal, 0.5, t);
+  d.view_x = view_x;
+  d.view_y = view_y;
+  return d;
+}
+
 /** Every detection a victim at once, for the tests of what happens to victims. */
 TrackerParams everyDetection() {
   TrackerParams p;
@@ -87,6 +95,50 @@ TEST(VictimTracker, RejectsBadMergeDistance) {
   p = TrackerParams{};
   p.min_detections = 0;
   EXPECT_THROW(VictimTracker{p}, std::invalid_argument);
+  p = TrackerParams{};
+  p.sight_depth = -0.5;
+  EXPECT_THROW(VictimTracker{p}, std::invalid_argument);
+  p.sight_depth = 0.0 / 0.0;
+  EXPECT_THROW(VictimTracker{p}, std::invalid_argument);
+}
+
+// The team site's false reports: a victim seen past a wall's end, or at its image's edge, was
+// placed a second time 0.7-0.9 m off on the camera's line of sight, on the wall beyond it or on
+// the wall's end in front, and made a second victim.
+TEST(VictimTracker, ABlobPlacedElsewhereOnAVictimsLineOfSightIsThatVictim) {
+  VictimTracker t{TrackerParams{}};
+  t.add(seen(2.0, 0.0, 0.0, 0.0, 1.0));
+  ASSERT_EQ(t.add(seen(2.0, 0.0, 0.0, 0.0, 1.2)), 1u);
+  EXPECT_EQ(t.add(seen(2.9, 0.1, 0.0, 0.0, 2.0)), 1u) << "on the wall 0.9 m beyond it";
+  EXPECT_EQ(t.add(seen(1.3, -0.05, 0.0, 0.0, 2.2)), 1u) << "on a wall's end 0.7 m in front of it";
+  ASSERT_EQ(t.victims().size(), 1u);
+  const Victim& v = t.victims()[0];
+  EXPECT_DOUBLE_EQ(v.x, 2.0) << "the misplaced blobs leave its place alone";
+  EXPECT_DOUBLE_EQ(v.y, 0.0);
+  EXPECT_EQ(v.detections, 4u);
+  EXPECT_DOUBLE_EQ(v.last_seen, 2.2);
+  EXPECT_NEAR(v.evidence[static_cast<int>(Source::kThermal)], 1.0 - std::pow(0.5, 4), 1e-12);
+}
+
+TEST(VictimTracker, AVictimElsewhereIsNotTakenForOneOnTheLineOfSight) {
+  // Victim 1 at (2, 0); a blob at `blob`, seen from `view`, twice: 2u when that is a second victim.
+  auto second = [](double blob_x, double blob_y, double view_x, double view_y, bool with_view = true,
+                   double sight_depth = TrackerParams{}.sight_depth) {
+    TrackerParams p;
+    p.sight_depth = sight_depth;
+    VictimTracker t{p};
+    t.add(seen(2.0, 0.0, 0.0, 0.0));
+    t.add(seen(2.0, 0.0, 0.0, 0.0));
+    const Detection d = with_view ? seen(blob_x, blob_y, view_x, view_y) : at(blob_x, blob_y);
+    t.add(d);
+    return t.add(d);
+  };
+  EXPECT_EQ(second(2.9, 0.1, 0.0, 0.0), 1u) << "the rule itself";
+  EXPECT_EQ(second(2.9, 0.1, 2.9, -3.0), 2u) << "seen from the side: the victim is 0.9 m across the line";
+  EXPECT_EQ(second(3.5, 0.0, 0.0, 0.0), 2u) << "1.5 m beyond it, farther than sight_depth: a second victim";
+  EXPECT_EQ(second(1.0, 0.0, 1.5, 0.0), 2u) << "the victim is behind the camera";
+  EXPECT_EQ(second(2.9, 0.1, 0.0, 0.0, false), 2u) << "no view";
+  EXPECT_EQ(second(2.9, 0.1, 0.0, 0.0, true, 0.0), 2u) << "the rule off";
 }
 
 // A single motion blob on a wall made a victim, and a stop for the operator's answer, in one of

@@ -19,6 +19,8 @@ struct Detection {
   double confidence = 1.0;          ///< [0..1]
   double temperature = 0.0 / 0.0;   ///< [deg C], NaN when not measured
   double time = 0.0;                ///< [s]
+  /// Where the camera was [m], NaN when not known: the detection lies on its line of sight.
+  double view_x = 0.0 / 0.0, view_y = 0.0 / 0.0;
 };
 
 /** @brief A numbered victim on the map. */
@@ -39,13 +41,20 @@ struct TrackerParams {
   /// on a wall, a warm head's pixels placed on the wall behind it); a victim in view is detected
   /// at the cameras' 5 Hz.
   int min_detections = 2;
+  /// [m] A detection with no victim near it, but on a victim's line of sight within this depth
+  /// of it (nearer or farther, within merge_distance across), is that victim placed at another
+  /// depth: the camera and the SwissRanger are 8 cm apart, so a blob at a body's outline takes
+  /// the depth of the wall beyond or of a wall's end in front. 0: off.
+  double sight_depth = 1.0;
   void validate() const;
 };
 
 /**
  * Fuses located detections into victims with stable ids 1, 2, 3 ... A detection joins the
  * nearest victim or candidate within merge_distance, whatever its state, so a confirmed or
- * discarded victim is never reported again; otherwise it starts a new candidate. A candidate is
+ * discarded victim is never reported again. A detection near none that lies on a victim's line
+ * of sight within sight_depth of it strengthens that victim and leaves its place alone.
+ * Otherwise it starts a new candidate. A candidate is
  * no victim yet: it has no id and is not listed; at min_detections detections it becomes the
  * next numbered, pending victim.
  */

@@ -21,6 +21,7 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include "rugbot_victims/ros_conversions.h"
+#include "rugbot_victims/sight_line.h"
 #include "rugbot_victims/victim_tracker.h"
 #include "rugbot_victims/victims_report.h"
 
@@ -77,6 +78,7 @@ void VictimTrackerNodelet::onInit() {
   pnh.param("map_frame", map_frame_, map_frame_);
   pnh.param("merge_distance", p.merge_distance, p.merge_distance);
   pnh.param("min_detections", p.min_detections, p.min_detections);
+  pnh.param("sight_depth", p.sight_depth, p.sight_depth);
   pnh.param("co2_radius", co2_radius_, co2_radius_);
   pnh.param("teammate_frames", teammate_frames_, teammate_frames_);
   pnh.param("teammate_radius", teammate_radius_, teammate_radius_);
@@ -113,11 +115,15 @@ void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::Const
   }
   // A located detection is where its position says; unlocated evidence (CO2) is where its
   // frame's origin is (the robot), and only strengthens victims near it.
-  geometry_msgs::PointStamped in, out;
+  geometry_msgs::PointStamped in, out, camera;
   in.header = msg->header;
   if (msg->has_position) in.point = msg->position;
   try {
     out = in.header.frame_id == map_frame_ ? in : tf_buffer_->transform(in, map_frame_, ros::Duration(0.2));
+    // Where the camera was, the origin of its frame: the detection lies on its line of sight.
+    geometry_msgs::PointStamped origin;
+    origin.header = in.header;
+    camera = in.header.frame_id == map_frame_ ? origin : tf_buffer_->transform(origin, map_frame_);
   } catch (const tf2::TransformException& e) {
     NODELET_WARN_THROTTLE(10.0, "victim_tracker: cannot place a detection from %s in %s: %s",
                           in.header.frame_id.c_str(), map_frame_.c_str(), e.what());
@@ -144,6 +150,7 @@ void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::Const
   d.confidence = msg->confidence;
   d.temperature = msg->temperature;
   d.time = msg->header.stamp.toSec();
+  if (in.header.frame_id != map_frame_) d.view_x = camera.point.x, d.view_y = camera.point.y;
   const std::uint32_t id = tracker_->add(d);
   if (id == 0) return;  // a candidate: not a victim until detected again
   saveImage(id, *msg);
@@ -166,7 +173,6 @@ bool VictimTrackerNodelet::onTeammate(const geometry_msgs::PointStamped& p, cons
   };
   geometry_msgs::TransformStamped sensor;
   const bool have_sensor = lookup(sensor_frame, &sensor);
-  const double sx = sensor.transform.translation.x, sy = sensor.transform.translation.y;
   for (const std::string& frame : teammate_frames_) {
     geometry_msgs::TransformStamped t;
     if (!lookup(frame, &t)) continue;
@@ -174,10 +180,8 @@ bool VictimTrackerNodelet::onTeammate(const geometry_msgs::PointStamped& p, cons
     if (std::hypot(p.point.x - tx, p.point.y - ty) < teammate_radius_) return true;
     if (!have_sensor) continue;
     // Within teammate_radius of the segment from the sensor to the detection.
-    const double dx = p.point.x - sx, dy = p.point.y - sy, len2 = dx * dx + dy * dy;
-    if (len2 < 1e-9) continue;
-    const double u = std::clamp(((tx - sx) * dx + (ty - sy) * dy) / len2, 0.0, 1.0);
-    if (std::hypot(sx + u * dx - tx, sy + u * dy - ty) < teammate_radius_) return true;
+    const SightLine line(sensor.transform.translation.x, sensor.transform.translation.y, p.point.x, p.point.y);
+    if (line.valid() && line.toSegment(tx, ty) < teammate_radius_) return true;
   }
   return false;
 }
