@@ -5,10 +5,11 @@ import numpy as np
 import rospy
 
 
-def check_screenshot(test, path, min_walls=0.01, min_free=0.10):
-    """The final rviz picture (top-down, rviz/mission.rviz) shows the map and a victim with its
-    number: the map's grey free cells (at least `min_free` of the picture) and black walls (at
-    least `min_walls`), a confirmed victim's yellow sphere, and its white label beside it."""
+def check_screenshot(test, path):
+    """A mission's final rviz picture (top-down: rviz/mission.rviz, or two_robots.rviz for a team)
+    shows the map and a victim with its number: the map's grey free cells (at least 0.10 of the
+    picture) and black walls (at least 0.01), a confirmed victim's yellow sphere, and its white
+    label beside it."""
     from PIL import Image
     test.assertTrue(os.path.exists(path), "no final screenshot at " + path)
     img = np.asarray(Image.open(path).convert("RGB")).astype(int)
@@ -20,8 +21,8 @@ def check_screenshot(test, path, min_walls=0.01, min_free=0.10):
     white = (r > 225) & (g > 225) & (b > 180)  # the label, blended a little with the sphere
     rospy.loginfo("screenshot: free %.3f, walls %.3f, yellow %d px, white %d px", free.mean(), wall.mean(),
                   yellow.sum(), white.sum())
-    test.assertGreater(free.mean(), min_free, "the map's free cells")
-    test.assertGreater(wall.mean(), min_walls, "the map's walls")
+    test.assertGreater(free.mean(), 0.10, "the map's free cells")
+    test.assertGreater(wall.mean(), 0.01, "the map's walls")
     test.assertGreater(yellow.sum(), 40, "a confirmed victim's sphere")
     # A label: white pixels within 25 px of yellow ones.
     ys, xs = np.nonzero(yellow)

@@ -62,11 +62,9 @@ class TwoRobotMissionTest(unittest.TestCase):
             self.assertEqual(c["collisions"], 0, k)
         self.assertGreater(team["coverage"]["team"], max(cards["robot1_alone"]["coverage"]["final"],
                                                          cards["robot2_alone"]["coverage"]["final"]))
-        # The 32 m team site is a band across the square picture (rviz/two_robots.rviz, 26 px a
-        # metre): mapped whole, its floor is about 0.16 of the picture, and the team maps 0.12 to
-        # 0.14 in 300 s (walls 0.012 to 0.014); the one-robot picture's 0.10 and 0.01 would be
-        # most of the site.
-        check_screenshot(self, os.path.join(out, "team", "screenshots", "team.png"), min_walls=0.004, min_free=0.05)
+        # rviz/two_robots.rviz draws the 48 m site at 30 px a metre in a wide picture (1520 x 643):
+        # the team maps 69-77 % of it in 300 s, free 0.17 and walls 0.017 of the picture.
+        check_screenshot(self, os.path.join(out, "team", "screenshots", "team.png"))
 
 
 if __name__ == "__main__":

@@ -154,20 +154,22 @@ def team():
     return w
 
 
-def team_site():
-    """Four yellow arenas in a row, joined by 1.2 m doors, the east two mirrored: the site is its
-    own mirror image about x = 0, so each half is the same search, and a robot alone searches
-    about one half in the mission's time, so that two find more than either alone. Robot1 starts
-    in the west arena's yellow start corner, robot2 in its mirror image in the east arena."""
-    w = World("team_site", "Team site: four yellow arenas in a row, joined by doors, the east two mirrored (32 x 6 m, 12 victims).",
-              (0.85, 0.75, 0.20), (-15.3, -2.3, 0, 0, 0, 0))
-    w.outer(16, 3)
-    for x in (-8, 0, 8):
-        door_wall(w, x)
-    yellow_maze(w, -12.0, 1, "heater_decoy_west")
-    yellow_maze(w, -4.0, 4, "heater_decoy_middle_west")
-    yellow_maze(w, 4.0, 7, "heater_decoy_middle_east", mirror=True)
-    yellow_maze(w, 12.0, 10, "heater_decoy_east", mirror=True)
+def team_site(arenas=6):
+    """Yellow arenas in a row, joined by 1.2 m doors, the east half mirrored: the site is its own
+    mirror image about x = 0, so each half is the same search. It is larger than a robot alone
+    searches in the mission's time (in 300 s one passed through three arenas at most), so that
+    two find more than either alone. Robot1 starts in the west arena's yellow start corner,
+    robot2 in its mirror image in the east arena."""
+    half = 4.0 * arenas  # [m] each arena is 8 m long
+    w = World("team_site", "Team site: %d yellow arenas in a row, joined by doors, the east half mirrored (%g x 6 m, %d victims)."
+              % (arenas, 2 * half, 3 * arenas), (0.85, 0.75, 0.20), (-half + 0.7, -2.3, 0, 0, 0, 0))
+    w.outer(half, 3)
+    for i in range(1, arenas):
+        door_wall(w, -half + 8.0 * i)
+    names = ["west"] + ["west_%d" % i for i in range(2, arenas // 2 + 1)]
+    names += ["east_%d" % i for i in range(arenas // 2, 1, -1)] + ["east"]
+    for i in range(arenas):
+        yellow_maze(w, -half + 4.0 + 8.0 * i, 1 + 3 * i, "heater_decoy_" + names[i], mirror=i >= arenas // 2)
     return w
 
 
