@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -118,12 +119,17 @@ void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::Const
   geometry_msgs::PointStamped in, out, camera;
   in.header = msg->header;
   if (msg->has_position) in.point = msg->position;
+  camera.point.x = camera.point.y = std::numeric_limits<double>::quiet_NaN();  // not known in map_frame
   try {
-    out = in.header.frame_id == map_frame_ ? in : tf_buffer_->transform(in, map_frame_, ros::Duration(0.2));
-    // Where the camera was, the origin of its frame: the detection lies on its line of sight.
-    geometry_msgs::PointStamped origin;
-    origin.header = in.header;
-    camera = in.header.frame_id == map_frame_ ? origin : tf_buffer_->transform(origin, map_frame_);
+    if (in.header.frame_id == map_frame_) {
+      out = in;
+    } else {
+      out = tf_buffer_->transform(in, map_frame_, ros::Duration(0.2));
+      // Where the camera was, the origin of its frame: the detection lies on its line of sight.
+      geometry_msgs::PointStamped origin;
+      origin.header = in.header;
+      camera = tf_buffer_->transform(origin, map_frame_);
+    }
   } catch (const tf2::TransformException& e) {
     NODELET_WARN_THROTTLE(10.0, "victim_tracker: cannot place a detection from %s in %s: %s",
                           in.header.frame_id.c_str(), map_frame_.c_str(), e.what());
@@ -150,7 +156,8 @@ void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::Const
   d.confidence = msg->confidence;
   d.temperature = msg->temperature;
   d.time = msg->header.stamp.toSec();
-  if (in.header.frame_id != map_frame_) d.view_x = camera.point.x, d.view_y = camera.point.y;
+  d.view_x = camera.point.x;
+  d.view_y = camera.point.y;
   const std::uint32_t id = tracker_->add(d);
   if (id == 0) return;  // a candidate: not a victim until detected again
   saveImage(id, *msg);
