@@ -150,7 +150,7 @@ bool CollisionGuard::relearnCreep(const Pose2D& pose, TrackCommand* cmd) const {
   if (!relearning()) return false;
   Box box;
   const auto pts = nearby(pose, params_.relearn_speed, &box);
-  if (!clear(pts, box, params_.relearn_speed, 0.0, pose, nullptr)) return false;
+  if (!clearOf(pts, box, params_.relearn_speed, 0.0)) return false;
   *cmd = geometry_.command(params_.relearn_speed, 0.0);
   return true;
 }
@@ -307,9 +307,16 @@ bool CollisionGuard::withinTrail(const Trail& trail, const Pose2D& pose, double 
 
 bool CollisionGuard::clear(const std::vector<Near>& pts, const Box& box, double v, double w, const Pose2D& pose,
                            const Trail* trail) const {
+  // Relearning lets through what drives the laser over the forgotten side (gently forward) or
+  // stays where the body was (the trail). Where not even a creep forward is clear, it would hold
+  // the robot for good: then the map's walls and what the laser sees now judge every motion.
   if (relearning() && !(v > 0.0 && std::abs(w) * params_.relearn_radius <= v) &&
-      !(trail && withinTrail(*trail, pose, v, w)))
+      !(trail && withinTrail(*trail, pose, v, w)) && clearOf(pts, box, params_.relearn_speed, 0.0))
     return false;
+  return clearOf(pts, box, v, w);
+}
+
+bool CollisionGuard::clearOf(const std::vector<Near>& pts, const Box& box, double v, double w) const {
   for (double t = params_.step; t <= params_.horizon + 1e-9; t += params_.step) {
     const Pose2D a = alongArc(v, w, t);
     const double px = a.x, py = a.y, c = std::cos(a.yaw), s = std::sin(a.yaw);

@@ -708,6 +708,31 @@ TEST(BackOff, BoxedInByTheGuardItEndsAtOnceAndLeavesTheWayForwardToTheOthers) {
   EXPECT_EQ(r.b.start(r.in, &c), Status::kRunning);
 }
 
+TEST(BackOff, BoxedInAgainWhereItWasOnceTheWindowIsOverItAsksTheOperator) {
+  // Nothing got it out in the retry window (the default behaviour's way forward was blocked too):
+  // it stood silent for good before; now it is the operator's turn.
+  BackOffRig r;
+  for (int k = 0; k <= 60; ++k) r.trail.add(Pose2D{-2.0 + 0.05 * k, 0.0, 0.0});
+  r.pose = Pose2D{1.0, 0.0, 0.0};
+  r.scan = scanOf([](double) { return 5.0f; });
+  r.in.safe = [](const TrackCommand&) { return false; };
+  TrackCommand c;
+  EXPECT_EQ(r.b.start(r.in, &c), Status::kDeclined);
+  r.in.time += 31.0;
+  r.pose = Pose2D{1.1, 0.05, 0.1};  // nudged, but no farther than the box's radius
+  EXPECT_EQ(r.b.start(r.in, &c), Status::kFinished);
+  EXPECT_EQ(c.left, 0.0);
+  EXPECT_NE(r.b.helpRequest().find("needs the operator"), std::string::npos) << r.b.helpRequest();
+  // Boxed in somewhere else after the window is a first time: no help asked.
+  r.b.halt();
+  r.in.time += 31.0;
+  EXPECT_EQ(r.b.start(r.in, &c), Status::kDeclined) << "boxed in here first";
+  r.in.time += 31.0;
+  r.pose = Pose2D{2.0, 0.0, 0.0};
+  EXPECT_EQ(r.b.start(r.in, &c), Status::kDeclined);
+  EXPECT_TRUE(r.b.helpRequest().empty()) << r.b.helpRequest();
+}
+
 TEST(Trail, BackingAlongItRetracesIt) {
   Trail t(0.05, 3.0);
   for (int k = 0; k <= 20; ++k) t.add(Pose2D{0.06 * k, 0.0, 0.0});

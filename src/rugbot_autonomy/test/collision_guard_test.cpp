@@ -252,6 +252,31 @@ TEST(CollisionGuard, WhileRelearningItOffersAForwardCreepWhereForwardIsClear) {
   EXPECT_EQ(c.left, 0.0);
 }
 
+TEST(CollisionGuard, WhileRelearningAWallRightAheadLeavesTheOtherMotionsToTheMapAndTheLaser) {
+  // The arena rostest's robot stood for good with a wall's end 7 cm before its flippers: held
+  // there, the guard forgot, and relearning let only forward through, which the wall refused.
+  CollisionGuard guard;
+  TrackGeometry g;
+  const Pose2D pose{0.33, 0.0, 0.0};  // the flippers' tips 1 cm short of the box at x = 0.9
+  guard.forget();
+  guard.addScan(boxAheadScan(), Pose2D{0.2, 0.0, 0.0}, 0.1);
+  ASSERT_TRUE(guard.relearning());
+  TrackCommand creep;
+  ASSERT_FALSE(guard.relearnCreep(pose, &creep)) << "no creep forward";
+  EXPECT_TRUE(guard.safe(g.command(-0.25, 0.0), pose)) << "nothing behind in the map or the scan";
+  EXPECT_FALSE(guard.safe(g.command(0.0, 0.8), pose)) << "the front swings into the box";
+  // A wall the map holds behind still stops the reverse.
+  std::vector<rugbot_perception::Point3> wall;
+  for (int k = -10; k <= 10; ++k) wall.push_back({-0.1, 0.05 * k, 0.0});
+  guard.setMapWalls(wall);
+  EXPECT_FALSE(guard.safe(g.command(-0.25, 0.0), pose));
+  // Where the creep is clear, relearning keeps its rule: the same reverse is refused, wall or not.
+  guard.setMapWalls({});
+  guard.addScan(emptyScan(), Pose2D{0.2, 0.0, 0.0}, 0.2);
+  EXPECT_TRUE(guard.relearnCreep(pose, &creep));
+  EXPECT_FALSE(guard.safe(g.command(-0.25, 0.0), pose));
+}
+
 TEST(CollisionGuard, WhileRelearningItMayBackAlongTheWayItCame) {
   CollisionGuard guard;
   TrackGeometry g;

@@ -18,6 +18,7 @@ namespace rugbot_autonomy {
  * start after 1 + retries starts within `retry_window` [s] stands still and asks the operator for help.
  * Where the guard lets neither a way back nor a turn through, the run ends at once, boxed in, and
  * Back Off declines to start again near there (within `retry_window`): forward is the way out.
+ * Boxed in there again once the window is over, it asks the operator for help.
  * Interruptible at every cycle.
  * Parameters: distance, max_distance, speed [m/s], max_time, lookahead [m of trail beyond distance],
  * max_turn_rate [rad/s], retries, retry_window, exclude_half [rad], track_width, opening/<LargestOpeningParams>.
@@ -58,6 +59,7 @@ class BackOff : public Behaviour {
   std::deque<double> starts_;  ///< start times within retry_window
   bool refused_ = false;       ///< the guard let no way back through in this reversing
   bool boxed_ = false;         ///< the last run ended boxed in, at boxed_pose_ and boxed_time_
+  bool boxed_again_ = false;   ///< this run started where the last one ended boxed in
   Pose2D boxed_pose_;
   double boxed_time_ = 0.0;
 };

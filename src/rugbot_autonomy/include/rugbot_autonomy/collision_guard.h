@@ -123,7 +123,8 @@ class CollisionGuard {
    * map's walls stay, the map is corrected for slip). Until
    * the laser has driven `relearn_distance` forward, only forward arcs count as safe: reversing or
    * turning on the spot would swing the body into space nothing vouches for, and the forgotten
-   * wall may well be real.
+   * wall may well be real. Except where not even the creep forward is clear (a wall right ahead):
+   * nothing could relearn, so the map's walls and what the laser sees now judge every motion.
    */
   void forget();
   /** @brief Whether the guard forgot its memory and has not driven far enough forward since. */
@@ -150,9 +151,11 @@ class CollisionGuard {
    * already within its margin. A point's extra is its drift, at most its gap outside `box` now.
    */
   std::vector<Near> nearby(const Pose2D& pose, double speed, Box* box) const;
-  /** @brief Whether the arc (v [m/s], w [rad/s]) keeps `box`, grown by each point's extra, off it. */
+  /** @brief Whether the arc (v [m/s], w [rad/s]) is clear, and allowed while relearning. */
   bool clear(const std::vector<Near>& pts, const Box& box, double v, double w, const Pose2D& pose,
              const Trail* trail) const;
+  /** @brief Whether the arc (v [m/s], w [rad/s]) keeps `box`, grown by each point's extra, off them. */
+  bool clearOf(const std::vector<Near>& pts, const Box& box, double v, double w) const;
   /** @brief Whether the body along the arc stays within its footprints at the trail's poses. */
   bool withinTrail(const Trail& trail, const Pose2D& pose, double v, double w) const;
 

@@ -60,12 +60,15 @@ Status BackOff::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   // Boxed in here a moment ago: the same run would only be held again (the Stuck flag it raised
   // brings it back every cycle), so forward, the default behaviour's way, is the way out. Not
   // counted as a start: it asks the operator only for runs that moved.
-  if (boxed_ && in.pose && in.time - boxed_time_ <= retry_window_ &&
-      std::hypot(in.pose->x - boxed_pose_.x, in.pose->y - boxed_pose_.y) < kBoxedRadius &&
-      std::abs(normalizeAngle(in.pose->yaw - boxed_pose_.yaw)) < kBoxedYaw) {
+  const bool where_boxed = boxed_ && in.pose &&
+                           std::hypot(in.pose->x - boxed_pose_.x, in.pose->y - boxed_pose_.y) < kBoxedRadius &&
+                           std::abs(normalizeAngle(in.pose->yaw - boxed_pose_.yaw)) < kBoxedYaw;
+  if (where_boxed && in.time - boxed_time_ <= retry_window_) {
     phase_ = Phase::kIdle;
     return Status::kDeclined;
   }
+  // Still where it was boxed in when the window is over: forward did not get it out either.
+  boxed_again_ = where_boxed;
   boxed_ = false;
   while (!starts_.empty() && in.time - starts_.front() > retry_window_) starts_.pop_front();
   starts_.push_back(in.time);
@@ -151,6 +154,13 @@ Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
     if (s == Status::kDeclined && turn_.blocked()) {
       if (reversed_ + distance_ <= max_distance_ + 1e-9) return startReversing(in, cmd);  // further back along the trail
       if (refused_ && in.pose) {  // no way back and no turn: boxed in
+        if (boxed_again_) {
+          requestHelp("boxed in for " + std::to_string(static_cast<int>(retry_window_)) +
+                      " s, neither a way back nor a turn is free: the robot needs the operator");
+          boxed_again_ = false;
+          phase_ = Phase::kIdle;
+          return Status::kFinished;
+        }
         boxed_ = true;
         boxed_pose_ = *in.pose;
         boxed_time_ = in.time;
