@@ -135,17 +135,7 @@ class Scenario(unittest.TestCase):
         while self.now() - t0 < duration:
             self.assert_safe()
             self.answer_victims(answered)
-            with self.lock:
-                stopped, message = self.state.mode == AutonomyState.STOPPED, self.state.message
-            if stopped:
-                # Back Off gave up and asked for help: the robot stands still, which is safe, and the
-                # operator restarts it, as the paper's operator would. Only a few such answers are
-                # allowed: a robot that needs the operator all the time is not autonomous.
-                self.assertIn("needs the operator", message, "autonomy stopped: " + message)
-                helped.append(self.now())
-                rospy.loginfo("arena: the operator restarts the autonomy at %.1f s: %s", self.now() - t0, message)
-                self.assertLessEqual(len(helped), max_help, "autonomy asked for help %d times: %s" % (len(helped), message))
-                self.run_autonomy()
+            self.answer_help(helped, max_help, t0)
             if self.now() >= next_report:
                 rospy.loginfo("arena: %.0f s, at (%.2f, %.2f), %.1f m driven, %s", self.now() - t0,
                               *self.position(), self.path_length, self.winners)
@@ -161,8 +151,23 @@ class Scenario(unittest.TestCase):
         end = self.now() + 30.0
         while self.now() < end and not self.driving():
             self.answer_victims(answered)
+            self.answer_help(helped, max_help, t0)
             self.sim_sleep(0.5)
         self.check_stop_and_teleop()
+
+    def answer_help(self, helped, max_help, t0):
+        """Back Off gave up and asked for help: the robot stands still, which is safe, and the
+        operator restarts it, as the paper's operator would. Only a few such answers are allowed:
+        a robot that needs the operator all the time is not autonomous."""
+        with self.lock:
+            stopped, message = self.state.mode == AutonomyState.STOPPED, self.state.message
+        if not stopped:
+            return
+        self.assertIn("needs the operator", message, "autonomy stopped: " + message)
+        helped.append(self.now())
+        rospy.loginfo("arena: the operator restarts the autonomy at %.1f s: %s", self.now() - t0, message)
+        self.assertLessEqual(len(helped), max_help, "autonomy asked for help %d times: %s" % (len(helped), message))
+        self.run_autonomy()
 
     def driving(self):
         with self.lock:
