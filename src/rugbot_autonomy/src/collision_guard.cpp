@@ -209,7 +209,7 @@ std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, dou
     if (lx * lx + ly * ly > reach * reach) return;
     const double gx = std::max(lx - p.max_x, p.min_x - lx), gy = std::max(ly - p.max_y, p.min_y - ly);
     if (gx <= 0.0 && gy <= 0.0) return;  // inside the body now
-    pts.push_back(Near{lx, ly, extra});
+    pts.push_back(Near{lx, ly, extra, extra});
     if (gx >= m || gy >= m) return;  // outside the grown box
     if (gx > gy)
       (lx > 0.0 ? front : back) = std::min(lx > 0.0 ? front : back, gx);
@@ -228,10 +228,13 @@ std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, dou
   auto shrink = [](double g) { return std::max(0.0, g - kHair); };
   *box = Box{p.min_x - (back < m ? shrink(back) : m), p.max_x + (front < m ? shrink(front) : m),
              p.min_y - (right < m ? shrink(right) : m), p.max_y + (left < m ? shrink(left) : m)};
-  // The drift margin, like the margin, may keep a gap but not close it.
+  // The drift margin, like the margin, may keep a gap but not close it: along and across the body
+  // apart. Clamped to the larger of the two gaps, a wall's point behind the tail, seen a metre of
+  // travel ago, grew across onto the body's side and stopped it reversing along that wall, the
+  // way it came (a mission's robot stood boxed in beside a wall for minutes).
   for (Near& n : pts) {
-    const double gap = std::max({n.x - box->max_x, box->min_x - n.x, n.y - box->max_y, box->min_y - n.y});
-    n.extra = std::clamp(std::min(n.extra, gap - kHair), 0.0, n.extra);
+    n.extra_x = std::clamp(std::max(n.x - box->max_x, box->min_x - n.x) - kHair, 0.0, n.extra_x);
+    n.extra_y = std::clamp(std::max(n.y - box->max_y, box->min_y - n.y) - kHair, 0.0, n.extra_y);
   }
   return pts;
 }
@@ -323,8 +326,8 @@ bool CollisionGuard::clearOf(const std::vector<Near>& pts, const Box& box, doubl
     for (const Near& n : pts) {
       const double dx = n.x - px, dy = n.y - py;
       const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
-      if (lx > box.min_x - n.extra && lx < box.max_x + n.extra && ly > box.min_y - n.extra &&
-          ly < box.max_y + n.extra)
+      if (lx > box.min_x - n.extra_x && lx < box.max_x + n.extra_x && ly > box.min_y - n.extra_y &&
+          ly < box.max_y + n.extra_y)
         return false;
     }
   }

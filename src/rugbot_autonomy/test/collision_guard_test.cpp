@@ -200,6 +200,29 @@ TEST(CollisionGuard, APointSeenLongerAgoIsGivenMoreRoomForTheOdometrysDrift) {
   EXPECT_FALSE(run(0.08));
 }
 
+TEST(CollisionGuard, TheDriftOfAWallsPointsBehindTheTailDoesNotStopReversingAlongIt) {
+  // The robot drove 2.5 m along a wall 6 cm beyond its left side (y = 0.38), the laser 0.2 m ahead
+  // of base_link. The wall beside and behind the tail was seen up to 2.5 m of travel ago: up to
+  // 20 cm of drift, more than the 6 cm gap. Along the body it may keep that gap, not close it; a
+  // point behind the tail, beyond it both along and across, had grown by its larger gap (along)
+  // across too, onto the side: reversing the way it came was refused, and with a victim's disc
+  // ahead and no room to turn, a mission's robot stood boxed in for minutes.
+  CollisionGuard guard;
+  TrackGeometry g;
+  for (int k = 0; k <= 50; ++k) {
+    const Pose2D laser{-2.3 + 0.05 * k, 0.0, 0.0};
+    guard.addScan(wallScan(laser, 0.38), laser, 0.1 * k);
+  }
+  const Pose2D pose{0.0, 0.0, 0.0};
+  EXPECT_TRUE(guard.safe(g.command(-0.25, 0.0), pose)) << "straight back along the wall keeps the gap";
+  EXPECT_TRUE(guard.safe(g.command(-0.125, 0.0), pose));
+  EXPECT_FALSE(guard.safe(g.command(0.0, -0.8), pose)) << "turning right swings the rear-left corner into it";
+  EXPECT_FALSE(guard.safe(g.command(-0.25, -0.5), pose)) << "so does reversing with the tail towards it";
+  // Skewed 3 degrees with the tail 2 cm nearer the wall, reversing closes 8 mm of a 4.5 cm gap:
+  // outside the 3 cm margin still, so it may; the drift does not take the rest of the gap.
+  EXPECT_TRUE(guard.safe(g.command(-0.25, 0.0), Pose2D{0.0, 0.0, -3.0 * kDeg}));
+}
+
 TEST(CollisionGuard, AfterForgettingOnlyForwardArcsAreSafeUntilTheLaserHasDrivenOnAhead) {
   CollisionGuardParams p;
   p.relearn_distance = 0.3;

@@ -141,20 +141,21 @@ class CollisionGuard {
   struct Box {
     double min_x, max_x, min_y, max_y;
   };
-  /** @brief A remembered point in base_link, and how much farther than `box` it must stay. */
+  /** @brief A remembered point in base_link, and how much farther than `box` it must stay, along and across. */
   struct Near {
-    double x, y, extra;
+    double x, y, extra_x, extra_y;
   };
   /**
    * @brief Remembered points within reach of the body at `speed` [m/s], in base_link, outside the
    * body now; `box` gets the body grown by the margin, each side shrunk to the gap of the points
-   * already within its margin. A point's extra is its drift, at most its gap outside `box` now.
+   * already within its margin. A point's extras are its drift, each at most its gap outside `box`
+   * now along its axis.
    */
   std::vector<Near> nearby(const Pose2D& pose, double speed, Box* box) const;
   /** @brief Whether the arc (v [m/s], w [rad/s]) is clear, and allowed while relearning. */
   bool clear(const std::vector<Near>& pts, const Box& box, double v, double w, const Pose2D& pose,
              const Trail* trail) const;
-  /** @brief Whether the arc (v [m/s], w [rad/s]) keeps `box`, grown by each point's extra, off them. */
+  /** @brief Whether the arc (v [m/s], w [rad/s]) keeps `box`, grown by each point's extras, off them. */
   bool clearOf(const std::vector<Near>& pts, const Box& box, double v, double w) const;
   /** @brief Whether the body along the arc stays within its footprints at the trail's poses. */
   bool withinTrail(const Trail& trail, const Pose2D& pose, double v, double w) const;
