@@ -708,6 +708,34 @@ TEST(BackOff, BoxedInByTheGuardItEndsAtOnceAndLeavesTheWayForwardToTheOthers) {
   EXPECT_EQ(r.b.start(r.in, &c), Status::kRunning);
 }
 
+TEST(BackOff, WhereTheScansCircleLeavesNoTurnItTurnsTheWayTheGuardLetsTheBodyThrough) {
+  // Wedged in a corner, a wall 0.5 m off on the left (inside the 0.7 m circle a turn on the spot
+  // needs on the scan), the opening on the right. The guard, which checks the body's box itself,
+  // refuses every way back and the turn right, the short way to the opening, but lets the turn left
+  // through. A mission's robot stood so for its last 5 minutes, asking the operator every 35 s.
+  BackOffRig r;
+  for (int k = 0; k <= 60; ++k) r.trail.add(Pose2D{-2.0 + 0.05 * k, 0.0, 0.0});
+  r.pose = Pose2D{1.0, 0.0, 0.0};
+  r.scan = scanOf([](double a) { return a < -0.3 ? 5.0f : 0.5f; });
+  r.in.safe = [](const TrackCommand& c) { return c.left < 0.0 && c.right > 0.0; };  // left on the spot only
+  TrackCommand first;
+  r.run(&first);
+  EXPECT_LT(first.left, 0.0) << "it turns left, the long way round";
+  EXPECT_GT(first.right, 0.0);
+  EXPECT_NEAR(normalizeAngle(r.pose.yaw + 1.35), 0.0, 0.15) << "to the opening on the right, at -1.35 rad";
+  EXPECT_TRUE(r.b.helpRequest().empty());
+  // Where the guard lets no turn through either, it is boxed in as before: it ends at once.
+  BackOffRig boxed;
+  for (int k = 0; k <= 60; ++k) boxed.trail.add(Pose2D{-2.0 + 0.05 * k, 0.0, 0.0});
+  boxed.pose = Pose2D{1.0, 0.0, 0.0};
+  boxed.scan = r.scan;
+  boxed.in.safe = [](const TrackCommand&) { return false; };
+  TrackCommand c;
+  EXPECT_EQ(boxed.b.start(boxed.in, &c), Status::kDeclined);
+  EXPECT_EQ(c.left, 0.0);
+  EXPECT_EQ(c.right, 0.0);
+}
+
 TEST(BackOff, BoxedInAgainWhereItWasOnceTheWindowIsOverItAsksTheOperator) {
   // Nothing got it out in the retry window (the default behaviour's way forward was blocked too):
   // it stood silent for good before; now it is the operator's turn.

@@ -16,7 +16,9 @@ namespace rugbot_autonomy {
  * it only turns. Bounded: reversing ends after `distance` or `max_time` [s], the turn after its own timeout; a turn that would swing a
  * corner into something reverses another `distance`, up to `max_distance` in all; and the
  * start after 1 + retries starts within `retry_window` [s] stands still and asks the operator for help.
- * Where the guard lets neither a way back nor a turn through, the run ends at once, boxed in, and
+ * Where the guard lets no way back through and the scan's circle or the guard no turn, it turns by
+ * the guard alone (OpeningTurn::byGuard), the long way round if the short one is not free; where
+ * the guard stops that too, the run ends at once, boxed in, and
  * Back Off declines to start again near there (within `retry_window`): forward is the way out.
  * Boxed in there again once the window is over, it asks the operator for help.
  * Interruptible at every cycle.
@@ -60,6 +62,7 @@ class BackOff : public Behaviour {
   bool refused_ = false;       ///< the guard let no way back through in this reversing
   bool boxed_ = false;         ///< the last run ended boxed in, at boxed_pose_ and boxed_time_
   bool boxed_again_ = false;   ///< this run started where the last one ended boxed in
+  bool by_guard_ = false;      ///< this run has tried its turn by the guard alone
   Pose2D boxed_pose_;
   double boxed_time_ = 0.0;
 };

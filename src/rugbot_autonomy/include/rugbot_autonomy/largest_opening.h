@@ -47,6 +47,13 @@ class OpeningTurn {
   void begin(const BehaviourInput& in, const LargestOpeningParams& p, double exclude_centre = 0.0,
              double exclude_half = 0.0);
   Status step(const BehaviourInput& in, const LargestOpeningParams& p, TrackCommand* cmd);
+  /**
+   * @brief From now on, turns as the collision guard alone lets it (`in.safe`): the scan's circle
+   * of `sweep_radius` stands in for the body's sweep, and in a corner, walls beside the tail and
+   * before the flippers, it leaves no turn where the body itself has room one way round. The short
+   * way to the target if the guard lets it through, else the long way; false where neither.
+   */
+  bool byGuard(const BehaviourInput& in, const LargestOpeningParams& p);
   const Opening& opening() const { return opening_; }
   /** @brief Whether the last step declined because a corner would swing into something (the scan or the guard says so). */
   bool blocked() const { return blocked_; }
@@ -57,6 +64,7 @@ class OpeningTurn {
   double started_ = 0.0;
   bool have_target_ = false;
   bool blocked_ = false;
+  int direction_ = 0;  ///< +1, -1: turning by the guard alone, that way round; 0: the short way, scan and guard
 };
 
 /**

@@ -81,6 +81,7 @@ Status BackOff::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   }
   trouble_bearing_ = troubleBearing(*in.situation);
   reversed_ = 0.0;
+  by_guard_ = false;
   return startReversing(in, cmd);
 }
 
@@ -153,7 +154,11 @@ Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
     const Status s = turn_.step(in, opening_params_, cmd);
     if (s == Status::kDeclined && turn_.blocked()) {
       if (reversed_ + distance_ <= max_distance_ + 1e-9) return startReversing(in, cmd);  // further back along the trail
-      if (refused_ && in.pose) {  // no way back and no turn: boxed in
+      if (refused_ && in.pose) {  // no way back, and no turn the scan's circle and the guard agree on
+        if (!by_guard_) {
+          by_guard_ = true;  // once a run: where the guard stops this turn too, it is boxed in
+          if (turn_.byGuard(in, opening_params_)) return turn_.step(in, opening_params_, cmd);
+        }
         if (boxed_again_) {
           requestHelp("boxed in for " + std::to_string(static_cast<int>(retry_window_)) +
                       " s, neither a way back nor a turn is free: the robot needs the operator");

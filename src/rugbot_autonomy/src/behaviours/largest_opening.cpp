@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "rugbot_autonomy/largest_opening.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -54,6 +55,7 @@ Opening findLargestOpening(const rugbot_perception::LaserScan& scan, const Large
 void OpeningTurn::begin(const BehaviourInput& in, const LargestOpeningParams& p, double exclude_centre,
                         double exclude_half) {
   opening_ = Opening{};
+  direction_ = 0;
   have_target_ = in.pose != nullptr;
   started_ = in.time;
   if (!have_target_) return;
@@ -65,6 +67,19 @@ Status OpeningTurn::step(const BehaviourInput& in, const LargestOpeningParams& p
   *cmd = TrackCommand{};
   blocked_ = false;
   if (!have_target_ || !in.pose || in.time - started_ > p.timeout) return Status::kDeclined;
+  if (direction_ != 0) {
+    // What is left of the turn that way round; just past the target counts as there.
+    double left = std::remainder(direction_ * (target_yaw_ - in.pose->yaw), 2.0 * M_PI);
+    if (left < -p.tolerance) left += 2.0 * M_PI;
+    if (left <= p.tolerance) return Status::kDeclined;
+    *cmd = p.geometry.command(0.0, direction_ * std::clamp(2.0 * left, p.min_turn_rate, p.turn_rate));
+    if (!in.safe(*cmd)) {
+      *cmd = TrackCommand{};
+      blocked_ = true;
+      return Status::kDeclined;
+    }
+    return Status::kRunning;
+  }
   if (turnTowards(p.geometry, *in.pose, target_yaw_, p.turn_rate, p.min_turn_rate, p.tolerance, cmd))
     return Status::kDeclined;
   if ((in.front_scan && !turnInPlaceClear(*in.front_scan, in.laser_mount, p.geometry.sweep_radius)) ||
@@ -74,6 +89,19 @@ Status OpeningTurn::step(const BehaviourInput& in, const LargestOpeningParams& p
     return Status::kDeclined;
   }
   return Status::kRunning;
+}
+
+bool OpeningTurn::byGuard(const BehaviourInput& in, const LargestOpeningParams& p) {
+  direction_ = 0;
+  if (!have_target_ || !in.pose || !in.safe) return false;
+  const int shorter = normalizeAngle(target_yaw_ - in.pose->yaw) >= 0.0 ? 1 : -1;
+  for (int d : {shorter, -shorter})
+    if (in.safe(p.geometry.command(0.0, d * p.turn_rate))) {
+      direction_ = d;
+      started_ = in.time;  // its own timeout: the long way round takes longer
+      return true;
+    }
+  return false;
 }
 
 Status LargestOpening::onStart(const BehaviourInput& in, TrackCommand* cmd) {
