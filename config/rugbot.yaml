@@ -135,6 +135,9 @@ autonomy:                   # rugbot_autonomy/autonomy
     track_width: 0.42       # [m] the belts' centre lines (urdf, rugbot_driver::TrackDriveParams)
     sweep_radius: 0.7       # [m] the turn to the opening stops when a corner would hit something
     opening: {open_range: 1.2, min_width: 0.7, turn_rate: 0.8, min_turn_rate: 0.3, tolerance: 0.1, timeout: 8.0}
+    # Wedged where neither a way back nor a turn is free: slow arcs out, planned on the guard
+    # (speed [m/s], turn_rate [rad/s], duration [s] each arc, reach [m] from the start, max_poses)
+    escape: {speed: 0.2, turn_rate: 0.3, duration: 0.3, reach: 0.5, max_poses: 120}
   motion_planner:           # turns onto, then follows, the path to the best frontier
     priority: 1.0
     flags: {planner_timer: 1.0}

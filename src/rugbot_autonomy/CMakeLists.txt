@@ -30,6 +30,7 @@ add_library(${PROJECT_NAME}_core
   src/supervisor.cpp
   src/track_drive.cpp
   src/collision_guard.cpp
+  src/escape_planner.cpp
   src/frontier_planner.cpp
   src/search_coverage.cpp
   src/shared_map.cpp
@@ -67,6 +68,7 @@ if(CATKIN_ENABLE_TESTING)
     test/frontier_planner_test.cpp
     test/search_coverage_test.cpp
     test/collision_guard_test.cpp
+    test/escape_planner_test.cpp
     test/shared_map_test.cpp
   )
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rugbot_autonomy {
@@ -172,6 +173,19 @@ std::vector<rugbot_perception::Point3> CollisionGuard::obstacles() const {
   return out;
 }
 
+double CollisionGuard::clearance(const Pose2D& pose) const {
+  const double far = params_.max_range * params_.max_range;
+  double nearest = far;
+  auto consider = [&](const std::vector<double>& xs, const std::vector<double>& ys) {
+    for (std::size_t k = 0; k < xs.size(); ++k) nearest = std::min(nearest, std::pow(xs[k] - pose.x, 2) + std::pow(ys[k] - pose.y, 2));
+  };
+  for (const Memory& m : scans_) consider(m.x, m.y);
+  consider(mate_x_, mate_y_);
+  consider(victim_x_, victim_y_);
+  consider(walls_.x, walls_.y);
+  return nearest < far ? std::sqrt(nearest) : std::numeric_limits<double>::infinity();
+}
+
 std::vector<rugbot_perception::Point3> CollisionGuard::depthObstacles() const {
   std::vector<rugbot_perception::Point3> out;
   for (const Memory& m : scans_)
@@ -184,13 +198,6 @@ namespace {
 struct Arc {
   double v, w;
 };
-
-/** @brief The body's pose after `t` [s] on the arc (v [m/s], w [rad/s]), relative to its start. */
-Pose2D alongArc(double v, double w, double t) {
-  const double yaw = w * t;
-  if (std::abs(w) < 1e-6) return Pose2D{v * t, 0.0, yaw};
-  return Pose2D{v / w * std::sin(yaw), v / w * (1.0 - std::cos(yaw)), yaw};
-}
 }  // namespace
 
 std::vector<CollisionGuard::Near> CollisionGuard::nearby(const Pose2D& pose, double speed, Box* box) const {
@@ -288,9 +295,7 @@ bool CollisionGuard::withinTrail(const Trail& trail, const Pose2D& pose, double 
   // The body's corners and mid-sides, each inside the body's box now or at some pose of the trail.
   const double xs[] = {p.min_x, 0.5 * (p.min_x + p.max_x), p.max_x}, ys[] = {p.min_y, 0.0, p.max_y};
   for (double t = p.step; t <= p.horizon + 1e-9; t += p.step) {
-    const Pose2D a = alongArc(v, w, t);
-    const Pose2D at{pose.x + std::cos(pose.yaw) * a.x - std::sin(pose.yaw) * a.y,
-                    pose.y + std::sin(pose.yaw) * a.x + std::cos(pose.yaw) * a.y, pose.yaw + a.yaw};
+    const Pose2D at = compose(pose, alongArc(v, w, t));
     for (double bx : xs)
       for (double by : ys) {
         if (bx == xs[1] && by == 0.0) continue;

@@ -4,16 +4,20 @@
 // for the tracks where a behaviour needs its own motion fed back.
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "rugbot_autonomy/back_off.h"
+#include "rugbot_autonomy/collision_guard.h"
 #include "rugbot_autonomy/largest_opening.h"
 #include "rugbot_autonomy/motion_planner.h"
 #include "rugbot_autonomy/victim_found.h"
+#include "test_walls.h"
 
 using namespace rugbot_autonomy;
+namespace fixtures = rugbot_autonomy::testing;
 using rugbot_perception::Direction;
 using rugbot_perception::Flag;
 using rugbot_perception::LaserScan;
@@ -734,6 +738,76 @@ TEST(BackOff, WhereTheScansCircleLeavesNoTurnItTurnsTheWayTheGuardLetsTheBodyThr
   EXPECT_EQ(boxed.b.start(boxed.in, &c), Status::kDeclined);
   EXPECT_EQ(c.left, 0.0);
   EXPECT_EQ(c.right, 0.0);
+}
+
+namespace {
+/** The front laser's scan from `laser` of the segments (beyond 5 m: +Inf). */
+LaserScan castScan(const std::vector<fixtures::Segment>& walls, const Pose2D& laser) {
+  return scanOf([&](double a) {
+    const double dx = std::cos(laser.yaw + a), dy = std::sin(laser.yaw + a);
+    double best = std::numeric_limits<double>::infinity();
+    for (const fixtures::Segment& w : walls) {
+      const double ex = w.x1 - w.x0, ey = w.y1 - w.y0, den = dx * ey - dy * ex;
+      if (std::abs(den) < 1e-12) continue;
+      const double qx = w.x0 - laser.x, qy = w.y0 - laser.y;
+      const double t = (qx * ey - qy * ex) / den, u = (qx * dy - qy * dx) / den;
+      if (t > 0.0 && u >= 0.0 && u <= 1.0) best = std::min(best, t);
+    }
+    return static_cast<float>(best < 5.0 ? best : std::numeric_limits<double>::infinity());
+  });
+}
+}  // namespace
+
+TEST(BackOff, WedgedAtASlantWithItsTailAtAWallItPlansSlowArcsOutToWhereItTurns) {
+  // A mission's robot stood so for its last 4 minutes (the yellow arena, by wall_7 and wall_8): it
+  // faced a wall 0.25 m ahead, a wall on its right running past it at 9 deg, 3 cm off its tail's
+  // corner and 16 cm off the flippers'. Straight back, the tail closes on the wall; a turn on the
+  // spot at the full rate swings a corner into one wall or the other; the scan's circle holds
+  // both. The real guard, on the walls as the map's, judges every command, as in the nodelet.
+  const auto walls = fixtures::wedgedCorner();
+  const auto wall_points = fixtures::pointsOf(walls);
+  CollisionGuard guard;
+  guard.setMapWalls(wall_points);
+  BackOffRig r;
+  r.pose = Pose2D{0.44, -0.15, -81 * kDeg};
+  // Its trail: it had come south 0.25 m off the wall, turned left on the spot and driven on; Back
+  // Off had reversed along that, but cut the turn and ended 0.2 m beside the trail, at the wall.
+  for (int k = 0; k <= 20; ++k) r.trail.add(Pose2D{0.66, 0.91 - 0.05 * k, -90 * kDeg});
+  r.in.laser_mount = Pose2D{0.2, 0.0, 0.0};
+  r.in.safe = [&](const TrackCommand& c) { return guard.safe(c, r.pose); };
+  r.in.safe_from = [&](const TrackCommand& c, const Pose2D& p) { return guard.safe(c, p); };
+  r.in.clearance = [&](const Pose2D& p) { return guard.clearance(p); };
+  auto rescan = [&] {
+    r.scan = castScan(walls, compose(r.pose, r.in.laser_mount));
+  };
+  rescan();
+  const TrackGeometry g;
+  ASSERT_FALSE(r.in.safe(g.command(-0.25, 0.0))) << "straight back is refused";
+  ASSERT_FALSE(r.in.safe(g.command(0.0, 0.8)));
+  ASSERT_FALSE(r.in.safe(g.command(0.0, -0.8)));
+  const Pose2D start = r.pose;
+  TrackCommand c;
+  Status st = r.b.start(r.in, &c);
+  int n = 0;
+  for (; st == Status::kRunning && n < 600; ++n) {
+    c = guard.guard(c, r.pose);  // as the autonomy nodelet does
+    drive(c, 0.1, &r.pose);
+    r.in.time += 0.1;
+    rescan();
+    st = r.b.step(r.in, &c);
+    for (const auto& p : wall_points) {  // the body's box, flippers included, never touches a wall
+      double bx, by;
+      toLocal(r.pose, p.x, p.y, &bx, &by);
+      ASSERT_FALSE(bx > -0.30 && bx < 0.56 && by > -0.32 && by < 0.32) << "touched at (" << p.x << ", " << p.y << ")";
+    }
+  }
+  EXPECT_NE(st, Status::kRunning) << "bounded";
+  EXPECT_TRUE(r.b.helpRequest().empty()) << r.b.helpRequest();
+  EXPECT_GT(normalizeAngle(r.pose.yaw - start.yaw), 60 * kDeg)
+      << "it turned to the open side, at (" << r.pose.x << ", " << r.pose.y << ", " << r.pose.yaw / kDeg << " deg)";
+  EXPECT_GT(r.pose.x, start.x + 0.05) << "away from the wall its tail was at";
+  // From there the guard lets it turn on the spot: it is out of the corner.
+  EXPECT_TRUE(r.in.safe(g.command(0.0, 0.8)) || r.in.safe(g.command(0.0, -0.8)));
 }
 
 TEST(BackOff, BoxedInAgainWhereItWasOnceTheWindowIsOverItAsksTheOperator) {

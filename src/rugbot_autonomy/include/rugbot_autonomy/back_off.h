@@ -3,6 +3,7 @@
 
 #include <deque>
 
+#include "rugbot_autonomy/escape_planner.h"
 #include "rugbot_autonomy/largest_opening.h"
 
 namespace rugbot_autonomy {
@@ -18,17 +19,21 @@ namespace rugbot_autonomy {
  * start after 1 + retries starts within `retry_window` [s] stands still and asks the operator for help.
  * Where the guard lets no way back through and the scan's circle or the guard no turn, it turns by
  * the guard alone (OpeningTurn::byGuard), the long way round if the short one is not free; where
- * the guard stops that too, the run ends at once, boxed in, and
+ * the guard stops that too, it plans a few slow arcs out to where a turn on the spot is clear
+ * (EscapePlanner, `escape/` parameters), drives them, and turns by the guard from there (twice at
+ * most a run, the second where odometry took the first off its plan). Where no plan is found, or
+ * the guard stops the last try too, the run ends at once, boxed in, and
  * Back Off declines to start again near there (within `retry_window`): forward is the way out.
  * Boxed in there again once the window is over, it asks the operator for help.
  * Interruptible at every cycle.
  * Parameters: distance, max_distance, speed [m/s], max_time, lookahead [m of trail beyond distance],
- * max_turn_rate [rad/s], retries, retry_window, exclude_half [rad], track_width, opening/<LargestOpeningParams>.
+ * max_turn_rate [rad/s], retries, retry_window, exclude_half [rad], track_width, opening/<LargestOpeningParams>,
+ * escape/<EscapeParams>.
  */
 class BackOff : public Behaviour {
  public:
   BackOff() = default;
-  enum class Phase { kIdle, kReversing, kTurning };
+  enum class Phase { kIdle, kReversing, kTurning, kEscaping };
   Phase phase() const { return phase_; }
 
  protected:
@@ -44,6 +49,13 @@ class BackOff : public Behaviour {
   static double troubleBearing(const rugbot_perception::Situation& s);
   Status startTurn(const BehaviourInput& in, TrackCommand* cmd);
   Status startReversing(const BehaviourInput& in, TrackCommand* cmd);
+  /**
+   * @brief Out of a corner (escapes_ permitting): turns by the guard where a turn on the spot is
+   * clear, else plans arcs to where one is and drives them; boxed in where neither.
+   */
+  Status escape(const BehaviourInput& in, TrackCommand* cmd);
+  /** @brief Ends the run boxed in (or, boxed in here before, asks the operator). */
+  Status boxedIn(const BehaviourInput& in, TrackCommand* cmd);
 
   double max_distance_ = 1.2;  ///< [m] reversed in all, when turns keep being blocked
   double reversed_ = 0.0;      ///< [m] asked for so far in this run
@@ -52,6 +64,8 @@ class BackOff : public Behaviour {
   int retries_ = 3;
   double retry_window_ = 30.0, exclude_half_ = 0.6;
   LargestOpeningParams opening_params_;
+  EscapeParams escape_params_;
+  EscapePlanner planner_;
 
   Phase phase_ = Phase::kIdle;
   Pose2D start_pose_;
@@ -63,6 +77,10 @@ class BackOff : public Behaviour {
   bool boxed_ = false;         ///< the last run ended boxed in, at boxed_pose_ and boxed_time_
   bool boxed_again_ = false;   ///< this run started where the last one ended boxed in
   bool by_guard_ = false;      ///< this run has tried its turn by the guard alone
+  int escapes_ = 0;            ///< ways out of a corner planned this run
+  std::vector<EscapePlanner::Arc> escape_;
+  std::size_t escape_arc_ = 0;     ///< the arc being driven
+  double escape_arc_start_ = 0.0;  ///< [s] when it began
   Pose2D boxed_pose_;
   double boxed_time_ = 0.0;
 };

@@ -37,6 +37,10 @@ struct BehaviourInput {
    * the blind side, the scan does not.
    */
   std::function<bool(const TrackCommand&)> safe;
+  /** The guard's verdict from another pose (odometry frame): for a behaviour that plans motions ahead. */
+  std::function<bool(const TrackCommand&, const Pose2D&)> safe_from;
+  /** [m] From a pose (odometry frame) to the nearest thing the guard keeps the body off. */
+  std::function<double(const Pose2D&)> clearance;
 };
 
 /**

@@ -108,6 +108,11 @@ class CollisionGuard {
    * has the say, as over older scans: the map lags and its cells are coarse. Replaced at every call.
    */
   void setMapWalls(const std::vector<rugbot_perception::Point3>& walls_in_odom);
+  /**
+   * @brief [m] From `pose` (odom) to the nearest thing the guard keeps the body off (remembered
+   * points, map walls, teammates' and victims' outlines); infinity where none is within `max_range`.
+   */
+  double clearance(const Pose2D& pose) const;
   /** @brief Remembered scan and depth points (teammates, victims and map walls not counted). */
   std::size_t points() const;
   /**

@@ -51,10 +51,15 @@ class OpeningTurn {
    * @brief From now on, turns as the collision guard alone lets it (`in.safe`): the scan's circle
    * of `sweep_radius` stands in for the body's sweep, and in a corner, walls beside the tail and
    * before the flippers, it leaves no turn where the body itself has room one way round. The short
-   * way to the target if the guard lets it through, else the long way; false where neither.
+   * way to the target if the guard lets it through, else the long way (`only` +1, -1: that way
+   * alone); at `turn_rate`, or slower where only the guard's shorter check of a slower turn is
+   * clear (down to half `min_turn_rate`), the faster either way first; false where none.
    */
-  bool byGuard(const BehaviourInput& in, const LargestOpeningParams& p);
+  bool byGuard(const BehaviourInput& in, const LargestOpeningParams& p, int only = 0);
   const Opening& opening() const { return opening_; }
+  /** @brief [rad] The heading (odometry) the turn ends at; valid where hasTarget(). */
+  double targetYaw() const { return target_yaw_; }
+  bool hasTarget() const { return have_target_; }
   /** @brief Whether the last step declined because a corner would swing into something (the scan or the guard says so). */
   bool blocked() const { return blocked_; }
 

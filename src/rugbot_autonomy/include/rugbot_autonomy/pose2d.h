@@ -27,6 +27,19 @@ inline void toLocal(const Pose2D& p, double x, double y, double* lx, double* ly)
   *ly = -s * dx + c * dy;
 }
 
+/** @brief The body's pose after `t` [s] on the arc (v [m/s], w [rad/s]), relative to its start. */
+inline Pose2D alongArc(double v, double w, double t) {
+  const double yaw = w * t;
+  if (std::abs(w) < 1e-6) return Pose2D{v * t, 0.0, yaw};
+  return Pose2D{v / w * std::sin(yaw), v / w * (1.0 - std::cos(yaw)), yaw};
+}
+
+/** @brief `local`, a pose relative to `base`, in `base`'s parent frame. */
+inline Pose2D compose(const Pose2D& base, const Pose2D& local) {
+  const double c = std::cos(base.yaw), s = std::sin(base.yaw);
+  return Pose2D{base.x + c * local.x - s * local.y, base.y + s * local.x + c * local.y, normalizeAngle(base.yaw + local.yaw)};
+}
+
 /**
  * The way the robot came: its odometry positions, one every `spacing` metres, newest last, at most
  * `length` metres of them. Back Off reverses along it, into space the robot has just driven through.

@@ -20,6 +20,11 @@ constexpr double kDirectionBearing[] = {0.0, 1.3, -1.3, M_PI};
 constexpr double kMinReverse = 0.05;
 // [m, rad] A run that ended boxed in is not tried again this near its end pose and heading.
 constexpr double kBoxedRadius = 0.3, kBoxedYaw = 0.35;
+// Ways out of a corner planned, or turns to the opening from where one is clear, in one run at
+// most: a plan scrapes past the walls, and where odometry took the body off it, it plans again.
+constexpr int kMaxEscapes = 8;
+// [rad] The turn to the opening is checked from poses this far apart (the guard looks further).
+constexpr double kTurnStep = 0.2;
 }  // namespace
 
 double BackOff::defaultFlagPriority(Flag f) const {
@@ -43,6 +48,17 @@ void BackOff::onInitialize(const ParameterSource& params) {
     throw std::invalid_argument(name() + ": max_distance >= distance, and distance, speed, max_time, lookahead, max_turn_rate, retry_window "
                                          "must be > 0, retries >= 0, exclude_half in [0, pi)");
   opening_params_.read(params, "opening/", name());
+  EscapeParams& e = escape_params_;
+  e.speed = params.get("escape/speed", e.speed);
+  e.turn_rate = params.get("escape/turn_rate", e.turn_rate);
+  e.duration = params.get("escape/duration", e.duration);
+  e.reach = params.get("escape/reach", e.reach);
+  e.max_poses = static_cast<int>(params.get("escape/max_poses", e.max_poses));
+  try {
+    planner_ = EscapePlanner(e, opening_params_.geometry);
+  } catch (const std::invalid_argument& err) {
+    throw std::invalid_argument(name() + ": " + err.what());
+  }
 }
 
 double BackOff::troubleBearing(const rugbot_perception::Situation& s) {
@@ -82,6 +98,7 @@ Status BackOff::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   trouble_bearing_ = troubleBearing(*in.situation);
   reversed_ = 0.0;
   by_guard_ = false;
+  escapes_ = 0;
   return startReversing(in, cmd);
 }
 
@@ -122,6 +139,53 @@ Status BackOff::startTurn(const BehaviourInput& in, TrackCommand* cmd) {
   return onRunning(in, cmd);
 }
 
+Status BackOff::escape(const BehaviourInput& in, TrackCommand* cmd) {
+  if (escapes_ >= kMaxEscapes || !in.pose || !in.safe_from || !in.clearance || !turn_.hasTarget())
+    return boxedIn(in, cmd);
+  ++escapes_;
+  // Out is where the guard lets the whole turn to the opening through, one way round or the other:
+  // checked from every kTurnStep of it, each check its horizon ahead at the full rate.
+  const TrackGeometry& g = opening_params_.geometry;
+  const double rate = opening_params_.turn_rate, target = turn_.targetYaw();
+  auto clear_way = [&](const Pose2D& p) {  // +1, -1: that way round is clear; 0: neither
+    for (int d : {1, -1}) {
+      double left = std::remainder(d * (target - p.yaw), 2.0 * M_PI);
+      if (left < 0.0) left += 2.0 * M_PI;
+      Pose2D at = p;
+      bool clear = true;
+      for (double done = 0.0; clear && done < left; done += kTurnStep, at.yaw += d * kTurnStep)
+        clear = in.safe_from(g.command(0.0, d * rate), at);
+      if (clear) return d;
+    }
+    return 0;
+  };
+  if (const int d = clear_way(*in.pose)) {  // out already: turn to the opening that way, by the guard
+    phase_ = Phase::kTurning;
+    return turn_.byGuard(in, opening_params_, d) ? turn_.step(in, opening_params_, cmd) : boxedIn(in, cmd);
+  }
+  escape_ = planner_.plan(*in.pose, in.safe_from, in.clearance, [&](const Pose2D& p) { return clear_way(p) != 0; });
+  if (escape_.empty()) return boxedIn(in, cmd);
+  phase_ = Phase::kEscaping;
+  escape_arc_ = 0;
+  escape_arc_start_ = in.time;
+  return onRunning(in, cmd);
+}
+
+Status BackOff::boxedIn(const BehaviourInput& in, TrackCommand* cmd) {
+  *cmd = TrackCommand{};
+  phase_ = Phase::kIdle;
+  if (boxed_again_) {
+    requestHelp("boxed in for " + std::to_string(static_cast<int>(retry_window_)) +
+                " s, neither a way back nor a turn is free: the robot needs the operator");
+    boxed_again_ = false;
+    return Status::kFinished;
+  }
+  boxed_ = true;
+  boxed_pose_ = *in.pose;
+  boxed_time_ = in.time;
+  return Status::kDeclined;
+}
+
 Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   *cmd = TrackCommand{};
   if (phase_ == Phase::kReversing) {
@@ -156,23 +220,24 @@ Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
       if (reversed_ + distance_ <= max_distance_ + 1e-9) return startReversing(in, cmd);  // further back along the trail
       if (refused_ && in.pose) {  // no way back, and no turn the scan's circle and the guard agree on
         if (!by_guard_) {
-          by_guard_ = true;  // once a run: where the guard stops this turn too, it is boxed in
+          by_guard_ = true;  // once a run: where the guard stops this turn too, it plans a way out
           if (turn_.byGuard(in, opening_params_)) return turn_.step(in, opening_params_, cmd);
         }
-        if (boxed_again_) {
-          requestHelp("boxed in for " + std::to_string(static_cast<int>(retry_window_)) +
-                      " s, neither a way back nor a turn is free: the robot needs the operator");
-          boxed_again_ = false;
-          phase_ = Phase::kIdle;
-          return Status::kFinished;
-        }
-        boxed_ = true;
-        boxed_pose_ = *in.pose;
-        boxed_time_ = in.time;
+        return escape(in, cmd);
       }
     }
     if (s != Status::kRunning) phase_ = Phase::kIdle;
     return s;
+  }
+  if (phase_ == Phase::kEscaping) {
+    while (escape_arc_ < escape_.size() && in.time - escape_arc_start_ >= escape_[escape_arc_].duration - 1e-6)
+      escape_arc_start_ += escape_[escape_arc_++].duration;
+    // At the plan's end a turn on the spot is clear: escape() turns to the opening. Where odometry
+    // took the body off the plan and the guard stops the next arc, it plans again from here.
+    if (escape_arc_ == escape_.size()) return escape(in, cmd);
+    *cmd = escape_[escape_arc_].cmd;
+    if (in.safe && !in.safe(*cmd)) return escape(in, cmd);
+    return Status::kRunning;
   }
   return Status::kDeclined;
 }

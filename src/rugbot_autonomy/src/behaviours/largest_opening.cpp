@@ -72,13 +72,15 @@ Status OpeningTurn::step(const BehaviourInput& in, const LargestOpeningParams& p
     double left = std::remainder(direction_ * (target_yaw_ - in.pose->yaw), 2.0 * M_PI);
     if (left < -p.tolerance) left += 2.0 * M_PI;
     if (left <= p.tolerance) return Status::kDeclined;
-    *cmd = p.geometry.command(0.0, direction_ * std::clamp(2.0 * left, p.min_turn_rate, p.turn_rate));
-    if (!in.safe(*cmd)) {
-      *cmd = TrackCommand{};
-      blocked_ = true;
-      return Status::kDeclined;
+    // The guard checks a turn `horizon` ahead: where the full rate would swing a corner into
+    // something, the slowest rate checks a smaller turn, and may still get it out.
+    for (double rate : {std::clamp(2.0 * left, p.min_turn_rate, p.turn_rate), p.min_turn_rate, 0.5 * p.min_turn_rate}) {
+      *cmd = p.geometry.command(0.0, direction_ * rate);
+      if (rate > 0.0 && in.safe(*cmd)) return Status::kRunning;
     }
-    return Status::kRunning;
+    *cmd = TrackCommand{};
+    blocked_ = true;
+    return Status::kDeclined;
   }
   if (turnTowards(p.geometry, *in.pose, target_yaw_, p.turn_rate, p.min_turn_rate, p.tolerance, cmd))
     return Status::kDeclined;
@@ -91,16 +93,17 @@ Status OpeningTurn::step(const BehaviourInput& in, const LargestOpeningParams& p
   return Status::kRunning;
 }
 
-bool OpeningTurn::byGuard(const BehaviourInput& in, const LargestOpeningParams& p) {
+bool OpeningTurn::byGuard(const BehaviourInput& in, const LargestOpeningParams& p, int only) {
   direction_ = 0;
   if (!have_target_ || !in.pose || !in.safe) return false;
   const int shorter = normalizeAngle(target_yaw_ - in.pose->yaw) >= 0.0 ? 1 : -1;
-  for (int d : {shorter, -shorter})
-    if (in.safe(p.geometry.command(0.0, d * p.turn_rate))) {
-      direction_ = d;
-      started_ = in.time;  // its own timeout: the long way round takes longer
-      return true;
-    }
+  for (double rate : {p.turn_rate, p.min_turn_rate, 0.5 * p.min_turn_rate})
+    for (int d : {shorter, -shorter})
+      if (rate > 0.0 && (only == 0 || d == only) && in.safe(p.geometry.command(0.0, d * rate))) {
+        direction_ = d;
+        started_ = in.time;  // its own timeout: the long way round takes longer
+        return true;
+      }
   return false;
 }
 

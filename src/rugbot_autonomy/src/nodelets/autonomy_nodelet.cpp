@@ -799,7 +799,11 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
     in.plan = &plan_;
     in.planner = this;
     if (!teammate_frames_.empty()) guard_->setTeammates(teammatePoses());
-    if (have_pose_) in.safe = [this](const TrackCommand& c) { return guard_->safe(c, pose_, &trail_); };
+    if (have_pose_) {
+      in.safe = [this](const TrackCommand& c) { return guard_->safe(c, pose_, &trail_); };
+      in.safe_from = [this](const TrackCommand& c, const Pose2D& p) { return guard_->safe(c, p, &trail_); };
+      in.clearance = [this](const Pose2D& p) { return guard_->clearance(p); };
+    }
     const Selection sel = selector_->cycle(in);
     drive = true;
     bool blocked = false;
