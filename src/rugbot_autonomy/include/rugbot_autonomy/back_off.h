@@ -20,9 +20,10 @@ namespace rugbot_autonomy {
  * Where the guard lets no way back through and the scan's circle or the guard no turn, it turns by
  * the guard alone (OpeningTurn::byGuard), the long way round if the short one is not free; where
  * the guard stops that too, it plans a few slow arcs out to where a turn on the spot is clear
- * (EscapePlanner, `escape/` parameters), drives them, and turns by the guard from there (twice at
- * most a run, the second where odometry took the first off its plan). Where no plan is found, or
- * the guard stops the last try too, the run ends at once, boxed in, and
+ * (EscapePlanner, `escape/` parameters), drives them, and turns by the guard from there; where
+ * odometry took the body off a plan and the guard stops its next arc, it plans again (8 plans or
+ * turns a run at most). Where no plan is found, or the guard stops the last try too, the run ends
+ * at once, boxed in, and
  * Back Off declines to start again near there (within `retry_window`): forward is the way out.
  * Boxed in there again once the window is over, it asks the operator for help.
  * Interruptible at every cycle.
