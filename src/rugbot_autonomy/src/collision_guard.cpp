@@ -340,7 +340,7 @@ bool CollisionGuard::clearOf(const std::vector<Near>& pts, const Box& box, doubl
 }
 
 bool CollisionGuard::safe(const TrackCommand& cmd, const Pose2D& pose, const Trail* trail) const {
-  const double v = 0.5 * (cmd.left + cmd.right), w = (cmd.right - cmd.left) / geometry_.track_width;
+  const double v = geometry_.speed(cmd), w = geometry_.turnRate(cmd);
   Box box;
   const auto pts = nearby(pose, std::abs(v), &box);
   return clear(pts, box, v, w, pose, trail);
@@ -349,7 +349,7 @@ bool CollisionGuard::safe(const TrackCommand& cmd, const Pose2D& pose, const Tra
 TrackCommand CollisionGuard::guard(const TrackCommand& cmd, const Pose2D& pose, bool* blocked,
                                    const Trail* trail) const {
   if (blocked) *blocked = false;
-  const double v = 0.5 * (cmd.left + cmd.right), w = (cmd.right - cmd.left) / geometry_.track_width;
+  const double v = geometry_.speed(cmd), w = geometry_.turnRate(cmd);
   Box box;
   const auto pts = nearby(pose, std::abs(v), &box);
   if (clear(pts, box, v, w, pose, trail)) return cmd;

@@ -23,15 +23,6 @@ EscapePlanner::EscapePlanner(const EscapeParams& params, const TrackGeometry& ge
       if (v != 0.0 || w != 0.0) arcs_.emplace_back(v, w * params_.turn_rate);
 }
 
-Pose2D EscapePlanner::end(const Pose2D& start, const std::vector<Arc>& arcs, const TrackGeometry& geometry) {
-  Pose2D at = start;
-  for (const Arc& a : arcs) {
-    const double v = 0.5 * (a.cmd.left + a.cmd.right), w = (a.cmd.right - a.cmd.left) / geometry.track_width;
-    at = compose(at, alongArc(v, w, a.duration));
-  }
-  return at;
-}
-
 std::vector<EscapePlanner::Arc> EscapePlanner::plan(const Pose2D& start, const Safe& safe, const Clearance& clearance,
                                                     const Goal& goal) const {
   const EscapeParams& p = params_;

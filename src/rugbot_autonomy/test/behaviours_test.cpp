@@ -39,7 +39,8 @@ LaserScan scanOf(const std::function<float(double)>& range) {
 
 /** Integrates a track command for dt [s] (differential drive, track width 0.42 m). */
 void drive(const TrackCommand& c, double dt, Pose2D* p) {
-  const double v = 0.5 * (c.left + c.right), w = (c.right - c.left) / 0.42;
+  const TrackGeometry g;  // 0.42 m
+  const double v = g.speed(c), w = g.turnRate(c);
   p->x += v * std::cos(p->yaw) * dt;
   p->y += v * std::sin(p->yaw) * dt;
   p->yaw = normalizeAngle(p->yaw + w * dt);

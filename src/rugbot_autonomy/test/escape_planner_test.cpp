@@ -50,7 +50,7 @@ TEST(EscapePlanner, FindsSlowArcsOutOfTheCornerEachClearFromEveryCyclesPose) {
   // Driven cycle by cycle, the guard lets every command through, as it would in the nodelet.
   Pose2D at = start;
   for (const auto& a : arcs) {
-    const double v = 0.5 * (a.cmd.left + a.cmd.right), w = (a.cmd.right - a.cmd.left) / r.g.track_width;
+    const double v = r.g.speed(a.cmd), w = r.g.turnRate(a.cmd);
     EXPECT_LE(std::abs(v), params.speed + 1e-9);
     EXPECT_LE(std::abs(w), params.turn_rate + 1e-9);
     for (double t = 0.0; t < a.duration - 1e-9; t += params.cycle) {
@@ -59,11 +59,8 @@ TEST(EscapePlanner, FindsSlowArcsOutOfTheCornerEachClearFromEveryCyclesPose) {
     at = compose(at, alongArc(v, w, a.duration));
     EXPECT_LE(std::hypot(at.x - start.x, at.y - start.y), params.reach + 1e-9);
   }
-  const Pose2D end = EscapePlanner::end(start, arcs, r.g);
-  EXPECT_NEAR(end.x, at.x, 1e-9);
-  EXPECT_NEAR(end.yaw, at.yaw, 1e-9);
-  EXPECT_TRUE(r.turnable()(end)) << "out at (" << end.x << ", " << end.y << ", " << end.yaw / kDeg << " deg)";
-  EXPECT_GT(end.x, start.x) << "away from the wall the tail was at";
+  EXPECT_TRUE(r.turnable()(at)) << "out at (" << at.x << ", " << at.y << ", " << at.yaw / kDeg << " deg)";
+  EXPECT_GT(at.x, start.x) << "away from the wall the tail was at";
 }
 
 TEST(EscapePlanner, PlansNothingWhereTheStartIsOutAlreadyOrTheBodyIsBoxedIn) {

@@ -65,7 +65,6 @@ class BackOff : public Behaviour {
   int retries_ = 3;
   double retry_window_ = 30.0, exclude_half_ = 0.6;
   LargestOpeningParams opening_params_;
-  EscapeParams escape_params_;
   EscapePlanner planner_;
 
   Phase phase_ = Phase::kIdle;

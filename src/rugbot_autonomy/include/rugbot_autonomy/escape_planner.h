@@ -53,8 +53,6 @@ class EscapePlanner {
    * `max_poses` and `reach` (or `start` is one already).
    */
   std::vector<Arc> plan(const Pose2D& start, const Safe& safe, const Clearance& clearance, const Goal& goal) const;
-  /** @brief Where `arcs` take the body from `start`, as planned (odometry will differ a little). */
-  static Pose2D end(const Pose2D& start, const std::vector<Arc>& arcs, const TrackGeometry& geometry);
 
  private:
   EscapeParams params_;

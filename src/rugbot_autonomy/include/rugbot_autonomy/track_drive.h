@@ -19,6 +19,9 @@ struct TrackGeometry {
     c.right = v + 0.5 * w * track_width;
     return c;
   }
+  /** @brief The inverse of command(): the body speed [m/s] and turn rate [rad/s] of belt speeds. */
+  double speed(const TrackCommand& c) const { return 0.5 * (c.left + c.right); }
+  double turnRate(const TrackCommand& c) const { return (c.right - c.left) / track_width; }
 };
 
 /**

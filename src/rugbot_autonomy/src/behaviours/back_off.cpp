@@ -48,7 +48,7 @@ void BackOff::onInitialize(const ParameterSource& params) {
     throw std::invalid_argument(name() + ": max_distance >= distance, and distance, speed, max_time, lookahead, max_turn_rate, retry_window "
                                          "must be > 0, retries >= 0, exclude_half in [0, pi)");
   opening_params_.read(params, "opening/", name());
-  EscapeParams& e = escape_params_;
+  EscapeParams e;
   e.speed = params.get("escape/speed", e.speed);
   e.turn_rate = params.get("escape/turn_rate", e.turn_rate);
   e.duration = params.get("escape/duration", e.duration);
@@ -202,7 +202,7 @@ Status BackOff::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
         *cmd = straight;
       } else {
         // The guard's own alternatives that still reverse: less turn, then less speed.
-        const double v = 0.5 * (cmd->left + cmd->right), w = (cmd->right - cmd->left) / g.track_width;
+        const double v = g.speed(*cmd), w = g.turnRate(*cmd);
         const TrackCommand ways[] = {g.command(v, 0.5 * w), g.command(0.5 * v, 0.5 * w), g.command(-0.5 * speed_, 0.0)};
         if (std::none_of(std::begin(ways), std::end(ways), in.safe)) {
           // The guard lets no way back through (a wall behind that the map keeps): it would hold

@@ -2,6 +2,7 @@
 #include "rugbot_autonomy/largest_opening.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -52,6 +53,17 @@ Opening findLargestOpening(const rugbot_perception::LaserScan& scan, const Large
   return best;
 }
 
+namespace {
+/**
+ * The turn rates a turn by the guard tries, `first` first. The guard checks a turn `horizon`
+ * ahead: where the full rate would swing a corner into something, a slower rate checks a smaller
+ * turn, and may still get it out.
+ */
+std::array<double, 3> guardedRates(double first, const LargestOpeningParams& p) {
+  return {first, p.min_turn_rate, 0.5 * p.min_turn_rate};
+}
+}  // namespace
+
 void OpeningTurn::begin(const BehaviourInput& in, const LargestOpeningParams& p, double exclude_centre,
                         double exclude_half) {
   opening_ = Opening{};
@@ -72,9 +84,7 @@ Status OpeningTurn::step(const BehaviourInput& in, const LargestOpeningParams& p
     double left = std::remainder(direction_ * (target_yaw_ - in.pose->yaw), 2.0 * M_PI);
     if (left < -p.tolerance) left += 2.0 * M_PI;
     if (left <= p.tolerance) return Status::kDeclined;
-    // The guard checks a turn `horizon` ahead: where the full rate would swing a corner into
-    // something, the slowest rate checks a smaller turn, and may still get it out.
-    for (double rate : {std::clamp(2.0 * left, p.min_turn_rate, p.turn_rate), p.min_turn_rate, 0.5 * p.min_turn_rate}) {
+    for (double rate : guardedRates(std::clamp(2.0 * left, p.min_turn_rate, p.turn_rate), p)) {
       *cmd = p.geometry.command(0.0, direction_ * rate);
       if (rate > 0.0 && in.safe(*cmd)) return Status::kRunning;
     }
@@ -97,7 +107,7 @@ bool OpeningTurn::byGuard(const BehaviourInput& in, const LargestOpeningParams& 
   direction_ = 0;
   if (!have_target_ || !in.pose || !in.safe) return false;
   const int shorter = normalizeAngle(target_yaw_ - in.pose->yaw) >= 0.0 ? 1 : -1;
-  for (double rate : {p.turn_rate, p.min_turn_rate, 0.5 * p.min_turn_rate})
+  for (double rate : guardedRates(p.turn_rate, p))
     for (int d : {shorter, -shorter})
       if (rate > 0.0 && (only == 0 || d == only) && in.safe(p.geometry.command(0.0, d * rate))) {
         direction_ = d;
