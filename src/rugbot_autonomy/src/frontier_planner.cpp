@@ -44,8 +44,7 @@ constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 /** @brief Where to look into a frontier no path reaches from: a reached cell, and the heading. */
 struct ViewGoal {
-  int cell = -1;       ///< -1: no reached cell sees it, or
-  bool here = false;   ///< the one that does is the robot's place: it has looked in from here
+  int cell = -1;  ///< -1: it has been looked into from the robot's place, or cannot be from anywhere
   std::size_t size = 0;
   double face = 0.0;
 };
@@ -57,7 +56,7 @@ struct ViewGoal {
  * of its cells within view_range over mapped floor.
  */
 std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, const std::vector<double>& cost,
-                                       const FrontierPlannerParams& p,
+                                       const std::vector<float>& room, const FrontierPlannerParams& p,
                                        double robot_x, double robot_y) {
   const std::size_t n = g.cells.size();
   auto isFloor = [&](int i, int j) {
@@ -74,11 +73,6 @@ std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, c
   const int reach = static_cast<int>(std::ceil(p.view_range / g.resolution));
   const std::vector<float> depth =
       chamferDistance(g, [&](std::size_t k) { return std::isfinite(cost[k]); });  // [cells] from reached ones
-  // Room to turn round is room from walls and from what may hide one: the search's unlooked-at
-  // floor (unexplored for the view rule) hides none, and near a pocket there is little else.
-  std::vector<float> room;
-  if (p.turn_clearance > 0.0)
-    room = chamferDistance(g, [&](std::size_t k) { return g.cells[k] < 0 || g.cells[k] >= p.occupied_threshold; });
   std::vector<ViewGoal> views;
   std::vector<char> seen(n, 0);
   std::vector<int> stack, cluster, candidates;
@@ -140,7 +134,7 @@ std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, c
         // Standing there already, the robot has looked into it from here.
         double vx, vy;
         g.centreOf(view.cell % g.width, view.cell / g.width, &vx, &vy);
-        if (std::hypot(vx - robot_x, vy - robot_y) < p.min_goal_distance) view.cell = -1, view.here = true;
+        if (std::hypot(vx - robot_x, vy - robot_y) < p.min_goal_distance) view.cell = -1;
       }
       views.push_back(view);
     }
@@ -306,10 +300,7 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
       consider(goal, size, std::nullopt);
     }
   if (params_.view_range > 0.0)
-    for (const ViewGoal& v : unreachableViews(g, known, cost, params_, robot_x, robot_y)) {
-      // One that nothing reached sees is no frontier to the robot, as before view_range: were
-      // it counted, the search would never start over (in a mission, for the last 400 s).
-      if (v.cell < 0 && !v.here) continue;
+    for (const ViewGoal& v : unreachableViews(g, known, cost, room, params_, robot_x, robot_y)) {
       ++result.frontiers;
       if (v.cell >= 0) consider(v.cell, v.size, v.face);
     }

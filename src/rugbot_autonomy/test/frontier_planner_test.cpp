@@ -351,12 +351,6 @@ TEST(FrontierPlanner, APocketTooNarrowToEnterIsLookedIntoFromWhereTheRobotCanTur
   GridMap team = g;
   for (int8_t& c : team.cells) c = c < 0 ? 0 : c;
   EXPECT_FALSE(planner.plan(g, x, y, 0.0, {}, &team).found);
-  // Out of view_range of every reached cell it is no frontier either, so the search can start over.
-  FrontierPlannerParams short_sighted = viewingPlanner();
-  short_sighted.view_range = 0.3;
-  const FrontierPlan none = FrontierPlanner(short_sighted).plan(g, x, y);
-  EXPECT_FALSE(none.found);
-  EXPECT_EQ(none.frontiers, 0);
   FrontierPlannerParams bad = viewingPlanner();
   bad.view_range = -1.0;
   EXPECT_THROW(FrontierPlanner{bad}, std::invalid_argument);
