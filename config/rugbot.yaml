@@ -187,8 +187,6 @@ autonomy:                   # rugbot_autonomy/autonomy
     depth_horizontal_fov: 0.829   # [rad] the camera's view: a newer cloud drops older points only within it
     depth_vertical_fov: 0.691
     depth_min_range: 0.3          # [m]
-    depth_hold: 1.0               # [s] and only points at least this old: one frame that misses a lying
-                                  # victim's head (its steepness flickers near the camera) keeps it
     obstacle_min_height: 0.17     # [m] above the 15 cm steps the flippers climb
     obstacle_max_height: 0.50     # [m] the body's height
     obstacle_min_rise: 0.06       # [m] steepness is judged over this rise, above the depth noise

@@ -12,9 +12,9 @@ void CollisionGuardParams::validate() const {
   if (!(min_x < max_x && min_y < max_y && margin >= 0.0 && horizon > 0.0 && step > 0.0 && step <= horizon &&
         memory > 0.0 && memory_distance > 0.0 && max_range > 0.0 && drift >= 0.0 && relearn_distance >= 0.0 &&
         relearn_radius > 0.0 && relearn_speed > 0.0 && teammate_margin >= 0.0 && victim_radius >= 0.0 &&
-        laser_overlap >= 0.0 && depth_hold >= 0.0))
+        laser_overlap >= 0.0))
     throw std::invalid_argument("guard: footprint min < max, margin >= 0, drift >= 0, teammate_margin >= 0, "
-                                "victim_radius >= 0, laser_overlap >= 0, depth_hold >= 0, "
+                                "victim_radius >= 0, laser_overlap >= 0, "
                                 "0 < step <= horizon, relearn_distance >= 0, memory, memory_distance, max_range, "
                                 "relearn_radius and relearn_speed > 0");
 }
@@ -110,7 +110,7 @@ void CollisionGuard::addObstacles(const std::vector<rugbot_perception::Point3>& 
                                   double time) {
   expire(time);
   for (Memory& old : scans_) {
-    if (!old.depth || time - old.time < params_.depth_hold) continue;
+    if (!old.depth) continue;
     old.dropWhere([&](std::size_t k) {
       return view.sees(rugbot_perception::Point3{old.x[k], old.y[k], old.z[k]}, params_.max_range);
     });

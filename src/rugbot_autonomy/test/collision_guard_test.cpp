@@ -367,19 +367,14 @@ TEST(CollisionGuard, ANewerDepthViewDropsOldDepthPointsWhereItLooksAndKeepsThose
   // 1 m ahead the camera's view is 0.67 m wide: the whole side is in it.
   guard.addObstacles(victimSide(1.0), swissranger(pose), 0.0);
   ASSERT_FALSE(guard.safe(g.command(0.8, 0.0), pose));
-  // One frame that misses it (a lying victim's steepness flickers near the camera) keeps it.
-  const std::size_t side = guard.points();
+  // The victim moved away (or was a phantom): the camera looks there again and sees nothing.
   guard.addObstacles({}, swissranger(pose), 0.2);
-  EXPECT_EQ(guard.points(), side);
-  EXPECT_FALSE(guard.safe(g.command(0.8, 0.0), pose));
-  // The victim moved away (or was a phantom): the camera looks there for depth_hold and sees nothing.
-  guard.addObstacles({}, swissranger(pose), 1.0);
   EXPECT_EQ(guard.points(), 0u);
   EXPECT_TRUE(guard.safe(g.command(0.8, 0.0), pose));
   // A box beside the robot, seen before it turned away: out of the camera's view now, so kept.
-  guard.addObstacles(victimSide(0.75), swissranger(pose), 1.3);
+  guard.addObstacles(victimSide(0.75), swissranger(pose), 0.3);
   const std::size_t seen = guard.points();
-  guard.addObstacles({}, swissranger(Pose2D{0.0, 0.0, M_PI / 2}), 2.4);
+  guard.addObstacles({}, swissranger(Pose2D{0.0, 0.0, M_PI / 2}), 0.4);
   EXPECT_EQ(guard.points(), seen);
   // Nearer than the camera's minimum range it measures nothing either: also kept.
   DepthView close = swissranger(Pose2D{0.6, 0.0, 0.0});

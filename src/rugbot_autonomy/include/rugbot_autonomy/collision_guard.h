@@ -30,11 +30,6 @@ struct CollisionGuardParams {
   /// [m] a depth point the latest scan's beam meets within this of it is the laser's (a wall): only
   /// what the beam passes over is kept, so the narrow camera's long memory holds no walls.
   double laser_overlap = 0.15;
-  /// [s] a newer depth view drops older depth points where it looks only once they are this old:
-  /// the steepness of a lying victim's round head flickers from frame to frame near the camera,
-  /// and each frame that missed it had cleared the last one's points (a mission's robot crept
-  /// onto victim 3's head between the frames that stopped it)
-  double depth_hold = 1.0;
   void validate() const;
 };
 
@@ -77,8 +72,7 @@ class CollisionGuard {
   void addScan(const rugbot_perception::LaserScan& scan, const Pose2D& laser_in_odom, double time);
   /**
    * @brief Remembers a depth camera's obstacle points (x, y in odom, z above the ground) taken at
-   * `time` [s] from `view`; depth points within its view taken `depth_hold` or more before are
-   * dropped, scan points are not.
+   * `time` [s] from `view`; older depth points within its view are dropped, scan points are not.
    * Points the latest scan sees (its beam ends within `laser_overlap` of them) are left to it.
    */
   void addObstacles(const std::vector<rugbot_perception::Point3>& points, const DepthView& view, double time);

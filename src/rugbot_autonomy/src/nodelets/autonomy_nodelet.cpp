@@ -248,7 +248,6 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("guard/depth_horizontal_fov", depth_view_.horizontal_fov, depth_view_.horizontal_fov);
   pnh.param("guard/depth_vertical_fov", depth_view_.vertical_fov, depth_view_.vertical_fov);
   pnh.param("guard/depth_min_range", depth_view_.min_range, depth_view_.min_range);
-  pnh.param("guard/depth_hold", guard_params_.depth_hold, guard_params_.depth_hold);
   pnh.param("guard/obstacle_min_height", steep_params_.min_height, steep_params_.min_height);
   pnh.param("guard/obstacle_max_height", steep_params_.max_height, steep_params_.max_height);
   pnh.param("guard/obstacle_min_rise", steep_params_.min_rise, steep_params_.min_rise);
