@@ -206,9 +206,6 @@ autonomy:                   # rugbot_autonomy/autonomy
     turn_clearance: 0.0     # [m] a frontier's goal is the last cell on the way to it this far from walls and
                             # unexplored cells, where the robot turns round (0.75 with search: 0.7 m sweep
                             # radius): a narrow dead end is looked into from its mouth (0: off)
-    view_range: 0.0         # [m] a mapped frontier no path reaches (a pocket narrower than the robot) is looked
-                            # into from the cheapest reachable cell within this range that sees it, facing it
-                            # (2.5 with search; 0: off, such frontiers are left out)
   search:                   # where the victim cameras have looked; the planner also explores the rest
     enabled: false          # opt in: it finds the victims the lasers map from afar, but sends the robot into
                             # dead ends it cannot turn round in (docs/design-decisions.md, "Search coverage");

@@ -9,7 +9,6 @@ autonomy:
   planner:
     turn_cost: 0.4            # [m per rad] goals ahead are cheaper than goals behind
     turn_clearance: 0.75      # [m] a frontier is looked at from where the robot can still turn round
-    view_range: 2.5           # [m] a pocket too narrow to enter is looked into from up to this far
   motion_planner:
     reverse_distance: 2.5     # [m] back along the path out of a dead end where no turn fits
     yield_while_turning: 0    # the turn onto the path does not yield: cut short, it left

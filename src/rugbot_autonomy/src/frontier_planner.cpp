@@ -9,8 +9,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "rugbot_common/grid_line.h"
-
 namespace rugbot_autonomy {
 
 void FrontierPlannerParams::validate() const {
@@ -18,7 +16,7 @@ void FrontierPlannerParams::validate() const {
         inflation_radius >= inscribed_radius && inflation_cost >= 0.0 && escape_radius >= 0.0 &&
         min_frontier_cells >= 1 && min_goal_distance >= 0.0 && blacklist_radius >= 0.0 && blacklist_time >= 0.0 &&
         teammate_radius > 0.0 && teammate_cost >= 0.0 && outside_area_cost >= 0.0 && turn_cost >= 0.0 &&
-        turn_clearance >= 0.0 && view_range >= 0.0))
+        turn_clearance >= 0.0))
     throw std::invalid_argument(
         "planner: occupied_threshold in (0, 100], inflation_radius >= inscribed_radius >= 0, "
         "min_frontier_cells >= 1, teammate_radius > 0, the other values >= 0");
@@ -41,106 +39,6 @@ bool FrontierPlanner::isBlacklisted(double x, double y, double time) const {
 namespace {
 constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-
-/** @brief Where to look into a frontier no path reaches from: a reached cell, and the heading. */
-struct ViewGoal {
-  int cell = -1;  ///< -1: it has been looked into from the robot's place, or cannot be from anywhere
-  std::size_t size = 0;
-  double face = 0.0;
-};
-
-/**
- * The frontiers of mapped floor beside unmapped cells that no path reaches (a pocket narrower
- * than the body, whose mouth the lasers saw a little way into), deeper than a body's width
- * beyond the reached cells, each with the cheapest reached cell, with room to turn, that sees one
- * of its cells within view_range over mapped floor.
- */
-std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, const std::vector<double>& cost,
-                                       const std::vector<float>& room, const FrontierPlannerParams& p,
-                                       double robot_x, double robot_y) {
-  const std::size_t n = g.cells.size();
-  auto isFloor = [&](int i, int j) {
-    const int8_t c = g.at(i, j);
-    return c >= 0 && c < p.occupied_threshold;
-  };
-  auto unmapped = [&](int i, int j) { return g.at(i, j) < 0 && known.at(i, j) < 0; };
-  auto isFrontier = [&](int i, int j) {
-    if (std::isfinite(cost[static_cast<std::size_t>(g.index(i, j))]) || !isFloor(i, j)) return false;
-    for (int m = 0; m < 4; ++m)
-      if (g.contains(i + kDi[m], j + kDj[m]) && unmapped(i + kDi[m], j + kDj[m])) return true;
-    return false;
-  };
-  const int reach = static_cast<int>(std::ceil(p.view_range / g.resolution));
-  const std::vector<float> depth =
-      chamferDistance(g, [&](std::size_t k) { return std::isfinite(cost[k]); });  // [cells] from reached ones
-  std::vector<ViewGoal> views;
-  std::vector<char> seen(n, 0);
-  std::vector<int> stack, cluster, candidates;
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i) {
-      const std::size_t k0 = static_cast<std::size_t>(g.index(i, j));
-      if (seen[k0] || !isFrontier(i, j)) continue;
-      cluster.clear();
-      stack.assign(1, static_cast<int>(k0));
-      seen[k0] = 1;
-      int lo_i = i, hi_i = i, lo_j = j, hi_j = j;
-      while (!stack.empty()) {
-        const int k = stack.back();
-        stack.pop_back();
-        cluster.push_back(k);
-        const int ci = k % g.width, cj = k / g.width;
-        lo_i = std::min(lo_i, ci), hi_i = std::max(hi_i, ci), lo_j = std::min(lo_j, cj), hi_j = std::max(hi_j, cj);
-        for (int m = 0; m < 8; ++m) {
-          const int ni = ci + kDi[m], nj = cj + kDj[m];
-          if (!g.contains(ni, nj)) continue;
-          const std::size_t nk = static_cast<std::size_t>(g.index(ni, nj));
-          if (!seen[nk] && isFrontier(ni, nj)) seen[nk] = 1, stack.push_back(static_cast<int>(nk));
-        }
-      }
-      if (static_cast<int>(cluster.size()) < p.min_frontier_cells) continue;
-      // Within a body's width of where the robot can go, such a frontier is a hole in the map of
-      // a wall beside the floor (seen at a slant, 0.35-0.5 m from the nearest reached cell in
-      // the missions' maps); a pocket's frontier lies deeper (0.9-1.4 m).
-      const bool deep = std::any_of(cluster.begin(), cluster.end(), [&](int k) {
-        return depth[static_cast<std::size_t>(k)] * g.resolution >= 2.0 * p.inscribed_radius;
-      });
-      if (!deep) continue;
-      // Reached cells in range of the cluster, cheapest first; the first that sees it wins.
-      candidates.clear();
-      for (int cj = std::max(0, lo_j - reach); cj <= std::min(g.height - 1, hi_j + reach); ++cj)
-        for (int ci = std::max(0, lo_i - reach); ci <= std::min(g.width - 1, hi_i + reach); ++ci) {
-          const std::size_t k = static_cast<std::size_t>(g.index(ci, cj));
-          if (std::isfinite(cost[k]) && (room.empty() || room[k] * g.resolution >= p.turn_clearance))
-            candidates.push_back(static_cast<int>(k));
-        }
-      std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
-        return cost[static_cast<std::size_t>(a)] < cost[static_cast<std::size_t>(b)];
-      });
-      // A few of its cells, spread over it, are enough to try the sight lines to.
-      const std::size_t stride = std::max<std::size_t>(1, cluster.size() / 8);
-      ViewGoal view;
-      view.size = cluster.size();
-      for (std::size_t c = 0; c < candidates.size() && view.cell < 0; ++c) {
-        const int vi = candidates[c] % g.width, vj = candidates[c] / g.width;
-        for (std::size_t t = 0; t < cluster.size() && view.cell < 0; t += stride) {
-          const int ti = cluster[t] % g.width, tj = cluster[t] / g.width;
-          if (std::hypot(ti - vi, tj - vj) > reach) continue;
-          if (!rugbot_common::forEachCellOnLine(vi, vj, ti, tj, [&](int a, int b) { return isFloor(a, b); })) continue;
-          view.cell = candidates[c];
-          view.face = std::atan2(tj - vj, ti - vi);
-        }
-      }
-      if (view.cell >= 0) {
-        // Standing there already, the robot has looked into it from here.
-        double vx, vy;
-        g.centreOf(view.cell % g.width, view.cell / g.width, &vx, &vy);
-        if (std::hypot(vx - robot_x, vy - robot_y) < p.min_goal_distance) view.cell = -1;
-      }
-      views.push_back(view);
-    }
-  return views;
-}
-
 }  // namespace
 
 FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double time,
@@ -225,35 +123,6 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
   if (params_.turn_clearance > 0.0)
     room = chamferDistance(
         g, [&](std::size_t k) { return g.cells[k] >= params_.occupied_threshold || known.cells[k] < 0; });
-  std::optional<double> best_face;
-  // A goal's cost: the way there, plus what makes it less wanted; the cheapest wins.
-  auto consider = [&](int goal, std::size_t size, std::optional<double> face) {
-    double gx, gy;
-    g.centreOf(goal % g.width, goal / g.width, &gx, &gy);
-    if (isBlacklisted(gx, gy, time)) {
-      ++result.blacklisted;
-      return;
-    }
-    double c = cost[static_cast<std::size_t>(goal)], nearest = params_.teammate_radius;
-    for (const Pose2D& mate : teammates) nearest = std::min(nearest, std::hypot(gx - mate.x, gy - mate.y));
-    c += params_.teammate_cost * (1.0 - nearest / params_.teammate_radius);
-    if (area && !area->contains(gx, gy)) c += params_.outside_area_cost;
-    if (std::isfinite(robot.yaw) && params_.turn_cost > 0.0) {
-      // The turn onto the path: towards its first cell half a metre out (the goal if nearer).
-      int first = goal;
-      for (int k = goal; k >= 0; k = parent[static_cast<std::size_t>(k)]) {
-        double px, py;
-        g.centreOf(k % g.width, k / g.width, &px, &py);
-        if (std::hypot(px - robot_x, py - robot_y) < 0.5) break;
-        first = k;
-      }
-      double fx, fy;
-      g.centreOf(first % g.width, first / g.width, &fx, &fy);
-      c += params_.turn_cost * std::abs(normalizeAngle(std::atan2(fy - robot_y, fx - robot_x) - robot.yaw));
-    }
-    if (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size))
-      best_cost = c, best_goal = goal, best_size = size, best_face = face;
-  };
   std::vector<int> stack;
   for (int j = 0; j < g.height; ++j)
     for (int i = 0; i < g.width; ++i) {
@@ -297,12 +166,31 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
           goal = view;
         }
       }
-      consider(goal, size, std::nullopt);
-    }
-  if (params_.view_range > 0.0)
-    for (const ViewGoal& v : unreachableViews(g, known, cost, room, params_, robot_x, robot_y)) {
-      ++result.frontiers;
-      if (v.cell >= 0) consider(v.cell, v.size, v.face);
+      double gx, gy;
+      g.centreOf(goal % g.width, goal / g.width, &gx, &gy);
+      if (isBlacklisted(gx, gy, time)) {
+        ++result.blacklisted;
+        continue;
+      }
+      double c = cost[static_cast<std::size_t>(goal)], nearest = params_.teammate_radius;
+      for (const Pose2D& mate : teammates) nearest = std::min(nearest, std::hypot(gx - mate.x, gy - mate.y));
+      c += params_.teammate_cost * (1.0 - nearest / params_.teammate_radius);
+      if (area && !area->contains(gx, gy)) c += params_.outside_area_cost;
+      if (std::isfinite(robot.yaw) && params_.turn_cost > 0.0) {
+        // The turn onto the path: towards its first cell half a metre out (the goal if nearer).
+        int first = goal;
+        for (int k = goal; k >= 0; k = parent[static_cast<std::size_t>(k)]) {
+          double px, py;
+          g.centreOf(k % g.width, k / g.width, &px, &py);
+          if (std::hypot(px - robot_x, py - robot_y) < 0.5) break;
+          first = k;
+        }
+        double fx, fy;
+        g.centreOf(first % g.width, first / g.width, &fx, &fy);
+        c += params_.turn_cost * std::abs(normalizeAngle(std::atan2(fy - robot_y, fx - robot_x) - robot.yaw));
+      }
+      if (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size))
+        best_cost = c, best_goal = goal, best_size = size;
     }
   if (best_goal < 0) return result;
 
@@ -315,7 +203,6 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
   }
   std::reverse(result.path.begin(), result.path.end());
   result.goal = result.path.back();
-  result.face = best_face;
   return result;
 }
 

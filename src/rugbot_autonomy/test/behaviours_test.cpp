@@ -431,44 +431,6 @@ struct PlannerRig {
 };
 }  // namespace
 
-TEST(MotionPlanner, AtAViewGoalItTurnsToFaceWhatItLooksInto) {
-  // A 1 m plan up +y to a place to look west from, into a pocket too narrow to enter.
-  MotionPlanner mp;
-  init(&mp, {{"follow_distance", 3.0}});
-  PlannerRig rig;
-  rig.plan.path.clear();
-  for (int k = 0; k <= 20; ++k) rig.plan.path.push_back(Pose2D{0.0, 0.05 * k, 0.0});
-  rig.plan.goal = rig.plan.path.back();
-  rig.plan.face = M_PI;
-  rig.pose.yaw = M_PI / 2;
-  TrackCommand c;
-  Status st = mp.start(rig.in, &c);
-  bool faced = false;
-  for (int n = 0; st == Status::kRunning && n < 200; ++n) {
-    drive(c, 0.1, &rig.pose);
-    rig.in.time += 0.1;
-    st = mp.step(rig.in, &c);
-    faced = faced || mp.phase() == MotionPlanner::Phase::kFacing;
-  }
-  EXPECT_EQ(st, Status::kDeclined);
-  EXPECT_TRUE(faced);
-  EXPECT_NEAR(rig.pose.y, 1.0, 0.3) << "at the goal";
-  EXPECT_NEAR(std::abs(normalizeAngle(rig.pose.yaw)), M_PI, 0.26) << "facing west";
-  EXPECT_TRUE(rig.failures.goals.empty());
-
-  // Without a heading to face, the run ends at the goal as it faced on the way.
-  rig.plan.face.reset();
-  rig.pose = Pose2D{0.0, 0.0, M_PI / 2};
-  rig.in.time = 0.0;
-  st = mp.start(rig.in, &c);
-  for (int n = 0; st == Status::kRunning && n < 200; ++n) {
-    drive(c, 0.1, &rig.pose);
-    rig.in.time += 0.1;
-    st = mp.step(rig.in, &c);
-  }
-  EXPECT_NEAR(rig.pose.yaw, M_PI / 2, 0.2);
-}
-
 TEST(MotionPlanner, AWallInFrontDoesNotCutTheTurnOntoThePathShort) {
   // The plan leads up +y, the robot faces +x and a wall close ahead. Yielding mid-turn would leave
   // Obstacle Avoidance facing half-way, to drive on that way; the turn in place ends first, then

@@ -9,7 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include "rugbot_common/grid_line.h"
 #include "test_grids.h"
 
 using namespace rugbot_autonomy;
@@ -278,106 +277,6 @@ TEST(FrontierPlanner, ADeadEndNarrowerThanATurnIsLookedIntoFromItsMouth) {
   EXPECT_LT(look.goal.x, x);
   params.turn_clearance = -0.1;
   EXPECT_THROW(FrontierPlanner{params}, std::invalid_argument);
-}
-
-namespace {
-// A pocket in the top left whose mouth (column 7, two cells) is narrower than the robot: the lasers
-// mapped its floor up to column 4 through the mouth, not its back (the yellow arena's victim 1).
-const std::vector<std::string> kPocket = {
-    "####################",
-    "#???...#...........#",
-    "#???...#...........#",
-    "#???...............#",
-    "#???...............#",
-    "########...........#",
-    "#..................#",
-    "#..................#",
-    "#..................#",
-    "#..................#",
-    "####################",
-};
-
-FrontierPlannerParams viewingPlanner() {
-  FrontierPlannerParams p = smallPlanner();
-  p.turn_clearance = 0.35;
-  p.view_range = 1.5;
-  return p;
-}
-
-/** @brief Whether the cell centre (x, y) has a sight line over floor to one of the pocket's frontier cells. */
-bool seesThePocket(const GridMap& g, double x, double y) {
-  int vi, vj;
-  g.cellOf(x, y, &vi, &vj);
-  for (int tj = 6; tj <= 9; ++tj)
-    if (rugbot_common::forEachCellOnLine(vi, vj, 4, tj, [&](int i, int j) { return g.at(i, j) == 0; })) return true;
-  return false;
-}
-}  // namespace
-
-TEST(FrontierPlanner, APocketTooNarrowToEnterIsLookedIntoFromWhereTheRobotCanTurn) {
-  const GridMap g = draw(kPocket);
-  const double x = 1.75, y = 0.25;  // bottom right
-  const FrontierPlan off = FrontierPlanner(smallPlanner()).plan(g, x, y);
-  EXPECT_FALSE(off.found) << "without view_range, a frontier no path reaches is left out";
-  EXPECT_EQ(off.frontiers, 0);
-
-  FrontierPlanner planner(viewingPlanner());
-  const FrontierPlan p = planner.plan(g, x, y);
-  ASSERT_TRUE(p.found);
-  EXPECT_EQ(p.frontiers, 1);
-  ASSERT_TRUE(p.face.has_value());
-  EXPECT_GT(std::abs(*p.face), M_PI / 2) << "facing west, into the pocket";
-  EXPECT_EQ(p.path.back().x, p.goal.x);
-  EXPECT_GT(p.goal.x, 0.8) << "outside the mouth";
-  EXPECT_LT(std::hypot(p.goal.x - 0.45, p.goal.y - 0.75), 1.5 + 0.3) << "within view_range of the frontier";
-  EXPECT_TRUE(seesThePocket(g, p.goal.x, p.goal.y));
-  // The goal faces a frontier cell: the heading points at the pocket's mapped edge (column 4).
-  const double to_edge = std::atan2(0.75 - p.goal.y, 0.45 - p.goal.x);
-  EXPECT_LT(std::abs(normalizeAngle(*p.face - to_edge)), 0.6);
-  // Where the robot can turn round: clear of walls by turn_clearance.
-  int gi, gj;
-  g.cellOf(p.goal.x, p.goal.y, &gi, &gj);
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i) {
-      if (g.at(i, j) == 0) continue;
-      EXPECT_GE(std::hypot(i - gi, j - gj) * g.resolution, 0.35 - 1e-9) << i << " " << j;
-    }
-
-  // Standing there, it has looked in: nothing is left to go to, though the frontier is still one.
-  const FrontierPlan there = planner.plan(g, p.goal.x, p.goal.y);
-  EXPECT_FALSE(there.found);
-  EXPECT_EQ(there.frontiers, 1);
-  // Mapped by a teammate, the pocket is no frontier.
-  GridMap team = g;
-  for (int8_t& c : team.cells) c = c < 0 ? 0 : c;
-  EXPECT_FALSE(planner.plan(g, x, y, 0.0, {}, &team).found);
-  FrontierPlannerParams bad = viewingPlanner();
-  bad.view_range = -1.0;
-  EXPECT_THROW(FrontierPlanner{bad}, std::invalid_argument);
-}
-
-TEST(FrontierPlanner, AViewGoalCompetesWithTheReachableFrontiersByItsCost) {
-  // The pocket, and an opening to unknown space in the east wall: the nearer one wins.
-  std::vector<std::string> rows = kPocket;
-  for (int r = 6; r <= 9; ++r) rows[static_cast<std::size_t>(r)].back() = '?';
-  const GridMap g = draw(rows);
-  FrontierPlanner planner(viewingPlanner());
-  const FrontierPlan east = planner.plan(g, 1.45, 0.35);
-  ASSERT_TRUE(east.found);
-  EXPECT_EQ(east.frontiers, 2);
-  EXPECT_FALSE(east.face.has_value()) << "the opening beside it, not the view into the pocket";
-  EXPECT_GT(east.goal.x, 1.5);
-  const FrontierPlan west = planner.plan(g, 0.35, 0.25);
-  ASSERT_TRUE(west.found);
-  EXPECT_TRUE(west.face.has_value()) << "below the pocket, the view into it";
-
-  // A gap in a wall beside reachable floor is no pocket: the unknown lies right behind the wall,
-  // within a body's width of the floor (a wall the map has a hole in), and it is left out.
-  const FrontierPlan gap = planner.plan(draw(kTwoFrontiers), 0.75, 0.45);
-  ASSERT_TRUE(gap.found);
-  EXPECT_NEAR(gap.goal.x, 1.35, 0.4) << "towards the corridor's mouth at x = 13";
-  EXPECT_FALSE(gap.face.has_value());
-  EXPECT_EQ(gap.frontiers, 1);
 }
 
 TEST(GridMap, ForEachOccupiedWithinVisitsTheWallCellsInTheDiscOnly) {

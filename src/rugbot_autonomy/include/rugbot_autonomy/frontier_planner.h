@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cmath>
-#include <optional>
 #include <vector>
 
 #include "rugbot_autonomy/grid_map.h"
@@ -34,11 +33,6 @@ struct FrontierPlannerParams {
   /// gets out only by reversing. A frontier whose such cell is the robot's place has been looked
   /// at from here and is left out (0: off, the frontier's cheapest cell)
   double turn_clearance = 0.0;
-  /// [m] a frontier the robot cannot get to (the mapped mouth of a pocket narrower than its body)
-  /// is looked into from the cheapest reachable cell within this range that sees it over mapped
-  /// floor, where the robot can turn round (turn_clearance), and it turns there to face it (0:
-  /// off, such frontiers are left out)
-  double view_range = 0.0;
   void validate() const;
 };
 
@@ -47,7 +41,6 @@ struct FrontierPlan {
   bool found = false;
   Pose2D goal;
   std::vector<Pose2D> path;  ///< robot to goal, one point per cell
-  std::optional<double> face;  ///< [rad] at the goal, turn to this heading: a view goal (view_range)
   double cost = 0.0;         ///< [m] path length weighted by the inflation
   int frontiers = 0;         ///< reachable frontiers of min_frontier_cells or more
   int blacklisted = 0;       ///< of those, left out because a goal failed there
@@ -63,8 +56,7 @@ struct FrontierPlan {
  * `teammate_radius` of the nearest such place): each robot maps alone, and a frontier of its own
  * map that a teammate has driven past is already explored. Where the teammates' maps come in too,
  * `explored` (the own map with its unknown cells filled from theirs, fillUnknownFrom) decides
- * what a frontier is: a frontier whose unknown side a teammate has mapped is none. With
- * `view_range`, a mapped frontier no path reaches is a goal too: a place to look into it from.
+ * what a frontier is: a frontier whose unknown side a teammate has mapped is none.
  */
 class FrontierPlanner {
  public:

@@ -22,14 +22,12 @@ namespace rugbot_autonomy {
  * [s] was not given a chance (a flag, a near wall) and is not counted. Where no turn in place
  * fits (the scan's sweep), a wall is closer ahead than `dead_end_range` [m] and the path leads
  * behind the robot, it backs along the path at `reverse_speed` [m/s] for up to
- * `reverse_distance` [m] (0: off, it yields) until one does. A plan that says which way to face
- * at its goal (a view into a pocket the robot cannot enter) ends with the turn to that heading,
- * where a turn in place fits. Interruptible.
+ * `reverse_distance` [m] (0: off, it yields) until one does. Interruptible.
  */
 class MotionPlanner : public Behaviour {
  public:
   MotionPlanner() = default;
-  enum class Phase { kIdle, kTurning, kFollowing, kFacing };
+  enum class Phase { kIdle, kTurning, kFollowing };
   Phase phase() const { return phase_; }
 
  protected:
@@ -60,7 +58,6 @@ class MotionPlanner : public Behaviour {
   Phase phase_ = Phase::kIdle;
   PathFollower follower_;
   Pose2D goal_, start_pose_;
-  std::optional<double> face_;          ///< [rad] the heading to turn to at the goal
   std::optional<Pose2D> reverse_from_;  ///< where this run began backing to find room to turn
   double reverse_limit_ = 0.0;           ///< [m] and how far it may back: no farther than it came
   double started_ = 0.0, start_goal_distance_ = 0.0, last_time_ = 0.0;

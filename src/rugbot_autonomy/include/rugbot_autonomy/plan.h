@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include <optional>
 #include <vector>
 
 #include "rugbot_autonomy/pose2d.h"
@@ -13,7 +12,6 @@ struct Plan {
   bool valid = false;
   Pose2D goal;                ///< the frontier's goal cell (yaw unused)
   std::vector<Pose2D> path;   ///< from the robot to the goal, about one point per cell
-  std::optional<double> face; ///< [rad] at the goal, turn to this heading (a view into a pocket)
   double stamp = 0.0;         ///< [s] when it was planned
 };
 

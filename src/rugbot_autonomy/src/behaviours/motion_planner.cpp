@@ -58,7 +58,6 @@ Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
     return Status::kDeclined;  // nothing to go by: Obstacle Avoidance drives on
   follower_.setPath(in.plan->path);
   goal_ = in.plan->goal;
-  face_ = in.plan->face;
   start_pose_ = *in.pose;
   started_ = last_time_ = in.time;
   start_goal_distance_ = last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
@@ -100,11 +99,8 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   const double left = obstacle.set ? obstacle[Direction::kLeft] : 0.0;
   const double right = obstacle.set ? obstacle[Direction::kRight] : 0.0;
   last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
-  if (critical(*in.situation) || in.time - started_ > timeout_) return finish(in, cmd);
-  if (phase_ != Phase::kFacing && follower_.reached(*in.pose, goal_tolerance_)) {
-    if (!face_) return finish(in, cmd);
-    phase_ = Phase::kFacing;
-  }
+  if (critical(*in.situation) || in.time - started_ > timeout_ || follower_.reached(*in.pose, goal_tolerance_))
+    return finish(in, cmd);
   // Driving close to something on any side, the reactive Obstacle Avoidance knows better. With
   // yield_while_turning off, a turn in place does not yield: it moves towards nothing, and its
   // sweep (below) and the guard check it. Cut short by the wall it turns away from, it had left
@@ -114,12 +110,6 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
     return finish(in, cmd);
   const bool can_turn = !in.front_scan || turnInPlaceClear(*in.front_scan, in.laser_mount, geometry_.sweep_radius);
 
-  if (phase_ == Phase::kFacing) {
-    // At a view goal: the cameras (45 deg) look into the pocket only when the robot faces it.
-    if (!can_turn || turnTowards(geometry_, *in.pose, *face_, max_turn_rate_, 0.3, turn_tolerance_, cmd))
-      return finish(in, cmd);
-    return Status::kRunning;
-  }
   double lx = 0.0, ly = 0.0;
   follower_.carrot(*in.pose, lookahead_, &lx, &ly);
   if (phase_ == Phase::kTurning) {

@@ -222,7 +222,6 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("planner/outside_area_cost", planner_params_.outside_area_cost, planner_params_.outside_area_cost);
   pnh.param("planner/turn_cost", planner_params_.turn_cost, planner_params_.turn_cost);
   pnh.param("planner/turn_clearance", planner_params_.turn_clearance, planner_params_.turn_clearance);
-  pnh.param("planner/view_range", planner_params_.view_range, planner_params_.view_range);
   pnh.param("search/enabled", search_, search_);
   pnh.param("search/range", search_params_.range, search_params_.range);
   pnh.param("search/fov", search_params_.fov, search_params_.fov);
@@ -602,7 +601,6 @@ void AutonomyNodelet::plannerLoop() {
       plan.valid = fp.found;
       plan.stamp = ros::Time::now().toSec();
       plan.goal = odom_from_map.apply(fp.goal);
-      if (fp.face) plan.face = normalizeAngle(odom_from_map.yaw + *fp.face);
       nav_msgs::Path path;
       path.header.stamp = ros::Time::now();
       path.header.frame_id = odom_frame_;
