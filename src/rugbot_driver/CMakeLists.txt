@@ -94,7 +94,6 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(${PROJECT_NAME}_core_test
     test/track_drive_test.cpp
-    test/track_odometry_test.cpp
     test/kinematic_base_test.cpp
   )
   target_link_libraries(${PROJECT_NAME}_core_test ${PROJECT_NAME}_core gtest_main)

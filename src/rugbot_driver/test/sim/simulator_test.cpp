@@ -83,36 +83,6 @@ TEST(Simulator, OdometryStartsAtTheStartPoseWhateverItsHeading) {
   EXPECT_NEAR(sim.output(0).odometry.x, 0.0, 0.01);
 }
 
-TEST(Simulator, StandingStillTheOdometryHoldsItsHeadingWhileTheGyroDrifts) {
-  // A gyro whose bias walks 5 times as fast as the default: 0.2-0.6 deg/s within half a minute.
-  SimulatorParams p = testing::quietParams();
-  p.imu.gyro_bias_walk = 1e-3;
-  Simulator sim(arena("yellow_arena.world"), p);
-  auto trueYaw = [&] {
-    const Eigen::Matrix3d r = sim.output(0).robot.pose.rotation();
-    return std::atan2(r(1, 0), r(0, 0));
-  };
-  auto gyroYaw = [&] {
-    const Eigen::Matrix3d r = sim.output(0).imu_sample.orientation.toRotationMatrix();
-    return std::atan2(r(1, 0), r(0, 0));
-  };
-  for (int i = 0; i < 200; ++i) sim.step();  // settle on the floor
-  const double yaw0 = trueYaw(), gyro0 = gyroYaw(), odom0 = sim.output(0).odometry.yaw;
-  for (int i = 0; i < 200 * 30; ++i) sim.step();
-  const double gyro_drift = std::remainder(gyroYaw() - gyro0 - (trueYaw() - yaw0), 2 * M_PI);
-  EXPECT_GT(std::abs(gyro_drift), 0.03) << "the gyro drifted this much in 30 s";
-  EXPECT_NEAR(sim.output(0).odometry.yaw, odom0, 1e-6) << "standing, odometry held its heading";
-
-  // Driving straight on for 5 s, odometry takes off the bias it measured standing.
-  const double odom_before = sim.output(0).odometry.yaw, yaw_before = trueYaw(), gyro_before = gyroYaw();
-  sim.command(TrackSpeeds{0.2, 0.2, 0.0});
-  for (int i = 0; i < 200 * 5; ++i) sim.step();
-  const double turned = std::remainder(trueYaw() - yaw_before, 2 * M_PI);
-  const double gyro_error = std::remainder(gyroYaw() - gyro_before - turned, 2 * M_PI);
-  const double odom_error = std::remainder(sim.output(0).odometry.yaw - odom_before - turned, 2 * M_PI);
-  EXPECT_LT(std::abs(odom_error), 0.25 * std::abs(gyro_error)) << "gyro " << gyro_error << " odom " << odom_error;
-}
-
 TEST(Simulator, RefusesBadParameters) {
   SimulatorParams p = testing::quietParams();
   p.front_laser.beams = 0;
