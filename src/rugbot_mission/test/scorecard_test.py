@@ -131,6 +131,14 @@ class Scorecard(unittest.TestCase):
             from PIL import Image
             img = np.asarray(Image.open(p).convert("RGB"))
             self.assertGreater(len(np.unique(img.reshape(-1, 3), axis=0)), 10, name)
+        # A long site is drawn as a long picture, not as a strip across a square one.
+        long_grid = MapGrid([0] * 4000, 10, 400, 0.1, (-0.5, -20.0))  # along the world x axis
+        p = os.path.join(self.dir, "long_map.png")
+        scorecard.plot_map(long_grid, log, card, p)
+        from PIL import Image
+        w, h = Image.open(p).size
+        self.assertGreater(w / h, 2.0, (w, h))
+        self.assertLess(w / h, 1.5 * 400 / 10, (w, h))
         # A team's missions draw at the same moment from their own threads: every picture is made.
         import threading
         errors = []

@@ -214,6 +214,15 @@ def plot(card, path):
     plt.close(fig)
 
 
+def _map_figsize(limits, width=10.0):
+    """A figure as wide as `width` inches and as high as the map's shape needs, so that a long
+    site (the team site is 48 x 6 m) fills the picture instead of a strip across its middle."""
+    if limits is None:
+        return (8.0, 7.0)
+    aspect = (limits[3] - limits[2]) / max(limits[1] - limits[0], 1e-6)
+    return (width, min(max(width * aspect + 1.2, 3.0), 9.0))  # + title and axis labels
+
+
 @_one_at_a_time
 def plot_map(grid, log, card, path, bounds=None):
     """The 2D map in the world frame with the driven path, the numbered reported victims and the
@@ -222,7 +231,18 @@ def plot_map(grid, log, card, path, bounds=None):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(8, 7))
+    if bounds is None and grid is not None and (grid.free | grid.occupied).any():
+        rows, cols = np.nonzero(grid.free | grid.occupied)
+        mx = grid.origin[0] + np.concatenate([cols, cols + 1]) * grid.resolution
+        my = grid.origin[1] + np.concatenate([rows, rows + 1]) * grid.resolution
+        wx, wy = log.world_from_map.apply(mx, my)
+        bounds = (wx.min(), wx.max(), wy.min(), wy.max())
+    limits = None
+    if bounds is not None:
+        xs = [bounds[0], bounds[1]] + [v[2] for v in log.truth_victims]
+        ys = [bounds[2], bounds[3]] + [v[3] for v in log.truth_victims]
+        limits = (min(xs) - 0.5, max(xs) + 0.5, min(ys) - 0.5, max(ys) + 0.5)
+    fig, ax = plt.subplots(figsize=_map_figsize(limits))
     if grid is not None:
         rows, cols = grid.free.shape
         img = np.full(grid.free.shape, 0.75)
@@ -245,17 +265,9 @@ def plot_map(grid, log, card, path, bounds=None):
         colour = "tab:red" if r["matched"] is None else "tab:orange"
         ax.add_patch(plt.Circle((x, y), 0.18, color=colour, alpha=0.8))
         ax.annotate(str(r["id"]), (x, y), ha="center", va="center", color="white", fontsize=9, weight="bold")
-    if bounds is None and grid is not None and (grid.free | grid.occupied).any():
-        rows, cols = np.nonzero(grid.free | grid.occupied)
-        mx = grid.origin[0] + np.concatenate([cols, cols + 1]) * grid.resolution
-        my = grid.origin[1] + np.concatenate([rows, rows + 1]) * grid.resolution
-        wx, wy = log.world_from_map.apply(mx, my)
-        bounds = (wx.min(), wx.max(), wy.min(), wy.max())
-    if bounds is not None:
-        xs = [bounds[0], bounds[1]] + [v[2] for v in log.truth_victims]
-        ys = [bounds[2], bounds[3]] + [v[3] for v in log.truth_victims]
-        ax.set_xlim(min(xs) - 0.5, max(xs) + 0.5)
-        ax.set_ylim(min(ys) - 0.5, max(ys) + 0.5)
+    if limits is not None:
+        ax.set_xlim(limits[0], limits[1])
+        ax.set_ylim(limits[2], limits[3])
     ax.set_aspect("equal")
     ax.set_xlabel("x [m] (world)")
     ax.set_ylabel("y [m] (world)")
