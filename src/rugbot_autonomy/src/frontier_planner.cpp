@@ -59,7 +59,6 @@ struct ViewGoal {
 std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, const std::vector<double>& cost,
                                        const FrontierPlannerParams& p,
                                        double robot_x, double robot_y) {
-  const std::size_t n = g.cells.size();
   auto isFloor = [&](int i, int j) {
     const int8_t c = g.at(i, j);
     return c >= 0 && c < p.occupied_threshold;
@@ -80,70 +79,54 @@ std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, c
   if (p.turn_clearance > 0.0)
     room = chamferDistance(g, [&](std::size_t k) { return g.cells[k] < 0 || g.cells[k] >= p.occupied_threshold; });
   std::vector<ViewGoal> views;
-  std::vector<char> seen(n, 0);
-  std::vector<int> stack, cluster, candidates;
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i) {
-      const std::size_t k0 = static_cast<std::size_t>(g.index(i, j));
-      if (seen[k0] || !isFrontier(i, j)) continue;
-      cluster.clear();
-      stack.assign(1, static_cast<int>(k0));
-      seen[k0] = 1;
-      int lo_i = i, hi_i = i, lo_j = j, hi_j = j;
-      while (!stack.empty()) {
-        const int k = stack.back();
-        stack.pop_back();
-        cluster.push_back(k);
-        const int ci = k % g.width, cj = k / g.width;
-        lo_i = std::min(lo_i, ci), hi_i = std::max(hi_i, ci), lo_j = std::min(lo_j, cj), hi_j = std::max(hi_j, cj);
-        for (int m = 0; m < 8; ++m) {
-          const int ni = ci + kDi[m], nj = cj + kDj[m];
-          if (!g.contains(ni, nj)) continue;
-          const std::size_t nk = static_cast<std::size_t>(g.index(ni, nj));
-          if (!seen[nk] && isFrontier(ni, nj)) seen[nk] = 1, stack.push_back(static_cast<int>(nk));
-        }
-      }
-      if (static_cast<int>(cluster.size()) < p.min_frontier_cells) continue;
-      // Within a body's width of where the robot can go, such a frontier is a hole in the map of
-      // a wall beside the floor (seen at a slant, 0.35-0.5 m from the nearest reached cell in
-      // the missions' maps); a pocket's frontier lies deeper (0.9-1.4 m).
-      const bool deep = std::any_of(cluster.begin(), cluster.end(), [&](int k) {
-        return depth[static_cast<std::size_t>(k)] * g.resolution >= 2.0 * p.inscribed_radius;
-      });
-      if (!deep) continue;
-      // Reached cells in range of the cluster, cheapest first; the first that sees it wins.
-      candidates.clear();
-      for (int cj = std::max(0, lo_j - reach); cj <= std::min(g.height - 1, hi_j + reach); ++cj)
-        for (int ci = std::max(0, lo_i - reach); ci <= std::min(g.width - 1, hi_i + reach); ++ci) {
-          const std::size_t k = static_cast<std::size_t>(g.index(ci, cj));
-          if (std::isfinite(cost[k]) && (room.empty() || room[k] * g.resolution >= p.turn_clearance))
-            candidates.push_back(static_cast<int>(k));
-        }
-      std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
-        return cost[static_cast<std::size_t>(a)] < cost[static_cast<std::size_t>(b)];
-      });
-      // A few of its cells, spread over it, are enough to try the sight lines to.
-      const std::size_t stride = std::max<std::size_t>(1, cluster.size() / 8);
-      ViewGoal view;
-      view.size = cluster.size();
-      for (std::size_t c = 0; c < candidates.size() && view.cell < 0; ++c) {
-        const int vi = candidates[c] % g.width, vj = candidates[c] / g.width;
-        for (std::size_t t = 0; t < cluster.size() && view.cell < 0; t += stride) {
-          const int ti = cluster[t] % g.width, tj = cluster[t] / g.width;
-          if (std::hypot(ti - vi, tj - vj) > reach) continue;
-          if (!rugbot_common::forEachCellOnLine(vi, vj, ti, tj, [&](int a, int b) { return isFloor(a, b); })) continue;
-          view.cell = candidates[c];
-          view.face = std::atan2(tj - vj, ti - vi);
-        }
-      }
-      if (view.cell >= 0) {
-        // Standing there already, the robot has looked into it from here.
-        double vx, vy;
-        g.centreOf(view.cell % g.width, view.cell / g.width, &vx, &vy);
-        if (std::hypot(vx - robot_x, vy - robot_y) < p.min_goal_distance) view.cell = -1, view.here = true;
-      }
-      views.push_back(view);
+  std::vector<int> candidates;
+  forEachCluster(g, isFrontier, [&](const std::vector<int>& cluster) {
+    if (static_cast<int>(cluster.size()) < p.min_frontier_cells) return;
+    // Within a body's width of where the robot can go, such a frontier is a hole in the map of
+    // a wall beside the floor (seen at a slant, 0.35-0.5 m from the nearest reached cell in
+    // the missions' maps); a pocket's frontier lies deeper (0.9-1.4 m).
+    const bool deep = std::any_of(cluster.begin(), cluster.end(), [&](int k) {
+      return depth[static_cast<std::size_t>(k)] * g.resolution >= 2.0 * p.inscribed_radius;
+    });
+    if (!deep) return;
+    int lo_i = g.width, hi_i = -1, lo_j = g.height, hi_j = -1;
+    for (int k : cluster) {
+      const int ci = k % g.width, cj = k / g.width;
+      lo_i = std::min(lo_i, ci), hi_i = std::max(hi_i, ci), lo_j = std::min(lo_j, cj), hi_j = std::max(hi_j, cj);
     }
+    // Reached cells in range of the cluster, cheapest first; the first that sees it wins.
+    candidates.clear();
+    for (int cj = std::max(0, lo_j - reach); cj <= std::min(g.height - 1, hi_j + reach); ++cj)
+      for (int ci = std::max(0, lo_i - reach); ci <= std::min(g.width - 1, hi_i + reach); ++ci) {
+        const std::size_t k = static_cast<std::size_t>(g.index(ci, cj));
+        if (std::isfinite(cost[k]) && (room.empty() || room[k] * g.resolution >= p.turn_clearance))
+          candidates.push_back(static_cast<int>(k));
+      }
+    std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
+      return cost[static_cast<std::size_t>(a)] < cost[static_cast<std::size_t>(b)];
+    });
+    // A few of its cells, spread over it, are enough to try the sight lines to.
+    const std::size_t stride = std::max<std::size_t>(1, cluster.size() / 8);
+    ViewGoal view;
+    view.size = cluster.size();
+    for (std::size_t c = 0; c < candidates.size() && view.cell < 0; ++c) {
+      const int vi = candidates[c] % g.width, vj = candidates[c] / g.width;
+      for (std::size_t t = 0; t < cluster.size() && view.cell < 0; t += stride) {
+        const int ti = cluster[t] % g.width, tj = cluster[t] / g.width;
+        if (std::hypot(ti - vi, tj - vj) > reach) continue;
+        if (!rugbot_common::forEachCellOnLine(vi, vj, ti, tj, [&](int a, int b) { return isFloor(a, b); })) continue;
+        view.cell = candidates[c];
+        view.face = std::atan2(tj - vj, ti - vi);
+      }
+    }
+    if (view.cell >= 0) {
+      // Standing there already, the robot has looked into it from here.
+      double vx, vy;
+      g.centreOf(view.cell % g.width, view.cell / g.width, &vx, &vy);
+      if (std::hypot(vx - robot_x, vy - robot_y) < p.min_goal_distance) view.cell = -1, view.here = true;
+    }
+    views.push_back(view);
+  });
   return views;
 }
 
@@ -222,7 +205,6 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
       if (g.contains(i + kDi[m], j + kDj[m]) && known.at(i + kDi[m], j + kDj[m]) < 0) return true;
     return false;
   };
-  std::vector<char> seen(n, 0);
   int best_goal = -1;
   double best_cost = std::numeric_limits<double>::infinity();
   std::size_t best_size = 0;
@@ -260,51 +242,35 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
     if (c < best_cost - 1e-9 || (std::abs(c - best_cost) <= 1e-9 && size > best_size))
       best_cost = c, best_goal = goal, best_size = size, best_face = face;
   };
-  std::vector<int> stack;
-  for (int j = 0; j < g.height; ++j)
-    for (int i = 0; i < g.width; ++i) {
-      const std::size_t k0 = static_cast<std::size_t>(g.index(i, j));
-      if (seen[k0] || !isFrontier(i, j)) continue;
-      std::size_t size = 0;
-      int goal = -1;
-      stack.assign(1, static_cast<int>(k0));
-      seen[k0] = 1;
-      while (!stack.empty()) {
-        const int k = stack.back();
-        stack.pop_back();
-        ++size;
-        const int ci = k % g.width, cj = k / g.width;
-        // The cheapest cell beyond the robot's blind spot: a frontier that reaches up to the robot
-        // (an unsearched room it stands at the edge of) is still a goal, farther in.
-        double cx, cy;
-        g.centreOf(ci, cj, &cx, &cy);
-        if (std::hypot(cx - robot_x, cy - robot_y) >= params_.min_goal_distance &&
-            (goal < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(goal)]))
-          goal = k;
-        for (int m = 0; m < 8; ++m) {
-          const int ni = ci + kDi[m], nj = cj + kDj[m];
-          if (!g.contains(ni, nj)) continue;
-          const std::size_t nk = static_cast<std::size_t>(g.index(ni, nj));
-          if (!seen[nk] && isFrontier(ni, nj)) seen[nk] = 1, stack.push_back(static_cast<int>(nk));
-        }
-      }
-      if (static_cast<int>(size) < params_.min_frontier_cells || goal < 0) continue;
-      ++result.frontiers;
-      if (!room.empty()) {
-        // Looked at from the last cell on the way there where the robot can still turn round,
-        // reached facing it; standing there already, it has looked from here.
-        int view = -1;
-        for (int k = goal; k >= 0 && view < 0; k = parent[static_cast<std::size_t>(k)])
-          if (room[static_cast<std::size_t>(k)] * res >= params_.turn_clearance) view = k;
-        if (view >= 0) {
-          double vx, vy;
-          g.centreOf(view % g.width, view / g.width, &vx, &vy);
-          if (std::hypot(vx - robot_x, vy - robot_y) < params_.min_goal_distance) continue;
-          goal = view;
-        }
-      }
-      consider(goal, size, std::nullopt);
+  forEachCluster(g, isFrontier, [&](const std::vector<int>& cluster) {
+    // The cheapest cell beyond the robot's blind spot: a frontier that reaches up to the robot
+    // (an unsearched room it stands at the edge of) is still a goal, farther in.
+    int goal = -1;
+    for (int k : cluster) {
+      double cx, cy;
+      g.centreOf(k % g.width, k / g.width, &cx, &cy);
+      if (std::hypot(cx - robot_x, cy - robot_y) >= params_.min_goal_distance &&
+          (goal < 0 || cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(goal)]))
+        goal = k;
     }
+    const std::size_t size = cluster.size();
+    if (static_cast<int>(size) < params_.min_frontier_cells || goal < 0) return;
+    ++result.frontiers;
+    if (!room.empty()) {
+      // Looked at from the last cell on the way there where the robot can still turn round,
+      // reached facing it; standing there already, it has looked from here.
+      int view = -1;
+      for (int k = goal; k >= 0 && view < 0; k = parent[static_cast<std::size_t>(k)])
+        if (room[static_cast<std::size_t>(k)] * res >= params_.turn_clearance) view = k;
+      if (view >= 0) {
+        double vx, vy;
+        g.centreOf(view % g.width, view / g.width, &vx, &vy);
+        if (std::hypot(vx - robot_x, vy - robot_y) < params_.min_goal_distance) return;
+        goal = view;
+      }
+    }
+    consider(goal, size, std::nullopt);
+  });
   if (params_.view_range > 0.0)
     for (const ViewGoal& v : unreachableViews(g, known, cost, params_, robot_x, robot_y)) {
       // One that nothing reached sees is no frontier to the robot, as before view_range: were

@@ -407,3 +407,28 @@ TEST(GridMap, ForEachOccupiedWithinVisitsTheWallCellsInTheDiscOnly) {
   forEachOccupiedWithin(g, 50.0, 50.0, 1.0, 50, [&](double, double) { ++all; });
   EXPECT_EQ(all, 11u) << "a disc off the grid visits nothing";
 }
+
+TEST(GridMap, ForEachClusterVisitsEachEightConnectedClusterOnce) {
+  // Four clusters of walls: the diagonal pair touches at a corner only and is one; the
+  // bottom-left pair, and the two corner cells on the right, stand apart.
+  const GridMap g = draw({"#...#",  //
+                          ".#...",  //
+                          ".....",  //
+                          "##..#"});
+  std::vector<std::vector<int>> clusters;
+  forEachCluster(g, [&](int i, int j) { return g.at(i, j) == 100; },
+                 [&](const std::vector<int>& cells) { clusters.push_back(cells); });
+  ASSERT_EQ(clusters.size(), 4u);
+  std::vector<std::size_t> sizes;
+  for (const auto& c : clusters) sizes.push_back(c.size());
+  // Row-major from the bottom row: the bottom pair, the bottom-right cell, the diagonal pair, the top-right cell.
+  EXPECT_EQ(sizes, (std::vector<std::size_t>{2, 1, 2, 1}));
+  EXPECT_EQ(clusters[0].front(), g.index(0, 0)) << "a cluster starts at its first cell in row-major order";
+  std::vector<int> all;
+  for (const auto& c : clusters) all.insert(all.end(), c.begin(), c.end());
+  std::sort(all.begin(), all.end());
+  EXPECT_EQ(std::adjacent_find(all.begin(), all.end()), all.end()) << "no cell twice";
+  std::size_t none = 0;
+  forEachCluster(g, [](int, int) { return false; }, [&](const std::vector<int>&) { ++none; });
+  EXPECT_EQ(none, 0u);
+}

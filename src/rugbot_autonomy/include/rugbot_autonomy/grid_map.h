@@ -68,6 +68,39 @@ std::vector<float> chamferDistance(const GridMap& g, Source source) {
 }
 
 /**
+ * @brief Calls `visit(cells)` once for each 8-connected cluster of the cells (i, j) of `g` with
+ * `member(i, j)`: the cells' indices, in the order a depth-first fill from the cluster's first
+ * cell in row-major order reaches them.
+ */
+template <typename Member, typename Visit>
+void forEachCluster(const GridMap& g, Member member, Visit visit) {
+  static constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  std::vector<char> seen(g.cells.size(), 0);
+  std::vector<int> stack, cluster;
+  for (int j = 0; j < g.height; ++j)
+    for (int i = 0; i < g.width; ++i) {
+      const int k0 = g.index(i, j);
+      if (seen[static_cast<std::size_t>(k0)] || !member(i, j)) continue;
+      cluster.clear();
+      stack.assign(1, k0);
+      seen[static_cast<std::size_t>(k0)] = 1;
+      while (!stack.empty()) {
+        const int k = stack.back();
+        stack.pop_back();
+        cluster.push_back(k);
+        const int ci = k % g.width, cj = k / g.width;
+        for (int m = 0; m < 8; ++m) {
+          const int ni = ci + kDi[m], nj = cj + kDj[m];
+          if (!g.contains(ni, nj)) continue;
+          const std::size_t nk = static_cast<std::size_t>(g.index(ni, nj));
+          if (!seen[nk] && member(ni, nj)) seen[nk] = 1, stack.push_back(static_cast<int>(nk));
+        }
+      }
+      visit(static_cast<const std::vector<int>&>(cluster));
+    }
+}
+
+/**
  * @brief Sets the cells of `grid` whose centres lie within `radius` [m] of (x, y), and the cell
  * holding (x, y), to `value`: an obstacle the map does not show (a victim below the lasers) for
  * a planner that plans on the map.
