@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -160,6 +161,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double map_wall_radius_ = 2.5;
   std::vector<std::string> teammate_frames_;  ///< other robots' base frames, for the guard and planner
   std::vector<Pose2D> teammate_trail_;        ///< where they have been (odom frame), 0.5 m apart; planner thread
+  std::optional<Pose2D> logged_goal_;         ///< the last goal logged (map frame); planner thread
   std::vector<ros::Subscriber> teammate_map_subs_;
   std::vector<double> search_area_;  ///< [min_x, min_y, max_x, max_y] in search_area_frame_, or empty
   std::string search_area_frame_;    ///< default: the map's frame
@@ -619,6 +621,18 @@ void AutonomyNodelet::plannerLoop() {
       if (!fp.found)
         NODELET_INFO_THROTTLE(10.0, "autonomy: no frontier to explore (%d reachable, %d blacklisted)",
                               fp.frontiers, fp.blacklisted);
+      // A goal a metre or more from the last one logged is a new goal: the log tells what the
+      // search went for, and when.
+      if (fp.found && (!logged_goal_ || std::hypot(fp.goal.x - logged_goal_->x, fp.goal.y - logged_goal_->y) > 1.0)) {
+        if (fp.face)
+          NODELET_INFO("autonomy: goal (%.2f, %.2f) in %s, cost %.1f: a view into a pocket no path reaches, facing "
+                       "%.0f deg",
+                       fp.goal.x, fp.goal.y, map->header.frame_id.c_str(), fp.cost, *fp.face * 180.0 / M_PI);
+        else
+          NODELET_INFO("autonomy: goal (%.2f, %.2f) in %s, cost %.1f: a frontier", fp.goal.x, fp.goal.y,
+                       map->header.frame_id.c_str(), fp.cost);
+        logged_goal_ = fp.goal;
+      }
       path_pub_.publish(path);
       std::lock_guard<std::mutex> lock(mutex_);
       plan_ = std::move(plan);
