@@ -14,13 +14,16 @@
        search:=true       the search mission's settings (config/search.yaml) over both (default: false)
        rviz:=true         an rviz window (needs a display; use the screenshot tool off-screen)
        record:=FILE.bag   record the sensor topics (lz4) for replay.launch (default: no bag)
+       record_clouds:=true  the 3D clouds into the bag too (most of its size; default: false)
        victims_report:=DIR  the victims report's folder (default: $ROS_HOME/rugbot/victims/<time>)
        robots:=2          two Rugbots in one world, in namespaces robot1 and robot2 with their
                           frames prefixed (launch/robot_stack.launch each), tied by world ->
                           robotN/map at their start poses; victim_merger publishes the merged
                           victims (one victim seen by both is one) on /victims in `world`.
                           start_x.. place robot1, start2_x start2_y start2_yaw robot2 (default:
-                          0.8 m to robot1's right). Not with driver:=kinematic or cube, record:=.
+                          0.8 m to robot1's right). Not with driver:=kinematic or cube.
+                          record:= records both robots into one bag, each under its namespace
+                          (replay.launch robot:=robot2 replays one).
        area1:="[-8, -3, 0, 3]" area2:=..  with robots:=2, each robot's search area, a box in
                           world [min_x, min_y, max_x, max_y]: it searches there first (default: all) -->
   <arg name="world" default="$(dirname)/../worlds/orange_arena.world"/>
@@ -35,6 +38,7 @@
   <arg name="start_y" default=""/>
   <arg name="start_yaw" default=""/>
   <arg name="record" default=""/>
+  <arg name="record_clouds" default="false"/>
   <arg name="robots" default="1"/>
   <arg name="start2_x" default=""/>
   <arg name="start2_y" default=""/>
@@ -90,6 +94,7 @@
     <param if="$(eval victims_report != '')" name="/victim_tracker/report_directory" value="$(arg victims_report)"/>
     <include if="$(eval record != '')" file="$(dirname)/record.launch">
       <arg name="bag" value="$(arg record)"/>
+      <arg name="clouds" value="$(arg record_clouds)"/>
     </include>
 
     <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
@@ -126,6 +131,11 @@
       <rosparam param="maps">[/robot1/map, /robot2/map]</rosparam>
       <param name="frame" value="world"/>
     </node>
+    <include if="$(eval record != '')" file="$(dirname)/record.launch">
+      <arg name="bag" value="$(arg record)"/>
+      <arg name="clouds" value="$(arg record_clouds)"/>
+      <arg name="namespaces" value="robot1 robot2"/>
+    </include>
     <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
           args="-d $(dirname)/../rviz/two_robots.rviz --disable-anti-aliasing --no-stereo"/>
   </group>
