@@ -57,8 +57,8 @@ struct ViewGoal {
  * of its cells within view_range over mapped floor.
  */
 std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, const std::vector<double>& cost,
-                                       const FrontierPlannerParams& p,
-                                       double robot_x, double robot_y) {
+                                       const FrontierPlannerParams& p, double robot_x, double robot_y,
+                                       const std::vector<Pose2D>& looked_from) {
   auto isFloor = [&](int i, int j) {
     const int8_t c = g.at(i, j);
     return c >= 0 && c < p.occupied_threshold;
@@ -94,6 +94,26 @@ std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, c
       const int ci = k % g.width, cj = k / g.width;
       lo_i = std::min(lo_i, ci), hi_i = std::max(hi_i, ci), lo_j = std::min(lo_j, cj), hi_j = std::max(hi_j, cj);
     }
+    // A few of its cells, spread over it, are enough to try the sight lines to: whether cell
+    // (vi, vj) sees the cluster, and which way.
+    const std::size_t stride = std::max<std::size_t>(1, cluster.size() / 8);
+    auto sees = [&](int vi, int vj, double* face) {
+      for (std::size_t t = 0; t < cluster.size(); t += stride) {
+        const int ti = cluster[t] % g.width, tj = cluster[t] / g.width;
+        if (std::hypot(ti - vi, tj - vj) > reach) continue;
+        if (!rugbot_common::forEachCellOnLine(vi, vj, ti, tj, [&](int a, int b) { return isFloor(a, b); })) continue;
+        *face = std::atan2(tj - vj, ti - vi);
+        return true;
+      }
+      return false;
+    };
+    // Looked into already from one of the places the robot looked from.
+    for (const Pose2D& v : looked_from) {
+      int vi, vj;
+      double face;
+      g.cellOf(v.x, v.y, &vi, &vj);
+      if (g.contains(vi, vj) && sees(vi, vj, &face)) return;
+    }
     // Reached cells in range of the cluster, cheapest first; the first that sees it wins.
     candidates.clear();
     for (int cj = std::max(0, lo_j - reach); cj <= std::min(g.height - 1, hi_j + reach); ++cj)
@@ -105,20 +125,10 @@ std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, c
     std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
       return cost[static_cast<std::size_t>(a)] < cost[static_cast<std::size_t>(b)];
     });
-    // A few of its cells, spread over it, are enough to try the sight lines to.
-    const std::size_t stride = std::max<std::size_t>(1, cluster.size() / 8);
     ViewGoal view;
     view.size = cluster.size();
-    for (std::size_t c = 0; c < candidates.size() && view.cell < 0; ++c) {
-      const int vi = candidates[c] % g.width, vj = candidates[c] / g.width;
-      for (std::size_t t = 0; t < cluster.size() && view.cell < 0; t += stride) {
-        const int ti = cluster[t] % g.width, tj = cluster[t] / g.width;
-        if (std::hypot(ti - vi, tj - vj) > reach) continue;
-        if (!rugbot_common::forEachCellOnLine(vi, vj, ti, tj, [&](int a, int b) { return isFloor(a, b); })) continue;
-        view.cell = candidates[c];
-        view.face = std::atan2(tj - vj, ti - vi);
-      }
-    }
+    for (std::size_t c = 0; c < candidates.size() && view.cell < 0; ++c)
+      if (sees(candidates[c] % g.width, candidates[c] / g.width, &view.face)) view.cell = candidates[c];
     if (view.cell >= 0) {
       // Standing there already, the robot has looked into it from here.
       double vx, vy;
@@ -272,7 +282,7 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
     consider(goal, size, std::nullopt);
   });
   if (params_.view_range > 0.0)
-    for (const ViewGoal& v : unreachableViews(g, known, cost, params_, robot_x, robot_y)) {
+    for (const ViewGoal& v : unreachableViews(g, known, cost, params_, robot_x, robot_y, looked_from_)) {
       // One that nothing reached sees is no frontier to the robot, as before view_range: were
       // it counted, the search would never start over (in a mission, for the last 400 s).
       if (v.cell < 0 && !v.here) continue;

@@ -364,8 +364,9 @@ TEST(VictimFound, StopsUntilTheFlagsClearOrTheTimeout) {
 
 namespace {
 struct Failures : PlanFeedback {
-  std::vector<Pose2D> goals;
+  std::vector<Pose2D> goals, viewed;
   void goalFailed(const Pose2D& g) override { goals.push_back(g); }
+  void goalViewed(const Pose2D& g) override { viewed.push_back(g); }
 };
 }  // namespace
 
@@ -455,6 +456,9 @@ TEST(MotionPlanner, AtAViewGoalItTurnsToFaceWhatItLooksInto) {
   EXPECT_NEAR(rig.pose.y, 1.0, 0.3) << "at the goal";
   EXPECT_NEAR(std::abs(normalizeAngle(rig.pose.yaw)), M_PI, 0.26) << "facing west";
   EXPECT_TRUE(rig.failures.goals.empty());
+  // The planner is told it has looked from there, once.
+  ASSERT_EQ(rig.failures.viewed.size(), 1u);
+  EXPECT_DOUBLE_EQ(rig.failures.viewed[0].y, rig.plan.goal.y);
 
   // Without a heading to face, the run ends at the goal as it faced on the way.
   rig.plan.face.reset();
@@ -467,6 +471,7 @@ TEST(MotionPlanner, AtAViewGoalItTurnsToFaceWhatItLooksInto) {
     st = mp.step(rig.in, &c);
   }
   EXPECT_NEAR(rig.pose.yaw, M_PI / 2, 0.2);
+  EXPECT_EQ(rig.failures.viewed.size(), 1u) << "a frontier goal is no look into a pocket";
 }
 
 TEST(MotionPlanner, AWallInFrontDoesNotCutTheTurnOntoThePathShort) {

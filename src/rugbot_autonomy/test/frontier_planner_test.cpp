@@ -362,6 +362,33 @@ TEST(FrontierPlanner, APocketTooNarrowToEnterIsLookedIntoFromWhereTheRobotCanTur
   EXPECT_THROW(FrontierPlanner{bad}, std::invalid_argument);
 }
 
+TEST(FrontierPlanner, APocketLookedIntoIsNoGoalUntilTheSearchStartsOver) {
+  const GridMap g = draw(kPocket);
+  const double x = 1.75, y = 0.25;
+  FrontierPlanner planner(viewingPlanner());
+  const FrontierPlan p = planner.plan(g, x, y);
+  ASSERT_TRUE(p.found);
+  ASSERT_TRUE(p.face.has_value());
+  // Looked in from there and driven off, the robot is not sent back: nothing is left, and the
+  // pocket is no frontier (so the search can start over).
+  planner.lookedFrom(Pose2D{p.goal.x, p.goal.y, *p.face});
+  EXPECT_EQ(planner.looks(), 1u);
+  const FrontierPlan after = planner.plan(g, x, y);
+  EXPECT_FALSE(after.found);
+  EXPECT_EQ(after.frontiers, 0);
+  // A look from a place that does not see the pocket (the bottom left, behind its wall) leaves it a goal.
+  FrontierPlanner elsewhere(viewingPlanner());
+  elsewhere.lookedFrom(Pose2D{0.15, 0.15, 0.0});
+  EXPECT_FALSE(seesThePocket(g, 0.15, 0.15));
+  EXPECT_TRUE(elsewhere.plan(g, x, y).found);
+  // The search starts over: the pocket is a goal again, the same one.
+  planner.forgetLooks();
+  const FrontierPlan again = planner.plan(g, x, y);
+  ASSERT_TRUE(again.found);
+  EXPECT_DOUBLE_EQ(again.goal.x, p.goal.x);
+  EXPECT_DOUBLE_EQ(again.goal.y, p.goal.y);
+}
+
 TEST(FrontierPlanner, AViewGoalCompetesWithTheReachableFrontiersByItsCost) {
   // The pocket, and an opening to unknown space in the east wall: the nearer one wins.
   std::vector<std::string> rows = kPocket;

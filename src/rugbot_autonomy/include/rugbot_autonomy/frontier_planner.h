@@ -89,6 +89,15 @@ class FrontierPlanner {
   /** @brief Leaves frontiers near `goal` out from `time` [s] for blacklist_time. */
   void blacklist(const Pose2D& goal, double time = 0.0) { blacklist_.push_back({goal, time}); }
   std::size_t blacklisted(double time) const;
+  /**
+   * @brief The robot has looked from `view` (a view goal, facing its pocket): a pocket seen from
+   * there (view_range, over mapped floor) is no goal any more, until forgetLooks(). Unlike a
+   * reachable frontier, a look into a pocket maps nothing there that would end it.
+   */
+  void lookedFrom(const Pose2D& view) { looked_from_.push_back(view); }
+  /** @brief The search starts over: pockets looked into are goals again. */
+  void forgetLooks() { looked_from_.clear(); }
+  std::size_t looks() const { return looked_from_.size(); }
 
  private:
   struct Failed {
@@ -102,6 +111,7 @@ class FrontierPlanner {
 
   FrontierPlannerParams params_;
   std::vector<Failed> blacklist_;
+  std::vector<Pose2D> looked_from_;
 };
 
 }  // namespace rugbot_autonomy

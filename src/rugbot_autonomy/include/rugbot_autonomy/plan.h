@@ -23,6 +23,9 @@ class PlanFeedback {
   virtual ~PlanFeedback() = default;
   /** @brief The robot could not get to this goal: never choose it again. */
   virtual void goalFailed(const Pose2D& goal) = 0;
+  /** @brief At this view goal the robot turned to face its pocket (or could not turn there): it
+   *  has looked into it, and the pocket is no goal any more until the search starts over. */
+  virtual void goalViewed(const Pose2D& /*goal*/) {}
 };
 
 }  // namespace rugbot_autonomy

@@ -116,8 +116,13 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
 
   if (phase_ == Phase::kFacing) {
     // At a view goal: the cameras (45 deg) look into the pocket only when the robot faces it.
-    if (!can_turn || turnTowards(geometry_, *in.pose, *face_, max_turn_rate_, 0.3, turn_tolerance_, cmd))
+    if (!can_turn || turnTowards(geometry_, *in.pose, *face_, max_turn_rate_, 0.3, turn_tolerance_, cmd)) {
+      // Looked into, or no room to turn here (a second visit would find none either). Told
+      // nothing, the planner sent the robot back whenever it was far again: in a team mission
+      // both robots drove between a pocket and a frontier 4 m off for their last 2 minutes.
+      if (in.planner) in.planner->goalViewed(goal_);
       return finish(in, cmd);
+    }
     return Status::kRunning;
   }
   double lx = 0.0, ly = 0.0;

@@ -99,6 +99,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
 
   /** PlanFeedback: a goal the Motion Planner could not reach (called inside a cycle). */
   void goalFailed(const Pose2D& goal_in_odom) override;
+  /** PlanFeedback: a view goal the robot has looked into its pocket from (inside a cycle). */
+  void goalViewed(const Pose2D& goal_in_odom) override;
 
  private:
   void onInit() override;
@@ -599,6 +601,8 @@ void AutonomyNodelet::plannerLoop() {
           NODELET_INFO("autonomy: the cameras have looked at all of the map the robot can reach (%zu of %ld "
                        "free cells); searching it again", coverage_->cells(), static_cast<long>(free));
           coverage_->clear();
+          std::lock_guard<std::mutex> lock(planner_mutex_);
+          planner_->forgetLooks();
         }
       }
       Plan plan;
@@ -647,6 +651,15 @@ void AutonomyNodelet::goalFailed(const Pose2D& goal_in_odom) {
   planner_->blacklist(odom_from_map_.inverse().apply(goal_in_odom), ros::Time::now().toSec());
   NODELET_INFO("autonomy: frontier at (%.2f, %.2f) could not be reached; not chosen for %.0f s", goal_in_odom.x,
                goal_in_odom.y, planner_params_.blacklist_time);
+}
+
+void AutonomyNodelet::goalViewed(const Pose2D& goal_in_odom) {
+  std::lock_guard<std::mutex> lock(planner_mutex_);
+  const Pose2D view = odom_from_map_.inverse().apply(goal_in_odom);
+  planner_->lookedFrom(view);
+  NODELET_INFO("autonomy: looked into a pocket from (%.2f, %.2f) in the map; not a goal again until the search "
+               "starts over (%zu looks)",
+               view.x, view.y, planner_->looks());
 }
 
 void AutonomyNodelet::teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
