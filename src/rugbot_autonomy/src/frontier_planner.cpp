@@ -44,8 +44,7 @@ constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 /** @brief Where to look into a frontier no path reaches from: a reached cell, and the heading. */
 struct ViewGoal {
-  int cell = -1;       ///< -1: no reached cell sees it, or
-  bool here = false;   ///< the one that does is the robot's place: it has looked in from here
+  int cell = -1;       ///< -1: no reached cell sees it
   std::size_t size = 0;
   double face = 0.0;
 };
@@ -57,8 +56,7 @@ struct ViewGoal {
  * of its cells within view_range over mapped floor.
  */
 std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, const std::vector<double>& cost,
-                                       const FrontierPlannerParams& p, double robot_x, double robot_y,
-                                       const std::vector<Pose2D>& looked_from) {
+                                       const FrontierPlannerParams& p, const std::vector<Pose2D>& looked_from) {
   auto isFloor = [&](int i, int j) {
     const int8_t c = g.at(i, j);
     return c >= 0 && c < p.occupied_threshold;
@@ -129,12 +127,6 @@ std::vector<ViewGoal> unreachableViews(const GridMap& g, const GridMap& known, c
     view.size = cluster.size();
     for (std::size_t c = 0; c < candidates.size() && view.cell < 0; ++c)
       if (sees(candidates[c] % g.width, candidates[c] / g.width, &view.face)) view.cell = candidates[c];
-    if (view.cell >= 0) {
-      // Standing there already, the robot has looked into it from here.
-      double vx, vy;
-      g.centreOf(view.cell % g.width, view.cell / g.width, &vx, &vy);
-      if (std::hypot(vx - robot_x, vy - robot_y) < p.min_goal_distance) view.cell = -1, view.here = true;
-    }
     views.push_back(view);
   });
   return views;
@@ -282,12 +274,15 @@ FrontierPlan FrontierPlanner::plan(const GridMap& g, const Pose2D& robot, double
     consider(goal, size, std::nullopt);
   });
   if (params_.view_range > 0.0)
-    for (const ViewGoal& v : unreachableViews(g, known, cost, params_, robot_x, robot_y, looked_from_)) {
+    for (const ViewGoal& v : unreachableViews(g, known, cost, params_, looked_from_)) {
       // One that nothing reached sees is no frontier to the robot, as before view_range: were
-      // it counted, the search would never start over (in a mission, for the last 400 s).
-      if (v.cell < 0 && !v.here) continue;
+      // it counted, the search would never start over (in a mission, for the last 400 s). One
+      // whose view cell is where the robot stands is a goal too, to turn and face it: the run
+      // that got there may have ended before its turn (yielding near the pocket's walls), and
+      // a pocket counts as looked into only once faced (lookedFrom).
+      if (v.cell < 0) continue;
       ++result.frontiers;
-      if (v.cell >= 0) consider(v.cell, v.size, v.face);
+      consider(v.cell, v.size, v.face);
     }
   if (best_goal < 0) return result;
 

@@ -472,6 +472,27 @@ TEST(MotionPlanner, AtAViewGoalItTurnsToFaceWhatItLooksInto) {
   }
   EXPECT_NEAR(rig.pose.yaw, M_PI / 2, 0.2);
   EXPECT_EQ(rig.failures.viewed.size(), 1u) << "a frontier goal is no look into a pocket";
+
+  // A view goal where the robot stands (a path of one cell): it turns to face, and says so.
+  rig.plan.path = {Pose2D{0.0, 0.0, 0.0}};
+  rig.plan.goal = rig.plan.path.back();
+  rig.plan.face = 0.0;
+  rig.pose = Pose2D{0.0, 0.0, M_PI / 2};
+  rig.in.time = 0.0;
+  rig.plan.stamp = 0.0;
+  st = mp.start(rig.in, &c);
+  EXPECT_EQ(mp.phase(), MotionPlanner::Phase::kFacing);
+  for (int n = 0; st == Status::kRunning && n < 200; ++n) {
+    drive(c, 0.1, &rig.pose);
+    rig.in.time += 0.1;
+    st = mp.step(rig.in, &c);
+  }
+  EXPECT_NEAR(normalizeAngle(rig.pose.yaw), 0.0, 0.26) << "facing east";
+  EXPECT_LT(std::hypot(rig.pose.x, rig.pose.y), 0.05) << "turned in place";
+  EXPECT_EQ(rig.failures.viewed.size(), 2u);
+  // Without a heading to face, a path of one cell is nothing to go by.
+  rig.plan.face.reset();
+  EXPECT_EQ(mp.start(rig.in, &c), Status::kDeclined);
 }
 
 TEST(MotionPlanner, AWallInFrontDoesNotCutTheTurnOntoThePathShort) {

@@ -343,10 +343,14 @@ TEST(FrontierPlanner, APocketTooNarrowToEnterIsLookedIntoFromWhereTheRobotCanTur
       EXPECT_GE(std::hypot(i - gi, j - gj) * g.resolution, 0.35 - 1e-9) << i << " " << j;
     }
 
-  // Standing there, it has looked in: nothing is left to go to, though the frontier is still one.
+  // Standing there (the run that got it there may have ended before its turn), the goal is to
+  // turn and face it where it stands.
   const FrontierPlan there = planner.plan(g, p.goal.x, p.goal.y);
-  EXPECT_FALSE(there.found);
+  ASSERT_TRUE(there.found);
   EXPECT_EQ(there.frontiers, 1);
+  EXPECT_EQ(there.path.size(), 1u);
+  ASSERT_TRUE(there.face.has_value());
+  EXPECT_NEAR(*there.face, *p.face, 1e-9);
   // Mapped by a teammate, the pocket is no frontier.
   GridMap team = g;
   for (int8_t& c : team.cells) c = c < 0 ? 0 : c;
@@ -395,11 +399,20 @@ TEST(FrontierPlanner, AViewGoalCompetesWithTheReachableFrontiersByItsCost) {
   for (int r = 6; r <= 9; ++r) rows[static_cast<std::size_t>(r)].back() = '?';
   const GridMap g = draw(rows);
   FrontierPlanner planner(viewingPlanner());
+  // Where the robot stands it sees the pocket: a turn to face it costs less than the way east.
+  const FrontierPlan here = planner.plan(g, 1.45, 0.35);
+  ASSERT_TRUE(here.found);
+  EXPECT_EQ(here.frontiers, 2);
+  ASSERT_TRUE(here.face.has_value());
+  EXPECT_LT(std::hypot(here.goal.x - 1.45, here.goal.y - 0.35), 0.5);
+  // Looked into from there, the pocket is done and the opening is the goal.
+  planner.lookedFrom(Pose2D{here.goal.x, here.goal.y, *here.face});
   const FrontierPlan east = planner.plan(g, 1.45, 0.35);
   ASSERT_TRUE(east.found);
-  EXPECT_EQ(east.frontiers, 2);
+  EXPECT_EQ(east.frontiers, 1);
   EXPECT_FALSE(east.face.has_value()) << "the opening beside it, not the view into the pocket";
   EXPECT_GT(east.goal.x, 1.5);
+  planner.forgetLooks();
   const FrontierPlan west = planner.plan(g, 0.35, 0.25);
   ASSERT_TRUE(west.found);
   EXPECT_TRUE(west.face.has_value()) << "below the pocket, the view into it";

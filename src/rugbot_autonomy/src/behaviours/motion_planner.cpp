@@ -53,7 +53,8 @@ void MotionPlanner::onInitialize(const ParameterSource& params) {
 Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   *cmd = TrackCommand{};
   phase_ = Phase::kIdle;
-  if (!in.pose || !in.plan || !in.plan->valid || in.plan->path.size() < 2 ||
+  // A view goal may be the robot's own cell (a path of one): only the turn to face is left.
+  if (!in.pose || !in.plan || !in.plan->valid || in.plan->path.size() < (in.plan->face ? 1u : 2u) ||
       in.time - in.plan->stamp > max_plan_age_ || critical(*in.situation))
     return Status::kDeclined;  // nothing to go by: Obstacle Avoidance drives on
   follower_.setPath(in.plan->path);
@@ -62,7 +63,7 @@ Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   start_pose_ = *in.pose;
   started_ = last_time_ = in.time;
   start_goal_distance_ = last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
-  phase_ = Phase::kTurning;
+  phase_ = in.plan->path.size() < 2 ? Phase::kFacing : Phase::kTurning;
   reverse_from_.reset();
   return onRunning(in, cmd);
 }
