@@ -364,8 +364,9 @@ TEST(VictimFound, StopsUntilTheFlagsClearOrTheTimeout) {
 
 namespace {
 struct Failures : PlanFeedback {
-  std::vector<Pose2D> goals;
+  std::vector<Pose2D> goals, viewed;
   void goalFailed(const Pose2D& g) override { goals.push_back(g); }
+  void goalViewed(const Pose2D& g) override { viewed.push_back(g); }
 };
 }  // namespace
 
@@ -430,6 +431,69 @@ struct PlannerRig {
   BehaviourInput in;
 };
 }  // namespace
+
+TEST(MotionPlanner, AtAViewGoalItTurnsToFaceWhatItLooksInto) {
+  // A 1 m plan up +y to a place to look west from, into a pocket too narrow to enter.
+  MotionPlanner mp;
+  init(&mp, {{"follow_distance", 3.0}});
+  PlannerRig rig;
+  rig.plan.path.clear();
+  for (int k = 0; k <= 20; ++k) rig.plan.path.push_back(Pose2D{0.0, 0.05 * k, 0.0});
+  rig.plan.goal = rig.plan.path.back();
+  rig.plan.face = M_PI;
+  rig.pose.yaw = M_PI / 2;
+  TrackCommand c;
+  Status st = mp.start(rig.in, &c);
+  bool faced = false;
+  for (int n = 0; st == Status::kRunning && n < 200; ++n) {
+    drive(c, 0.1, &rig.pose);
+    rig.in.time += 0.1;
+    st = mp.step(rig.in, &c);
+    faced = faced || mp.phase() == MotionPlanner::Phase::kFacing;
+  }
+  EXPECT_EQ(st, Status::kDeclined);
+  EXPECT_TRUE(faced);
+  EXPECT_NEAR(rig.pose.y, 1.0, 0.3) << "at the goal";
+  EXPECT_NEAR(std::abs(normalizeAngle(rig.pose.yaw)), M_PI, 0.26) << "facing west";
+  EXPECT_TRUE(rig.failures.goals.empty());
+  // The planner is told it has looked from there, once.
+  ASSERT_EQ(rig.failures.viewed.size(), 1u);
+  EXPECT_DOUBLE_EQ(rig.failures.viewed[0].y, rig.plan.goal.y);
+
+  // Without a heading to face, the run ends at the goal as it faced on the way.
+  rig.plan.face.reset();
+  rig.pose = Pose2D{0.0, 0.0, M_PI / 2};
+  rig.in.time = 0.0;
+  st = mp.start(rig.in, &c);
+  for (int n = 0; st == Status::kRunning && n < 200; ++n) {
+    drive(c, 0.1, &rig.pose);
+    rig.in.time += 0.1;
+    st = mp.step(rig.in, &c);
+  }
+  EXPECT_NEAR(rig.pose.yaw, M_PI / 2, 0.2);
+  EXPECT_EQ(rig.failures.viewed.size(), 1u) << "a frontier goal is no look into a pocket";
+
+  // A view goal where the robot stands (a path of one cell): it turns to face, and says so.
+  rig.plan.path = {Pose2D{0.0, 0.0, 0.0}};
+  rig.plan.goal = rig.plan.path.back();
+  rig.plan.face = 0.0;
+  rig.pose = Pose2D{0.0, 0.0, M_PI / 2};
+  rig.in.time = 0.0;
+  rig.plan.stamp = 0.0;
+  st = mp.start(rig.in, &c);
+  EXPECT_EQ(mp.phase(), MotionPlanner::Phase::kFacing);
+  for (int n = 0; st == Status::kRunning && n < 200; ++n) {
+    drive(c, 0.1, &rig.pose);
+    rig.in.time += 0.1;
+    st = mp.step(rig.in, &c);
+  }
+  EXPECT_NEAR(normalizeAngle(rig.pose.yaw), 0.0, 0.26) << "facing east";
+  EXPECT_LT(std::hypot(rig.pose.x, rig.pose.y), 0.05) << "turned in place";
+  EXPECT_EQ(rig.failures.viewed.size(), 2u);
+  // Without a heading to face, a path of one cell is nothing to go by.
+  rig.plan.face.reset();
+  EXPECT_EQ(mp.start(rig.in, &c), Status::kDeclined);
+}
 
 TEST(MotionPlanner, AWallInFrontDoesNotCutTheTurnOntoThePathShort) {
   // The plan leads up +y, the robot faces +x and a wall close ahead. Yielding mid-turn would leave

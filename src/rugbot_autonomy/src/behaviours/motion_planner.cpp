@@ -53,15 +53,17 @@ void MotionPlanner::onInitialize(const ParameterSource& params) {
 Status MotionPlanner::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   *cmd = TrackCommand{};
   phase_ = Phase::kIdle;
-  if (!in.pose || !in.plan || !in.plan->valid || in.plan->path.size() < 2 ||
+  // A view goal may be the robot's own cell (a path of one): only the turn to face is left.
+  if (!in.pose || !in.plan || !in.plan->valid || in.plan->path.size() < (in.plan->face ? 1u : 2u) ||
       in.time - in.plan->stamp > max_plan_age_ || critical(*in.situation))
     return Status::kDeclined;  // nothing to go by: Obstacle Avoidance drives on
   follower_.setPath(in.plan->path);
   goal_ = in.plan->goal;
+  face_ = in.plan->face;
   start_pose_ = *in.pose;
   started_ = last_time_ = in.time;
   start_goal_distance_ = last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
-  phase_ = Phase::kTurning;
+  phase_ = in.plan->path.size() < 2 ? Phase::kFacing : Phase::kTurning;
   reverse_from_.reset();
   return onRunning(in, cmd);
 }
@@ -99,8 +101,11 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
   const double left = obstacle.set ? obstacle[Direction::kLeft] : 0.0;
   const double right = obstacle.set ? obstacle[Direction::kRight] : 0.0;
   last_goal_distance_ = std::hypot(goal_.x - in.pose->x, goal_.y - in.pose->y);
-  if (critical(*in.situation) || in.time - started_ > timeout_ || follower_.reached(*in.pose, goal_tolerance_))
-    return finish(in, cmd);
+  if (critical(*in.situation) || in.time - started_ > timeout_) return finish(in, cmd);
+  if (phase_ != Phase::kFacing && follower_.reached(*in.pose, goal_tolerance_)) {
+    if (!face_) return finish(in, cmd);
+    phase_ = Phase::kFacing;
+  }
   // Driving close to something on any side, the reactive Obstacle Avoidance knows better. With
   // yield_while_turning off, a turn in place does not yield: it moves towards nothing, and its
   // sweep (below) and the guard check it. Cut short by the wall it turns away from, it had left
@@ -110,6 +115,17 @@ Status MotionPlanner::onRunning(const BehaviourInput& in, TrackCommand* cmd) {
     return finish(in, cmd);
   const bool can_turn = !in.front_scan || turnInPlaceClear(*in.front_scan, in.laser_mount, geometry_.sweep_radius);
 
+  if (phase_ == Phase::kFacing) {
+    // At a view goal: the cameras (45 deg) look into the pocket only when the robot faces it.
+    if (!can_turn || turnTowards(geometry_, *in.pose, *face_, max_turn_rate_, 0.3, turn_tolerance_, cmd)) {
+      // Looked into, or no room to turn here (a second visit would find none either). Told
+      // nothing, the planner sent the robot back whenever it was far again: in a team mission
+      // both robots drove between a pocket and a frontier 4 m off for their last 2 minutes.
+      if (in.planner) in.planner->goalViewed(goal_);
+      return finish(in, cmd);
+    }
+    return Status::kRunning;
+  }
   double lx = 0.0, ly = 0.0;
   follower_.carrot(*in.pose, lookahead_, &lx, &ly);
   if (phase_ == Phase::kTurning) {

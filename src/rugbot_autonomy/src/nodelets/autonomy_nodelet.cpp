@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -98,6 +99,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
 
   /** PlanFeedback: a goal the Motion Planner could not reach (called inside a cycle). */
   void goalFailed(const Pose2D& goal_in_odom) override;
+  /** PlanFeedback: a view goal the robot has looked into its pocket from (inside a cycle). */
+  void goalViewed(const Pose2D& goal_in_odom) override;
 
  private:
   void onInit() override;
@@ -160,6 +163,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   double map_wall_radius_ = 2.5;
   std::vector<std::string> teammate_frames_;  ///< other robots' base frames, for the guard and planner
   std::vector<Pose2D> teammate_trail_;        ///< where they have been (odom frame), 0.5 m apart; planner thread
+  std::optional<Pose2D> logged_goal_;         ///< the last goal logged (map frame); planner thread
   std::vector<ros::Subscriber> teammate_map_subs_;
   std::vector<double> search_area_;  ///< [min_x, min_y, max_x, max_y] in search_area_frame_, or empty
   std::string search_area_frame_;    ///< default: the map's frame
@@ -222,6 +226,7 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("planner/outside_area_cost", planner_params_.outside_area_cost, planner_params_.outside_area_cost);
   pnh.param("planner/turn_cost", planner_params_.turn_cost, planner_params_.turn_cost);
   pnh.param("planner/turn_clearance", planner_params_.turn_clearance, planner_params_.turn_clearance);
+  pnh.param("planner/view_range", planner_params_.view_range, planner_params_.view_range);
   pnh.param("search/enabled", search_, search_);
   pnh.param("search/range", search_params_.range, search_params_.range);
   pnh.param("search/fov", search_params_.fov, search_params_.fov);
@@ -247,6 +252,7 @@ void AutonomyNodelet::readParameters(const ros::NodeHandle& pnh, std::string* de
   pnh.param("guard/depth_horizontal_fov", depth_view_.horizontal_fov, depth_view_.horizontal_fov);
   pnh.param("guard/depth_vertical_fov", depth_view_.vertical_fov, depth_view_.vertical_fov);
   pnh.param("guard/depth_min_range", depth_view_.min_range, depth_view_.min_range);
+  pnh.param("guard/depth_hold", guard_params_.depth_hold, guard_params_.depth_hold);
   pnh.param("guard/obstacle_min_height", steep_params_.min_height, steep_params_.min_height);
   pnh.param("guard/obstacle_max_height", steep_params_.max_height, steep_params_.max_height);
   pnh.param("guard/obstacle_min_rise", steep_params_.min_rise, steep_params_.min_rise);
@@ -595,12 +601,15 @@ void AutonomyNodelet::plannerLoop() {
           NODELET_INFO("autonomy: the cameras have looked at all of the map the robot can reach (%zu of %ld "
                        "free cells); searching it again", coverage_->cells(), static_cast<long>(free));
           coverage_->clear();
+          std::lock_guard<std::mutex> lock(planner_mutex_);
+          planner_->forgetLooks();
         }
       }
       Plan plan;
       plan.valid = fp.found;
       plan.stamp = ros::Time::now().toSec();
       plan.goal = odom_from_map.apply(fp.goal);
+      if (fp.face) plan.face = normalizeAngle(odom_from_map.yaw + *fp.face);
       nav_msgs::Path path;
       path.header.stamp = ros::Time::now();
       path.header.frame_id = odom_frame_;
@@ -616,6 +625,18 @@ void AutonomyNodelet::plannerLoop() {
       if (!fp.found)
         NODELET_INFO_THROTTLE(10.0, "autonomy: no frontier to explore (%d reachable, %d blacklisted)",
                               fp.frontiers, fp.blacklisted);
+      // A goal a metre or more from the last one logged is a new goal: the log tells what the
+      // search went for, and when.
+      if (fp.found && (!logged_goal_ || std::hypot(fp.goal.x - logged_goal_->x, fp.goal.y - logged_goal_->y) > 1.0)) {
+        if (fp.face)
+          NODELET_INFO("autonomy: goal (%.2f, %.2f) in %s, cost %.1f: a view into a pocket no path reaches, facing "
+                       "%.0f deg",
+                       fp.goal.x, fp.goal.y, map->header.frame_id.c_str(), fp.cost, *fp.face * 180.0 / M_PI);
+        else
+          NODELET_INFO("autonomy: goal (%.2f, %.2f) in %s, cost %.1f: a frontier", fp.goal.x, fp.goal.y,
+                       map->header.frame_id.c_str(), fp.cost);
+        logged_goal_ = fp.goal;
+      }
       path_pub_.publish(path);
       std::lock_guard<std::mutex> lock(mutex_);
       plan_ = std::move(plan);
@@ -630,6 +651,15 @@ void AutonomyNodelet::goalFailed(const Pose2D& goal_in_odom) {
   planner_->blacklist(odom_from_map_.inverse().apply(goal_in_odom), ros::Time::now().toSec());
   NODELET_INFO("autonomy: frontier at (%.2f, %.2f) could not be reached; not chosen for %.0f s", goal_in_odom.x,
                goal_in_odom.y, planner_params_.blacklist_time);
+}
+
+void AutonomyNodelet::goalViewed(const Pose2D& goal_in_odom) {
+  std::lock_guard<std::mutex> lock(planner_mutex_);
+  const Pose2D view = odom_from_map_.inverse().apply(goal_in_odom);
+  planner_->lookedFrom(view);
+  NODELET_INFO("autonomy: looked into a pocket from (%.2f, %.2f) in the map; not a goal again until the search "
+               "starts over (%zu looks)",
+               view.x, view.y, planner_->looks());
 }
 
 void AutonomyNodelet::teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
