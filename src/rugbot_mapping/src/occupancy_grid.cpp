@@ -126,11 +126,14 @@ void OccupancyGrid::save(const std::string& base) const {
       const double prob = 1.0 - 1.0 / (1.0 + std::exp(log_odds_[k]));
       p.put(static_cast<char>(!known_[k] ? 205 : (prob > 0.65 ? 0 : (prob < 0.25 ? 254 : 205))));
     }
+  // map_server reads a pixel as occupied above occupied_thresh and free below free_thresh, with
+  // p = (255 - pixel) / 255: unknown's 205 is p = 0.196, so free_thresh is map_saver's 0.196 (at
+  // 0.25, map_server read every unknown cell as free).
   std::ofstream y(yaml);
   if (!y) throw std::runtime_error("cannot write " + yaml);
   const std::string name = pgm.substr(pgm.find_last_of('/') + 1);
   y << "image: " << name << "\nresolution: " << params_.resolution << "\norigin: [" << origin_x_ << ", " << origin_y_
-    << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n";
+    << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
   if (!p || !y) throw std::runtime_error("writing " + base + ".{pgm,yaml} failed");
 }
 

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
 #include <random>
 
 #include "rugbot_mapping/icp_matcher.h"
@@ -82,6 +84,20 @@ TEST(OccupancyGrid, SavedMapsLoadBack) {
   EXPECT_LT(l.probability(0.5, -0.5), 0.4);   // free inside
   EXPECT_DOUBLE_EQ(l.probability(5.0, 5.0), 0.5);
   EXPECT_THROW(OccupancyGrid::load(base + ".missing.yaml"), std::runtime_error);
+  // map_server's reading of the pixels by the YAML's thresholds: occupied 0, free 254, unknown 205.
+  std::ifstream yaml(base + ".yaml");
+  double occupied = -1.0, free = -1.0;
+  for (std::string line; std::getline(yaml, line);) {
+    if (line.rfind("occupied_thresh:", 0) == 0) occupied = std::stod(line.substr(16));
+    if (line.rfind("free_thresh:", 0) == 0) free = std::stod(line.substr(12));
+  }
+  auto read = [&](int pixel) {
+    const double p = (255.0 - pixel) / 255.0;
+    return p > occupied ? 100 : (p < free ? 0 : -1);
+  };
+  EXPECT_EQ(read(0), 100);
+  EXPECT_EQ(read(254), 0);
+  EXPECT_EQ(read(205), -1) << "unknown stays unknown, free_thresh " << free;
 }
 
 TEST(ScanMatcher, RecoversKnownOffsetsInARoom) {
