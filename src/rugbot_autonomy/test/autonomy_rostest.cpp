@@ -96,7 +96,9 @@ TEST_F(AutonomyTest, OperatorStartsStopsAndTeleopTakesOver) {
     std::lock_guard<std::mutex> lock(mutex_);
     ASSERT_EQ(trace_.behaviours.size(), trace_.suitability.size());
     for (std::size_t i = 0; i < trace_.behaviours.size(); ++i)
-      if (trace_.behaviours[i] == "obstacle_avoidance") EXPECT_FLOAT_EQ(trace_.suitability[i], 0.5f * 1.0f * 0.5f);
+      if (trace_.behaviours[i] == "obstacle_avoidance") {
+        EXPECT_FLOAT_EQ(trace_.suitability[i], 0.5f * 1.0f * 0.5f);
+      }
     EXPECT_FLOAT_EQ(trace_.left, static_cast<float>(1.75 * 0.6 - 1.25 * 0.6));
     EXPECT_NE(std::find(trace_.flags_set.begin(), trace_.flags_set.end(), "obstacle"), trace_.flags_set.end());
   }
