@@ -169,7 +169,10 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   std::string search_area_frame_;    ///< default: the map's frame
   std::map<std::string, nav_msgs::OccupancyGrid::ConstPtr> teammate_maps_;  ///< by topic, under planner_mutex_
 
-  // Processing state, guarded by mutex_ (the manager may run callbacks on several threads)
+  // Processing state, guarded by mutex_ for the planner thread. The callbacks (sensors, services,
+  // teleop, the watchdog) are all on the nodelet's single-threaded queue, which runs one at a time:
+  // a stop or a take-over comes before a cycle or after it, never between its decision and its
+  // command. Moved to getMTNodeHandle(), they would need the command published under the lock.
   std::mutex mutex_;
   pluginlib::ClassLoader<Behaviour> loader_;
   std::vector<boost::shared_ptr<Behaviour>> behaviours_;
