@@ -196,18 +196,22 @@ class Scenario(unittest.TestCase):
         self.wait_for(self._driving_locked, "the autonomy driving", 30)
         t_stop = self.now()
         self.assertTrue(self.stop().success)
+        t_stopped = self.now()
         self.wait_for(lambda: self.cmds[-1][0] >= t_stop and self.cmds[-1][1].left == 0.0, "a zero command", cycle + 0.05)
         self.wait_for(lambda: self.state.mode == AutonomyState.STOPPED, "mode STOPPED", cycle + 0.05)
         self.sim_sleep(1.0)
-        # Nothing follows the stop's zero but zeros: the last command is a zero. Judged by order (one
-        # connection keeps it), not by arrival time: the nodelet runs the stop and its cycles one at a
-        # time, but a cycle's drive command sent before the stop reached it once came in here 0.1
-        # sim-s after t_stop (the service call and this node's callbacks lag on two busy cores).
+        # Judged by order (one connection keeps it), not by arrival time alone: the nodelet runs the
+        # stop and its cycles one at a time, but a cycle's drive command sent before the stop reached
+        # it once came in here 0.1 sim-s after t_stop (the service call and this node's callbacks lag
+        # on two busy cores). So: nothing drives after the stop's zero (the last command is a zero),
+        # and a stopped autonomy sends nothing at all once what it sent before the stop is in.
         with self.lock:
             after = [(t - t_stop, c) for t, c in self.cmds if t >= t_stop]
+        shown = ", ".join("(%.3f, %.2f, %.2f)" % (t, c.left, c.right) for t, c in after[-8:])
         self.assertFalse(after[-1][1].left != 0.0 or after[-1][1].right != 0.0,
-                         "a stopped autonomy sent commands: after the stop (s, left, right) " +
-                         ", ".join("(%.3f, %.2f, %.2f)" % (t, c.left, c.right) for t, c in after[-8:]))
+                         "a stopped autonomy sent commands: after the stop (s, left, right) " + shown)
+        self.assertLess(after[-1][0], t_stopped - t_stop + 0.5,
+                        "a stopped autonomy sent commands 0.5 s after the stop: (s, left, right) " + shown)
         # Teleop: takes over at once, autonomy does not come back by itself.
         self.run_autonomy()
         self.wait_for(lambda: self.trace.winner != "" and self.cmds[-1][0] > self.now() - 0.2, "autonomy commands", 10)
