@@ -5,10 +5,10 @@ import numpy as np
 import rospy
 
 
-def check_screenshot(test, path):
+def check_screenshot(test, path, min_free=0.10):
     """A mission's final rviz picture (top-down: rviz/mission.rviz, or two_robots.rviz for a team)
-    shows the map and a victim with its number: the map's grey free cells (at least 0.10 of the
-    picture) and black walls (at least 0.01), a confirmed victim's yellow sphere, and its white
+    shows the map and a victim with its number: the map's grey free cells (at least `min_free` of
+    the picture) and black walls (at least 0.01), a confirmed victim's yellow sphere, and its white
     label beside it."""
     from PIL import Image
     test.assertTrue(os.path.exists(path), "no final screenshot at " + path)
@@ -21,7 +21,7 @@ def check_screenshot(test, path):
     white = (r > 225) & (g > 225) & (b > 180)  # the label, blended a little with the sphere
     rospy.loginfo("screenshot: free %.3f, walls %.3f, yellow %d px, white %d px", free.mean(), wall.mean(),
                   yellow.sum(), white.sum())
-    test.assertGreater(free.mean(), 0.10, "the map's free cells")
+    test.assertGreater(free.mean(), min_free, "the map's free cells")
     test.assertGreater(wall.mean(), 0.01, "the map's walls")
     test.assertGreater(yellow.sum(), 40, "a confirmed victim's sphere")
     # A label: white pixels within 25 px of yellow ones.

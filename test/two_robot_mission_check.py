@@ -33,6 +33,16 @@ def merged_twice(cards, robots=("robot1", "robot2"), radius=1.0):
     return twice
 
 
+def mapped_share(picture, coverage, reachable_m2, rviz=os.path.join(ROOT, "rviz", "two_robots.rviz")):
+    """The share of the team's picture that `coverage` of `reachable_m2` fills, drawn at the rviz
+    config's top-down Scale [px a metre]."""
+    from PIL import Image
+    with open(rviz) as f:
+        scale = yaml.safe_load(f)["Visualization Manager"]["Views"]["Current"]["Scale"]
+    width, height = Image.open(picture).size
+    return coverage * reachable_m2 * scale ** 2 / float(width * height)
+
+
 class TwoRobotMissionTest(unittest.TestCase):
     def test_team_finds_more_than_either_robot_alone(self):
         out = rospy.get_param("~out")
@@ -62,9 +72,15 @@ class TwoRobotMissionTest(unittest.TestCase):
             self.assertEqual(c["collisions"], 0, k)
         self.assertGreater(team["coverage"]["team"], max(cards["robot1_alone"]["coverage"]["final"],
                                                          cards["robot2_alone"]["coverage"]["final"]))
-        # rviz/two_robots.rviz draws the 48 m site at 30 px a metre in a wide picture (1520 x 643):
-        # the team maps 69-77 % of it in 300 s, free 0.17 and walls 0.017 of the picture.
-        check_screenshot(self, os.path.join(out, "team", "screenshots", "team.png"))
+        # The picture shows what the team mapped. rviz/two_robots.rviz draws the 48 m site top-down
+        # at its Scale (30 px a metre) in a wide picture (1520 x 643), so the maps' free floor
+        # covers about the team's coverage of the reachable area: a team that covered 40 % drew
+        # 0.096 of the picture, 1.04 times that. A fixed 0.10 had failed that run, its maps
+        # plainly drawn. Three quarters of it must show: a robot's map left out fails.
+        picture = os.path.join(out, "team", "screenshots", "team.png")
+        self.assertTrue(os.path.exists(picture), "no team picture at " + picture)
+        check_screenshot(self, picture, min_free=0.75 * mapped_share(picture, team["coverage"]["team"],
+                                                                     cards["robot1"]["coverage"]["reachable_area_m2"]))
 
 
 if __name__ == "__main__":
