@@ -79,6 +79,9 @@ class Mission:
         self.lock = threading.Lock()
         self.truth = self.state = self.trace = self.map_msg = self.sim_victims = self.victims = None
         self.log = None
+        # Whether the callbacks add to the log: from the start to the end of the mission, not while
+        # finish() writes it out (a path still growing then had failed its plot: x and y of two lengths).
+        self.recording = False
         self._prev_trace = None
         self._shot = None  # the screenshot running in the background: (thread, path)
         self.shots = []
@@ -105,7 +108,7 @@ class Mission:
     def _on_truth(self, m):
         with self.lock:
             self.truth = m
-            if self.log is not None:
+            if self.recording:
                 p = m.pose.pose.position
                 t = m.header.stamp.to_sec()
                 if not self.log.path or t - self.log.path[-1][0] >= 0.1:
@@ -113,7 +116,7 @@ class Mission:
 
     def _on_event(self, m):
         with self.lock:
-            if self.log is not None:
+            if self.recording:
                 p = self.truth.pose.pose.position if self.truth else None
                 self.log.events.append((m.header.stamp.to_sec(), EVENT_KINDS.get(m.type, "event %d" % m.type), m.what,
                                         p.x if p else float("nan"), p.y if p else float("nan")))
@@ -122,7 +125,7 @@ class Mission:
         with self.lock:
             self.trace = m
             t = m.header.stamp.to_sec()
-            if self.log is not None and self._prev_trace is not None and m.mode != AutonomyState.STOPPED:
+            if self.recording and self._prev_trace is not None and m.mode != AutonomyState.STOPPED:
                 dt = min(max(t - self._prev_trace, 0.0), 0.5)
                 name = m.winner or "(stopped)"
                 self.log.behaviour_time[name] = self.log.behaviour_time.get(name, 0.0) + dt
@@ -248,6 +251,7 @@ class Mission:
         confirm = rospy.ServiceProxy(self.ns + "victims/confirm", ConfirmVictim)
         with self.lock:
             self.log = log
+            self.recording = True
         log.t_start = self.now()
         if not start_srv().success:
             raise MissionError("autonomy/start refused")
@@ -331,6 +335,8 @@ class Mission:
 
     def finish(self):
         """Saves the maps, the last screenshot and the scorecard into the mission folder."""
+        with self.lock:
+            self.recording = False
         log = self._log_with_reports()
         for srv, path in ((self.ns + "slam/save", self.out), (self.ns + "octomap/save", os.path.join(self.out, "octomap.bt"))):
             try:
