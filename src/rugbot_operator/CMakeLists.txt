@@ -28,7 +28,9 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 # rviz plugins: the screenshot display and the operator panel (a Q_OBJECT: moc).
 set(CMAKE_AUTOMOC ON)
 add_library(${PROJECT_NAME}_rviz src/rviz/screenshot_display.cpp src/rviz/operator_panel.cpp src/rviz/operator_panel.h)
-target_include_directories(${PROJECT_NAME}_rviz PRIVATE include ${catkin_INCLUDE_DIRS})
+target_include_directories(${PROJECT_NAME}_rviz PRIVATE include)
+# SYSTEM: OGRE's headers (under rviz's) warn at -Wextra; the warnings are not this package's.
+target_include_directories(${PROJECT_NAME}_rviz SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_rviz ${PROJECT_NAME}_core ${catkin_LIBRARIES} Qt5::Widgets)
 add_dependencies(${PROJECT_NAME}_rviz ${catkin_EXPORTED_TARGETS})
 

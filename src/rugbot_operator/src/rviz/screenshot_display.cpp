@@ -14,7 +14,9 @@
 
 #include <map>
 
+#include <OgreCamera.h>
 #include <OgreRenderWindow.h>
+#include <OgreViewport.h>
 #include <QImage>
 #include <QPainter>
 #include <QWidget>
@@ -27,6 +29,8 @@
 #include <rviz/properties/status_property.h>
 #include <topic_tools/shape_shifter.h>
 #include <rviz/render_panel.h>
+#include <rviz/view_controller.h>
+#include <rviz/view_manager.h>
 #include <rviz/visualization_manager.h>
 #include <rviz/window_manager_interface.h>
 
@@ -131,6 +135,29 @@ class ScreenshotDisplay : public rviz::Display {
     s->received = *it->second.received;
   }
 
+  static Ogre::Camera* viewCamera(rviz::VisualizationManager* manager) {
+    rviz::ViewController* view = manager->getViewManager() ? manager->getViewManager()->getCurrent() : nullptr;
+    Ogre::Camera* camera = view ? view->getCamera() : nullptr;
+    return camera && camera->getViewport() ? camera : nullptr;
+  }
+
+  // What the picture is drawn with, in rviz's log: a picture at the wrong scale is told apart
+  // from a wrong scene by the projection (for a top-down view, 2 * Scale / width [1/px]), and
+  // `before` says whether the view had to set it again.
+  static void logCamera(rviz::VisualizationManager* manager, Ogre::RenderWindow* window, const Ogre::Matrix4& before) {
+    Ogre::Camera* camera = viewCamera(manager);
+    if (!camera) return;
+    const Ogre::Matrix4& proj = camera->getProjectionMatrix();
+    const std::string again =
+        before == proj ? "" : " (set again by the view: proj[0][0] was " + std::to_string(before[0][0]) + ")";
+    ROS_INFO("screenshot: view %s, window %ux%u, viewport %dx%d, %s projection%s, proj[0][0] %g, proj[1][1] %g%s",
+             manager->getViewManager()->getCurrent()->getClassId().toStdString().c_str(), window->getWidth(),
+             window->getHeight(), camera->getViewport()->getActualWidth(), camera->getViewport()->getActualHeight(),
+             camera->getProjectionType() == Ogre::PT_ORTHOGRAPHIC ? "orthographic" : "perspective",
+             camera->isCustomProjectionMatrixEnabled() ? " (custom)" : "", proj[0][0], proj[1][1],
+             again.c_str());
+  }
+
   Result capture(const std::string& path, bool whole_window) {
     auto* manager = dynamic_cast<rviz::VisualizationManager*>(context_);
     if (!manager || !manager->getRenderPanel() || !manager->getRenderPanel()->getRenderWindow())
@@ -139,6 +166,13 @@ class ScreenshotDisplay : public rviz::Display {
     const std::string part = path + ".part.png";
     try {
       Ogre::RenderWindow* window = manager->getRenderPanel()->getRenderWindow();
+      // The view sets the camera in its update, after the displays' (this one's among them); a
+      // resize of the 3D view in between (the window still settling) left rviz's render widget's
+      // own orthographic projection, 1 px a metre, and a top-down picture 30 times too small.
+      Ogre::Camera* camera = viewCamera(manager);
+      const Ogre::Matrix4 before = camera ? camera->getProjectionMatrix() : Ogre::Matrix4::ZERO;
+      if (camera) manager->getViewManager()->update(0.f, 0.f);
+      logCamera(manager, window, before);
       window->update();
       window->writeContentsToFile(part);
     } catch (const std::exception& e) {
