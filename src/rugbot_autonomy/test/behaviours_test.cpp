@@ -307,6 +307,36 @@ TEST(BackOff, NeverReversesBeyondTheTrailsStart) {
   EXPECT_NEAR(normalizeAngle(bare.pose.yaw - 100 * kDeg), 0.0, 0.12) << "it turned to the opening";
 }
 
+TEST(BackOff, ComeHereBackingItTurnsInsteadOfBackingOnIntoGroundNoLaserSaw) {
+  // The yellow arena's start corner (a mission rostest's run 14, its odometry replayed through
+  // Trail): forward 0.16 m, backing on a right-hand arc, forward, backing again. The trail that is
+  // left lies ahead of the robot; backing "along" it had gone straight on back, 0.15 m beyond
+  // every pose the body had had, into the west wall the lasers had never seen.
+  BackOffRig r;
+  for (const Pose2D& p : {Pose2D{0.000, 0.000, 0.000}, Pose2D{0.053, 0.000, 0.007}, Pose2D{0.107, 0.001, 0.020},
+                          Pose2D{0.161, 0.002, 0.033}, Pose2D{0.131, 0.047, -0.439}, Pose2D{0.175, 0.073, -0.261},
+                          Pose2D{0.131, 0.105, -0.554}, Pose2D{0.086, 0.137, -0.708}, Pose2D{0.049, 0.175, -0.851}})
+    r.trail.add(p);
+  ASSERT_GT(r.trail.length(), 0.4) << "trail enough for a whole backing";
+  r.pose = Pose2D{0.043, 0.181, -0.765};
+  const Pose2D start = r.pose;
+  TrackCommand c;
+  Status st = r.b.start(r.in, &c);
+  double worst_back = 0.0;  // [m] the farthest behind its start pose the body went
+  for (int n = 0; st == Status::kRunning && n < 300; ++n) {
+    EXPECT_NE(r.b.phase(), BackOff::Phase::kReversing);
+    double ahead, side;
+    toLocal(start, r.pose.x, r.pose.y, &ahead, &side);
+    worst_back = std::max(worst_back, -ahead);
+    drive(c, 0.1, &r.pose);
+    r.trail.add(r.pose);
+    r.in.time += 0.1;
+    st = r.b.step(r.in, &c);
+  }
+  EXPECT_LT(worst_back, 0.02) << "it backed on, off the trail's end";
+  EXPECT_NEAR(normalizeAngle(r.pose.yaw - start.yaw - 100 * kDeg), 0.0, 0.12) << "it turned to the opening";
+}
+
 TEST(BackOff, AsksForHelpAfterRepeatedTriesAndCanBeHaltedAnyCycle) {
   BackOffRig r({{"retries", 2}, {"retry_window", 60.0}});
   for (int i = 0; i < 3; ++i) {

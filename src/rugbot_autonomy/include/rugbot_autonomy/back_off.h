@@ -13,8 +13,8 @@ namespace rugbot_autonomy {
  * `distance` [m] along the trail, into space it has just driven through, matching the heading it
  * had at each point so that the body sweeps the same ground (straight back where the guard refuses
  * the trail's odometry poses), then runs Largest Opening with the direction of the trouble left out.
- * It never reverses beyond the trail's start: behind it lies ground no laser has seen; with no trail
- * it only turns. Bounded: reversing ends after `distance` or `max_time` [s], the turn after its own timeout; a turn that would swing a
+ * It never reverses beyond the trail's start: behind it lies ground no laser has seen; with no trail,
+ * or one that lies ahead (the robot came here backing), it only turns. Bounded: reversing ends after `distance` or `max_time` [s], the turn after its own timeout; a turn that would swing a
  * corner into something reverses another `distance`, up to `max_distance` in all; and the
  * start after 1 + retries starts within `retry_window` [s] stands still and asks the operator for help.
  * Where the guard lets no way back through and the scan's circle or the guard no turn, it turns by

@@ -6,6 +6,7 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rugbot_autonomy {
 
@@ -25,6 +26,26 @@ constexpr double kBoxedRadius = 0.3, kBoxedYaw = 0.35;
 constexpr int kMaxEscapes = 8;
 // [rad] The turn to the opening is checked from poses this far apart (the guard looks further).
 constexpr double kTurnStep = 0.2;
+// [m] How far ahead of base_link the trail's end may lie and still count as beside the robot.
+constexpr double kBesideTrail = 0.05;
+
+// Whether the trail's point `target` [m] along `path` (newest first) lies behind the robot, not in
+// front. Come here backing, the trail is ahead and the backing goes on into ground no laser has
+// seen: in the yellow arena's start corner it put the tail into the west wall, 0.15 m beyond
+// every pose the body had had. Beside the robot (a turn on the spot at the trail's end) it leads
+// behind: retracing turns back first.
+bool leadsBehind(const Pose2D& pose, const std::vector<Pose2D>& path, double target) {
+  double length = 0.0;
+  const Pose2D* end = path.empty() ? nullptr : &path.front();
+  for (std::size_t k = 1; k < path.size() && length < target; ++k) {
+    length += std::hypot(path[k].x - path[k - 1].x, path[k].y - path[k - 1].y);
+    end = &path[k];
+  }
+  if (!end) return false;
+  double ahead = 0.0, side = 0.0;
+  toLocal(pose, end->x, end->y, &ahead, &side);
+  return ahead <= kBesideTrail;
+}
 }  // namespace
 
 double BackOff::defaultFlagPriority(Flag f) const {
@@ -127,7 +148,7 @@ Status BackOff::startReversing(const BehaviourInput& in, TrackCommand* cmd) {
     // The trail is the only ground behind known to be free (the lasers look forward): reversing
     // ends at its start. Beyond it, a wall the laser never saw had stopped the robot.
     target_ = std::min(distance_, length);
-    if (target_ < kMinReverse) return startTurn(in, cmd);
+    if (target_ < kMinReverse || !leadsBehind(*in.pose, path, target_)) return startTurn(in, cmd);
   }
   follower_.setPath(std::move(path));
   return onRunning(in, cmd);
