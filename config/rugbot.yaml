@@ -245,6 +245,8 @@ motion_detector:            # rugbot_victims/motion_detector (webcam, Sec. III-B
   max_gap: 1                # frames without motion a streak survives (turning points)
   horizontal_fov: 1.047     # [rad] of the webcam
   centre_beyond: 0.15       # [m] the depth behind a blob is the body's near side: its centre is this much farther
+  min_coverage: 0.3         # the depth points' density behind a blob against where the SwissRanger sees (about 1
+                            # for a blob in its view); less, and the blob lies mostly outside its view: no place
   frame_rate: 5.0           # [Hz] for victims/motion_still_time
   still_speed: 0.02         # [m/s] below this (and still_turn) the robot stands still
   still_turn: 0.03          # [rad/s]
@@ -257,6 +259,7 @@ thermal_detector:           # rugbot_victims/thermal_detector (Sec. III-D.4)
   decoy_margin: 2           # [px]
   horizontal_fov: 0.785     # [rad] of the thermal camera
   centre_beyond: 0.15       # [m] as motion_detector
+  min_coverage: 0.3         # as motion_detector
 
 co2_monitor:                # rugbot_victims/co2_monitor
   rise: 300.0               # [ppm] above the background that counts as evidence

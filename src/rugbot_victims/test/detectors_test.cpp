@@ -140,10 +140,69 @@ TEST(BlobLocator, TheDepthBehindTheBlobPlacesIt) {
   EXPECT_NEAR(l->position.z(), -0.1, 0.05);
   EXPECT_FALSE(locateBlob(mask, cam, {})) << "nothing measured behind it";
   // The near side's median moved on along the ray by `beyond`: the body's centre.
-  const auto beyond = locateBlob(mask, cam, points, 5, 0.15);
+  LocateParams on;
+  on.beyond = 0.15;
+  const auto beyond = locateBlob(mask, cam, points, on);
   ASSERT_TRUE(beyond);
   EXPECT_NEAR(beyond->position.norm(), l->position.norm() + 0.15f, 1e-4);
   EXPECT_NEAR(beyond->position.normalized().dot(l->position.normalized()), 1.0f, 1e-5);
+}
+
+/**
+ * What a SwissRanger 8 cm right of the camera measures of a wall `range` ahead: its `cols` x
+ * `rows` pixels over 47.5 x 39.6 deg (the simulator's), in the camera's frame.
+ */
+std::vector<Eigen::Vector3f> swissRangerWall(float range, int cols, int rows) {
+  std::vector<Eigen::Vector3f> points;
+  const Eigen::Vector3f origin(0.0f, -0.08f, 0.0f);
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r) {
+      const float az = 0.829f * ((c + 0.5f) / cols - 0.5f), el = 0.691f * ((r + 0.5f) / rows - 0.5f);
+      const Eigen::Vector3f ray(1.0f, std::tan(az), std::tan(el));
+      points.push_back(origin + ray * ((range - origin.x()) / ray.x()));
+    }
+  return points;
+}
+
+TEST(BlobLocator, ABlobMostlyOutsideTheDepthCamerasViewHasNoPlace) {
+  // The webcam sees 60 deg, the SwissRanger 47.5. Mission run 11's pocket victim: a blob at the
+  // webcam's left edge, columns 11-29 of 160, only its right strip in the SwissRanger's view.
+  const Pinhole webcam = Pinhole::fromFov(160, 120, 1.047);
+  const std::vector<Eigen::Vector3f> points = swissRangerWall(1.6f, 176, 144);
+  cv::Mat edge(120, 160, CV_8UC1, cv::Scalar(0)), middle = edge.clone();
+  cv::rectangle(edge, cv::Point(11, 66), cv::Point(29, 117), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(middle, cv::Point(70, 66), cv::Point(88, 117), cv::Scalar(255), cv::FILLED);
+  LocateParams any, strict;
+  strict.min_coverage = 0.3;
+  const auto placed = locateBlob(edge, webcam, points, any);
+  ASSERT_TRUE(placed) << "min_coverage 0: placed on the few points it has";
+  EXPECT_LT(placed->coverage, 0.2);
+  EXPECT_GE(placed->support, 5);
+  EXPECT_FALSE(locateBlob(edge, webcam, points, strict));
+  const auto seen = locateBlob(middle, webcam, points, strict);
+  ASSERT_TRUE(seen) << "a blob in the depth camera's view";
+  EXPECT_NEAR(seen->coverage, 1.0, 0.15);
+  EXPECT_NEAR(seen->position.x(), 1.6, 1e-3);
+  // A coarser cloud (the replay bag's SwissRanger at a quarter of its pixels) is judged alike.
+  const auto coarse = locateBlob(middle, webcam, swissRangerWall(1.6f, 88, 72), strict);
+  ASSERT_TRUE(coarse);
+  EXPECT_NEAR(coarse->coverage, 1.0, 0.15);
+  EXPECT_FALSE(locateBlob(edge, webcam, swissRangerWall(1.6f, 88, 72), strict));
+}
+
+TEST(BlobLocator, BadParametersAreRefused) {
+  EXPECT_NO_THROW(LocateParams().validate());
+  for (double coverage : {-0.1, 1.5, 0.0 / 0.0}) {
+    LocateParams bad;
+    bad.min_coverage = coverage;
+    EXPECT_THROW(bad.validate(), std::invalid_argument) << coverage;
+  }
+  LocateParams bad;
+  bad.min_support = 0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+  bad = LocateParams();
+  bad.beyond = -0.1;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 
 TEST(Co2Monitor, ARiseAboveTheBackgroundIsEvidenceAndTheBackgroundClimbsSlowly) {

@@ -25,17 +25,34 @@ struct Pinhole {
 struct Location {
   Eigen::Vector3f position = Eigen::Vector3f::Zero();  ///< in the camera's frame [m]
   int support = 0;                                     ///< depth points inside the blob
+  /// The depth points' density behind the blob against their density where the depth camera sees
+  /// in the image (the box of their pixels): about 1 for a blob wholly in its view.
+  double coverage = 0.0;
+};
+
+/** @brief How a blob's depth points become its place. */
+struct LocateParams {
+  int min_support = 5;  ///< depth points the blob needs behind it; fewer, and it has no place
+  /// The coverage a blob needs. The webcam sees 60 deg,
+  /// the SwissRanger beside it 47.5: a blob at the webcam's edge lies mostly outside the depth
+  /// camera's view, and the few points it has behind it are of what the depth camera sees past
+  /// the body (mission run 11 placed a head seen behind a wall's end on the corner 0.9 m behind
+  /// it, at a coverage of 0.04). 0: any.
+  double min_coverage = 0.0;
+  /// [m] The points are the body's near side; its centre lies about half a body's thickness
+  /// farther, so the place is moved this much on along the ray (a victim seen head-first through a
+  /// gap was placed on its head, 0.35-0.5 m from its centre).
+  double beyond = 0.0;
+  void validate() const;
 };
 
 /**
  * Locates an image blob in 3D from a depth cloud already in the camera's frame (the SwissRanger
  * cloud moved there with tf): the per-axis median of the points that project into the blob's
- * mask (which may be a reduction of the camera's image). Needs at least `min_support` of them; a blob nothing was measured behind has no place.
- * Those points are the body's near side; its centre lies about half a body's thickness farther,
- * so the result is moved `beyond` [m] further along the ray from the camera (a victim seen
- * head-first through a gap was placed on its head, 0.35-0.5 m from its centre).
+ * mask (which may be a reduction of the camera's image), moved on by `beyond`. A blob with too
+ * few points behind it, or too few of its pixels covered by them, has no place.
  */
 std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,
-                                   int min_support = 5, double beyond = 0.0);
+                                   const LocateParams& params = LocateParams());
 
 }  // namespace rugbot_victims

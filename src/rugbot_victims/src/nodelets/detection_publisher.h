@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <memory>
@@ -33,18 +34,32 @@ struct DepthSource {
   ros::Subscriber sub;
 };
 
+/** The detectors' shared locating parameters, `centre_beyond` and `min_coverage`, from `pnh`; not validated. */
+inline LocateParams locateParams(const ros::NodeHandle& pnh) {
+  LocateParams p;
+  p.beyond = 0.15;
+  p.min_coverage = 0.3;
+  pnh.param("centre_beyond", p.beyond, p.beyond);
+  pnh.param("min_coverage", p.min_coverage, p.min_coverage);
+  return p;
+}
+
 /**
  * @brief Locates `blob` from the depth cloud in the image's frame and publishes the detection;
- * false with `why` when it has no place (no cloud, nothing measured behind it).
+ * false with `why` when it has no place (no cloud, too little measured behind it).
  */
 inline bool publishLocated(const ros::Publisher& pub, const DepthCloud& depth, double max_cloud_age,
                            const sensor_msgs::ImageConstPtr& image, const Pinhole& camera, const Blob& blob,
-                           uint8_t source, float confidence, float temperature, double beyond, std::string* why) {
+                           uint8_t source, float confidence, float temperature, const LocateParams& locate,
+                           std::string* why) {
   std::vector<Eigen::Vector3f> points;
   if (!depth.pointsIn(image->header.frame_id, image->header.stamp, max_cloud_age, &points, why)) return false;
-  const auto where = locateBlob(blob.mask, camera, points, 5, beyond);
+  const auto where = locateBlob(blob.mask, camera, points, locate);
   if (!where) {
-    *why = "no depth behind the blob";
+    char text[160];
+    std::snprintf(text, sizeof text, "fewer than %d depth points behind the blob, or their coverage under %.2f (the blob lies "
+                  "mostly outside the depth camera's view)", locate.min_support, locate.min_coverage);
+    *why = text;
     return false;
   }
   rugbot_msgs::VictimDetection d;

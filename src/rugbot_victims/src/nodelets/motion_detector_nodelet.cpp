@@ -26,7 +26,7 @@ class MotionDetectorNodelet : public nodelet::Nodelet {
   double horizontal_fov_ = 1.047;  // [rad] of the webcam (the simulator's; a CameraInfo would be better)
   double still_speed_ = 0.02, still_turn_ = 0.03;  // [m/s], [rad/s] below these the robot stands
   double max_cloud_age_ = 0.3;  // [s]
-  double centre_beyond_ = 0.15;  // [m] from the body's near side to its centre (locateBlob)
+  LocateParams locate_;  // where a blob is, from the depth behind it
   float confidence_ = 0.7f;
   ros::Subscriber image_sub_, odom_sub_;
   ros::Publisher detection_pub_, still_time_pub_;
@@ -39,7 +39,7 @@ class MotionDetectorNodelet : public nodelet::Nodelet {
 void MotionDetectorNodelet::onInit() {
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
-  pnh.param("centre_beyond", centre_beyond_, centre_beyond_);
+  locate_ = locateParams(pnh);
   MotionParams p;
   double rate = 5.0;
   pnh.param("work_width", p.work_width, p.work_width);
@@ -56,6 +56,7 @@ void MotionDetectorNodelet::onInit() {
   pnh.param("frame_rate", rate, rate);
   try {
     detector_ = std::make_unique<MotionDetector>(p);
+    locate_.validate();
     if (!(horizontal_fov_ > 0.0 && horizontal_fov_ < M_PI)) throw std::invalid_argument("horizontal_fov must be in (0, pi)");
     if (!(rate > 0.0)) throw std::invalid_argument("frame_rate must be > 0");
   } catch (const std::exception& e) {
@@ -103,7 +104,7 @@ void MotionDetectorNodelet::imageCb(const sensor_msgs::ImageConstPtr& msg) {
   std::string why;
   const Pinhole camera = Pinhole::fromFov(static_cast<int>(msg->width), static_cast<int>(msg->height), horizontal_fov_);
   if (!publishLocated(detection_pub_, depth_->depth, max_cloud_age_, msg, camera, r.victim_blob,
-                      rugbot_msgs::VictimDetection::MOTION, confidence_, NAN, centre_beyond_, &why))
+                      rugbot_msgs::VictimDetection::MOTION, confidence_, NAN, locate_, &why))
     NODELET_WARN_THROTTLE(5.0, "motion_detector: motion seen but not placed: %s", why.c_str());
 }
 

@@ -20,7 +20,7 @@ class ThermalDetectorNodelet : public nodelet::Nodelet {
 
   double horizontal_fov_ = 0.785;  // [rad] of the thermal camera
   double max_cloud_age_ = 0.3;     // [s]
-  double centre_beyond_ = 0.15;  // [m] from the body's near side to its centre (locateBlob)
+  LocateParams locate_;  // where a blob is, from the depth behind it
   float confidence_ = 0.8f;
   ros::Subscriber image_sub_;
   ros::Publisher detection_pub_;
@@ -31,7 +31,7 @@ class ThermalDetectorNodelet : public nodelet::Nodelet {
 void ThermalDetectorNodelet::onInit() {
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
-  pnh.param("centre_beyond", centre_beyond_, centre_beyond_);
+  locate_ = locateParams(pnh);
   ThermalParams p;
   pnh.param("min_temperature", p.min_temperature, p.min_temperature);
   pnh.param("max_temperature", p.max_temperature, p.max_temperature);
@@ -41,6 +41,7 @@ void ThermalDetectorNodelet::onInit() {
   pnh.param("horizontal_fov", horizontal_fov_, horizontal_fov_);
   try {
     detector_ = std::make_unique<ThermalDetector>(p);
+    locate_.validate();
     if (!(horizontal_fov_ > 0.0 && horizontal_fov_ < M_PI)) throw std::invalid_argument("horizontal_fov must be in (0, pi)");
   } catch (const std::exception& e) {
     NODELET_FATAL("thermal_detector: bad parameter in %s: %s", pnh.getNamespace().c_str(), e.what());
@@ -70,7 +71,7 @@ void ThermalDetectorNodelet::imageCb(const sensor_msgs::ImageConstPtr& msg) {
   for (const Blob& b : blobs) {
     std::string why;
     if (!publishLocated(detection_pub_, depth_->depth, max_cloud_age_, msg, camera, b, rugbot_msgs::VictimDetection::THERMAL,
-                        confidence_, static_cast<float>(b.temperature), centre_beyond_, &why))
+                        confidence_, static_cast<float>(b.temperature), locate_, &why))
       NODELET_WARN_THROTTLE(5.0, "thermal_detector: a warm blob (%.1f deg C) not placed: %s", b.temperature, why.c_str());
   }
 }
