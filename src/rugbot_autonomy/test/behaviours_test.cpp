@@ -337,34 +337,6 @@ TEST(BackOff, ComeHereBackingItTurnsInsteadOfBackingOnIntoGroundNoLaserSaw) {
   EXPECT_NEAR(normalizeAngle(r.pose.yaw - start.yaw - 100 * kDeg), 0.0, 0.12) << "it turned to the opening";
 }
 
-TEST(BackOff, AStartWithNothingToDoIsNoTryAndAsksOnlyOnceTheWindowIsOver) {
-  // Come there backing, between walls 0.3 m off on every side but ahead: no way back (the trail
-  // lies ahead), no turn clear of them. Its run declines in its first cycle, and Stuck brings Back
-  // Off back in the next; counted as tries, those starts asked the operator every 2.5 s of a
-  // mission, 36 times in 90 s.
-  BackOffRig r;
-  r.scan = scanOf([](double a) { return std::abs(a) < 20 * kDeg ? 4.0f : 0.3f; });
-  for (int k = 0; k <= 10; ++k) r.trail.add(Pose2D{0.5 - 0.05 * k, 0.0, 0.0});
-  r.pose = Pose2D{0.0, 0.0, 0.0};
-  TrackCommand c;
-  for (int cycle = 0; cycle < 300; ++cycle, r.in.time += 0.1) {  // 30 s at 10 Hz, the window
-    ASSERT_EQ(r.b.start(r.in, &c), Status::kDeclined) << "cycle " << cycle;
-    EXPECT_EQ(c.left, 0.0);
-    EXPECT_EQ(c.right, 0.0);
-    ASSERT_TRUE(r.b.helpRequest().empty()) << "cycle " << cycle;
-  }
-  // Still there once the window is over: forward did not get it out either.
-  r.in.time += 0.5;
-  EXPECT_EQ(r.b.start(r.in, &c), Status::kFinished);
-  EXPECT_NE(r.b.helpRequest().find("needs the operator"), std::string::npos);
-  // Driven off by the others, it has something to do again elsewhere: back along a fresh trail.
-  BackOffRig moved;
-  for (int k = 0; k <= 10; ++k) moved.trail.add(Pose2D{-0.5 + 0.05 * k, 0.0, 0.0});
-  moved.pose = Pose2D{0.0, 0.0, 0.0};
-  EXPECT_EQ(moved.b.start(moved.in, &c), Status::kRunning);
-  EXPECT_LT(c.left + c.right, 0.0) << "backing";
-}
-
 TEST(BackOff, AsksForHelpAfterRepeatedTriesAndCanBeHaltedAnyCycle) {
   BackOffRig r({{"retries", 2}, {"retry_window", 60.0}});
   for (int i = 0; i < 3; ++i) {

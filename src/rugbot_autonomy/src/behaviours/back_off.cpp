@@ -107,28 +107,20 @@ Status BackOff::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   // Still where it was boxed in when the window is over: forward did not get it out either.
   boxed_again_ = where_boxed;
   boxed_ = false;
-  trouble_bearing_ = troubleBearing(*in.situation);
-  reversed_ = 0.0;
-  by_guard_ = false;
-  escapes_ = 0;
-  const Status s = startReversing(in, cmd);
-  // Only a start that moves counts as a try. One with nothing to do (come there backing, facing
-  // the opening already) declines in this cycle, and Stuck brings it back in the next: counted,
-  // such starts asked the operator every 2.5 s, 36 times in 90 s of a mission. Such a place is
-  // where it was boxed in: forward is the way out, and still there after the window, the operator.
-  if (s == Status::kDeclined && !boxed_ && in.pose) return boxedIn(in, cmd);
-  if (s != Status::kRunning) return s;
   while (!starts_.empty() && in.time - starts_.front() > retry_window_) starts_.pop_front();
   starts_.push_back(in.time);
   if (static_cast<int>(starts_.size()) > retries_ + 1) {
     requestHelp("Back Off started " + std::to_string(starts_.size()) + " times within " +
                 std::to_string(static_cast<int>(retry_window_)) + " s: the robot needs the operator");
     starts_.clear();  // a restart by the operator begins afresh
-    *cmd = TrackCommand{};
     phase_ = Phase::kIdle;
     return Status::kFinished;
   }
-  return s;
+  trouble_bearing_ = troubleBearing(*in.situation);
+  reversed_ = 0.0;
+  by_guard_ = false;
+  escapes_ = 0;
+  return startReversing(in, cmd);
 }
 
 Status BackOff::startReversing(const BehaviourInput& in, TrackCommand* cmd) {
@@ -205,7 +197,7 @@ Status BackOff::boxedIn(const BehaviourInput& in, TrackCommand* cmd) {
   phase_ = Phase::kIdle;
   if (boxed_again_) {
     requestHelp("boxed in for " + std::to_string(static_cast<int>(retry_window_)) +
-                " s, neither a way back nor a turn to make: the robot needs the operator");
+                " s, neither a way back nor a turn is free: the robot needs the operator");
     boxed_again_ = false;
     return Status::kFinished;
   }
