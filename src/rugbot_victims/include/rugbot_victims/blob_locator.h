@@ -33,11 +33,10 @@ struct Location {
 /** @brief How a blob's depth points become its place. */
 struct LocateParams {
   int min_support = 5;  ///< depth points the blob needs behind it; fewer, and it has no place
-  /// The coverage a blob needs. The webcam sees 60 deg,
-  /// the SwissRanger beside it 47.5: a blob at the webcam's edge lies mostly outside the depth
-  /// camera's view, and the few points it has behind it are of what the depth camera sees past
-  /// the body (mission run 11 placed a head seen behind a wall's end on the corner 0.9 m behind
-  /// it, at a coverage of 0.04). 0: any.
+  /// The coverage a blob needs. The webcam sees 60 deg, the SwissRanger beside it 47.5: a blob at
+  /// the webcam's edge lies mostly outside the depth camera's view, and the few points it has
+  /// behind it are of what the depth camera sees past the body (mission run 11 placed a head seen
+  /// beside a wall's end on the corner 0.8 m behind it, at a coverage of 0.04). 0: any.
   double min_coverage = 0.0;
   /// [m] The points are the body's near side; its centre lies about half a body's thickness
   /// farther, so the place is moved this much on along the ray (a victim seen head-first through a
@@ -49,8 +48,8 @@ struct LocateParams {
 /**
  * Locates an image blob in 3D from a depth cloud already in the camera's frame (the SwissRanger
  * cloud moved there with tf): the per-axis median of the points that project into the blob's
- * mask (which may be a reduction of the camera's image), moved on by `beyond`. A blob with too
- * few points behind it, or too few of its pixels covered by them, has no place.
+ * mask (which may be a reduction of the camera's image), moved on by `beyond`. A blob with
+ * fewer than `min_support` points behind it, or a coverage under `min_coverage`, has no place.
  */
 std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,
                                    const LocateParams& params = LocateParams());
