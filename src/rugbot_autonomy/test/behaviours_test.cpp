@@ -359,6 +359,46 @@ TEST(BackOff, AsksForHelpAfterRepeatedTriesAndCanBeHaltedAnyCycle) {
   EXPECT_TRUE(r.b.helpRequest().empty());
 }
 
+TEST(BackOff, StartsWithNothingToDoAreTriedEveryCycleAndAskTheOperatorOnceAWindow) {
+  // Come backing between walls (no trail behind), the only opening where the trouble is: every
+  // start ends in its first cycle and Stuck brings it back the next. Four missions' robots asked
+  // the operator every 2.5 s so, up to 36 times, counted as five starts within the window.
+  BackOffRig r;  // retries 3, retry_window 30 s
+  r.scan = scanOf([](double a) { return std::abs(a) < 0.3 ? 4.0f : 0.3f; });
+  std::vector<double> asked;
+  for (int n = 0; n <= 130; ++n, r.in.time += 0.5) {  // 65 s, a start every cycle
+    TrackCommand c{1, 1, 0};
+    const Status st = r.b.start(r.in, &c);
+    EXPECT_NE(st, Status::kRunning) << "nothing to do at " << r.in.time << " s";
+    EXPECT_EQ(c.left, 0.0);
+    EXPECT_EQ(c.right, 0.0);
+    if (!r.b.helpRequest().empty()) {
+      EXPECT_NE(r.b.helpRequest().find("neither a way back nor a turn"), std::string::npos) << r.b.helpRequest();
+      asked.push_back(r.in.time);
+    }
+  }
+  ASSERT_EQ(asked.size(), 2u) << "once a window, not every fifth start";
+  EXPECT_DOUBLE_EQ(asked[0], 30.0);
+  EXPECT_DOUBLE_EQ(asked[1], 60.5) << "the operator's restart begins afresh";
+  // A start that runs in between ends the streak, and so do tries further apart than the window
+  // divided among 1 + retries starts (7.5 s).
+  BackOffRig q;
+  q.scan = r.scan;
+  for (int n = 0; n < 8; ++n, q.in.time += 8.0) {
+    TrackCommand c;
+    q.b.start(q.in, &c);
+    EXPECT_TRUE(q.b.helpRequest().empty()) << "at " << q.in.time << " s";
+  }
+  for (int n = 0; n < 80; ++n, q.in.time += 0.5) {  // 40 s, a start every cycle
+    TrackCommand c;
+    const bool opening = n == 30;  // at 15 s, the walls around gone for a cycle: a turn to run
+    q.scan = scanOf([&](double a) { return opening || std::abs(a) < 0.3 ? 4.0f : 0.3f; });
+    EXPECT_EQ(q.b.start(q.in, &c) == Status::kRunning, opening) << "at " << q.in.time << " s";
+    EXPECT_TRUE(q.b.helpRequest().empty()) << "at " << q.in.time << " s";
+    q.b.halt();
+  }
+}
+
 TEST(BackOff, HandlesItsFourFlagsAndRejectsBadParameters) {
   BackOff b;
   init(&b);

@@ -16,7 +16,10 @@ namespace rugbot_autonomy {
  * It never reverses beyond the trail's start: behind it lies ground no laser has seen; with no trail,
  * or one that lies ahead (the robot came here backing), it only turns. Bounded: reversing ends after `distance` or `max_time` [s], the turn after its own timeout; a turn that would swing a
  * corner into something reverses another `distance`, up to `max_distance` in all; and the
- * start after 1 + retries starts within `retry_window` [s] stands still and asks the operator for help.
+ * start after 1 + retries starts that ran within `retry_window` [s] stands still and asks the operator for
+ * help. A start that ends in its first cycle (no way back, no turn: Stuck brings it back the next
+ * cycle, and the default behaviour's cycles between may free the robot) is tried again every time,
+ * and asks the operator once such starts have come for `retry_window` with none that ran.
  * Where the guard lets no way back through and the scan's circle or the guard no turn, it turns by
  * the guard alone (OpeningTurn::byGuard), the long way round if the short one is not free; where
  * the guard stops that too, it plans a few slow arcs out to where a turn on the spot is clear
@@ -55,6 +58,12 @@ class BackOff : public Behaviour {
    * clear, else plans arcs to where one is and drives them; boxed in where neither.
    */
   Status escape(const BehaviourInput& in, TrackCommand* cmd);
+  /**
+   * @brief A start that ended in its first cycle (`s`): not counted as a start, which would ask the
+   * operator every few cycles while Stuck brings it back; asks once such starts have come for
+   * retry_window with no start between that ran.
+   */
+  Status nothingToDo(const BehaviourInput& in, Status s, TrackCommand* cmd);
   /** @brief Ends the run boxed in (or, boxed in here before, asks the operator). */
   Status boxedIn(const BehaviourInput& in, TrackCommand* cmd);
 
@@ -72,7 +81,9 @@ class BackOff : public Behaviour {
   double phase_start_ = 0.0, trouble_bearing_ = 0.0;
   PathFollower follower_;
   OpeningTurn turn_;
-  std::deque<double> starts_;  ///< start times within retry_window
+  std::deque<double> starts_;  ///< times of the starts that ran, within retry_window
+  double futile_since_ = -1.0;  ///< [s] the first of the starts with nothing to do since one ran; < 0: none
+  double last_futile_ = 0.0;    ///< [s] the latest of them
   bool refused_ = false;       ///< the guard let no way back through in this reversing
   bool boxed_ = false;         ///< the last run ended boxed in, at boxed_pose_ and boxed_time_
   bool boxed_again_ = false;   ///< this run started where the last one ended boxed in

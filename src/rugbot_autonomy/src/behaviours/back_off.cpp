@@ -107,20 +107,38 @@ Status BackOff::onStart(const BehaviourInput& in, TrackCommand* cmd) {
   // Still where it was boxed in when the window is over: forward did not get it out either.
   boxed_again_ = where_boxed;
   boxed_ = false;
+  trouble_bearing_ = troubleBearing(*in.situation);
+  reversed_ = 0.0;
+  by_guard_ = false;
+  escapes_ = 0;
+  const Status s = startReversing(in, cmd);
+  if (s != Status::kRunning) return helpRequest().empty() ? nothingToDo(in, s, cmd) : s;
+  futile_since_ = -1.0;
   while (!starts_.empty() && in.time - starts_.front() > retry_window_) starts_.pop_front();
   starts_.push_back(in.time);
   if (static_cast<int>(starts_.size()) > retries_ + 1) {
     requestHelp("Back Off started " + std::to_string(starts_.size()) + " times within " +
                 std::to_string(static_cast<int>(retry_window_)) + " s: the robot needs the operator");
     starts_.clear();  // a restart by the operator begins afresh
+    *cmd = TrackCommand{};
     phase_ = Phase::kIdle;
     return Status::kFinished;
   }
-  trouble_bearing_ = troubleBearing(*in.situation);
-  reversed_ = 0.0;
-  by_guard_ = false;
-  escapes_ = 0;
-  return startReversing(in, cmd);
+  return s;
+}
+
+Status BackOff::nothingToDo(const BehaviourInput& in, Status s, TrackCommand* cmd) {
+  // Tries further apart than the rate the start count asks at are separate troubles.
+  const double gap = retry_window_ / (retries_ + 1);
+  if (futile_since_ < 0.0 || in.time - last_futile_ > gap) futile_since_ = in.time;
+  last_futile_ = in.time;
+  if (in.time - futile_since_ < retry_window_) return s;
+  requestHelp("Back Off found neither a way back nor a turn for " + std::to_string(static_cast<int>(retry_window_)) +
+              " s: the robot needs the operator");
+  futile_since_ = -1.0;  // a restart by the operator begins afresh
+  *cmd = TrackCommand{};
+  phase_ = Phase::kIdle;
+  return Status::kFinished;
 }
 
 Status BackOff::startReversing(const BehaviourInput& in, TrackCommand* cmd) {
