@@ -129,7 +129,7 @@ autonomy:                   # rugbot_autonomy/autonomy
     max_time: 6.0           # [s] reversing ends after this even if short of distance
     lookahead: 0.25         # [m] of trail taken beyond distance, to steer by at its end
     max_turn_rate: 1.0      # [rad/s]
-    retries: 3              # a 5th start (1 + 3 retries) within retry_window stops autonomy, asks for help
+    retries: 3              # a 5th start that ran (1 + 3 retries) within retry_window stops autonomy, asks for help
     retry_window: 30.0      # [s]
     exclude_half: 0.6       # [rad] openings this near the trouble's direction are left out
     track_width: 0.42       # [m] the belts' centre lines (urdf, rugbot_driver::TrackDriveParams)
