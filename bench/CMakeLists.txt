@@ -43,7 +43,7 @@ target_compile_definitions(octomap_bench PRIVATE
   RUGBOT_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../worlds"
   RUGBOT_URDF="${CMAKE_CURRENT_SOURCE_DIR}/../urdf/rugbot.urdf")
 
-# The SLAM on the Intel log against MRPT's ICP-SLAM (libmrpt-slam-dev) in the same run.
+# The SLAM on every log against Cartographer's figures and MRPT's ICP-SLAM (libmrpt-slam-dev).
 find_package(mrpt-slam REQUIRED)
 add_executable(slam_bench src/slam_bench.cpp)
 target_include_directories(slam_bench PRIVATE ${catkin_INCLUDE_DIRS})

@@ -221,10 +221,44 @@ autonomy:                   # rugbot_autonomy/autonomy
     footprint_radius: 0.6   # [m] around the robot counts as looked at
     victim_radius: 0.3      # [m] a victim centred this near a looked-at cell shows part of itself there
 
-slam:                       # rugbot_mapping/slam
+slam:                       # rugbot_mapping/slam; the one parameter set, also of scripts/slam-offline and
+                            # bench slam_bench (docs: src/rugbot_mapping/README.md, "Parameters")
   matching: true            # scan matching and loop closure (false: odometry alone, the baseline)
+  map_rate: 1.0             # [Hz] the live map's publication
+  resolution: 0.05          # [m] the map's cells
+  max_range: 30.0           # [m] longer returns only clear space
+  max_free_range: 30.0      # [m] a beam without a return clears this far
+  max_tilt: 0.17            # [rad] scans taken tilted more (a ramp) are skipped
+  matcher_levels: 3         # the grid matcher's coarse-to-fine levels
+  matcher_max_correction: 0.5  # [m] a grid match moving the prior further is refused
+  icp_iterations: 20        # point-to-line ICP after the grid match
+  icp_max_distance: 0.25    # [m] ICP's pairing gate, first iterations ...
+  icp_min_distance: 0.08    # [m] ... shrinking to this
+  icp_huber: 0.02           # [m] residuals beyond count linearly
+  icp_max_correction: 0.3   # [m] an ICP result this far from its start is refused
+  icp_keyframes: 8          # the front end's ICP reference: the last keyframes' lines
+  recover_below: 0.7        # a front-end match with fewer ICP inliers is searched again ...
+  recover_window: 0.3       # [m] ... this far around the prior ...
+  recover_angle_window: 0.6 # [rad] ... and this far in heading
+  doubt_below: 0.3          # fewer inliers even then: the scan stays out of the map ...
+  doubt_jump: 0.3           # [m] ... as does one matched this far from its prior ...
+  doubt_turn: 0.35          # [rad] ... or turned this far ...
+  doubt_max_run: 5          # ... unless this many in a row were (new ground, not a glitch)
+  keyframe_distance: 0.25   # [m] a keyframe after this much travel ...
+  keyframe_angle: 0.25      # [rad] ... or turning
+  local_keyframes: 20       # the front end's local map: the last keyframes
+  loop_min_separation: 40   # keyframes between a loop's two ends, at least
+  loop_radius: 3.5          # [m] loop candidates within this of the estimate
   loop_candidates: 3        # tried per search (0: no loop closure)
-  map_rate: 1.0             # [Hz]
+  loop_every: 2             # keyframes between searches
+  loop_window: 0.9          # [m] the correlative search's half width ...
+  loop_window_growth: 0.02  # ... widened this much per metre since the last closure ...
+  loop_max_window: 2.5      # [m] ... up to this
+  loop_angle_window: 0.4    # [rad]
+  loop_min_score: 0.68      # mean occupancy at the scan's endpoints to accept a closure ...
+  loop_min_inliers: 0.6     # ... and share of them on the submap's lines after ICP
+  loop_sigma: 0.05          # [m] a closure's error in a room
+  loop_max_chi2: 25.0       # a closure this far out after optimising is dropped
 
 victim_tracker:             # rugbot_victims/victim_tracker
   map_frame: map            # victims on the SLAM's map: odometry's drift would move them

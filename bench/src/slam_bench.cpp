@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// slam_bench BAG RELATIONS [--scans N]
-// The SLAM on the Intel Research Lab log against MRPT's ICP-SLAM (CMetricMapBuilderICP, Debian's
-// libmrpt-slam-dev) on the same scans and odometry, in the same run: each one's wall-clock as a
-// multiple of the log's real time, its relation errors (Kuemmerle et al. 2009), and the speed ratio.
-// The bag is read into memory first, so neither is timed reading it.
+// slam_bench [--data DIR] [--config FILE] [--scans N] [--no-mrpt]
+// The SLAM on every log under DIR (each folder one bag and its .relations: the real logs of
+// ../shared/data and any simulated ones), with the one parameter set of config/rugbot.yaml, against
+// MRPT's ICP-SLAM (CMetricMapBuilderICP, Debian's libmrpt-slam-dev) on the same scans and odometry
+// in the same run: per log, each one's relation error (Kuemmerle et al. 2009) beside Cartographer's
+// published figure, and its wall-clock as a multiple of the log's real time. The bag is read into
+// memory first, so neither is timed reading it.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,66 +23,68 @@
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/slam/CMetricMapBuilderICP.h>
-#include <nav_msgs/Odometry.h>
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
-#include <sensor_msgs/LaserScan.h>
 
 #include "rugbot_mapping/graph_slam.h"
+#include "rugbot_mapping/laser_log.h"
 #include "rugbot_mapping/relation_metric.h"
-#include "rugbot_mapping/ros_conversions.h"
+#include "rugbot_mapping/slam_config.h"
 
 using namespace rugbot_mapping;
+namespace fs = std::filesystem;
 
 namespace {
 
-struct Input {
-  PlanarScan scan;
-  Pose2D odometry;
-  double time = 0.0;
+/// Cartographer's absolute translational relation error (Hess et al., ICRA 2016, Table II), by the
+/// bag's name. The hospital's relation set is not recorded with the log: its figure is the local
+/// set's, the one a relation set of 2820 mostly short relations compares with (docs in the mapping
+/// README).
+const std::map<std::string, double> kCartographer = {
+    {"intel", 0.0229}, {"fr079", 0.0452}, {"fr-clinic", 0.1078}, {"aces", 0.0375}, {"mit-csail", 0.0319},
+    {"mit-killian", 0.0395}};
+
+struct LogFiles {
+  std::string name, bag, relations;
 };
 
-/** Every scan that has odometry before it, with the latest odometry, in the bag's order. */
-std::vector<Input> readLog(const std::string& path, std::size_t limit) {
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
-  rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{"/scan", "/odom"}));
-  std::vector<Input> log;
-  bool have_odom = false;
-  Pose2D odom;
-  for (const rosbag::MessageInstance& m : view) {
-    if (auto o = m.instantiate<nav_msgs::Odometry>()) {
-      odom = planar(*o);
-      have_odom = true;
-    } else if (auto s = m.instantiate<sensor_msgs::LaserScan>()) {
-      if (!have_odom) continue;
-      Input in;
-      in.scan = planarScan(*s);
-      in.odometry = odom;
-      in.time = s->header.stamp.toSec();
-      log.push_back(std::move(in));
-      if (log.size() >= limit) break;
+/** Every folder of `dir` holding NAME.bag or NAME.sort.bag and NAME.relations, by name. */
+std::vector<LogFiles> findLogs(const std::string& dir) {
+  std::vector<LogFiles> logs;
+  for (const fs::directory_entry& d : fs::directory_iterator(dir)) {
+    if (!d.is_directory()) continue;
+    for (const fs::directory_entry& f : fs::directory_iterator(d.path())) {
+      if (f.path().extension() != ".relations") continue;
+      const std::string stem = f.path().stem().string();
+      for (const std::string& bag : {stem + ".sort.bag", stem + ".bag"})
+        if (fs::exists(d.path() / bag)) {
+          logs.push_back({stem, (d.path() / bag).string(), f.path().string()});
+          break;
+        }
     }
   }
-  return log;
+  std::sort(logs.begin(), logs.end(), [](const LogFiles& a, const LogFiles& b) { return a.name < b.name; });
+  return logs;
 }
 
 struct Result {
   double wall = 0.0;  ///< [s]
-  std::vector<StampedPose> trajectory;
+  std::vector<StampedPose> trajectory;  ///< the robot's (base frame)
+  std::size_t closures = 0, rejected = 0;
 };
 
-Result runOurs(const std::vector<Input>& log) {
+Result runOurs(const LaserLog& log, const GraphSlamParams& params) {
   const auto start = std::chrono::steady_clock::now();
-  GraphSlam slam{GraphSlamParams{}};
-  for (const Input& in : log) slam.add(in.scan, in.odometry, in.time);
+  GraphSlam slam{params};
+  for (const LogScan& s : log.scans) slam.add(s.scan, s.odometry, s.time, s.tilt);
   Result r;
-  r.trajectory = slam.trajectory();
+  r.trajectory = robotTrajectory(slam.trajectory(), log.mount);
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.closures = slam.loopClosures();
+  r.rejected = slam.rejectedClosures();
   return r;
 }
 
 /** MRPT's icp-slam application as a library: a point map, classic ICP, its default thresholds. */
-Result runMrpt(const std::vector<Input>& log) {
+Result runMrpt(const LaserLog& log) {
   using namespace mrpt;
   const auto start = std::chrono::steady_clock::now();
   slam::CMetricMapBuilderICP builder;
@@ -85,16 +92,18 @@ Result runMrpt(const std::vector<Input>& log) {
   builder.ICP_options.mapInitializers.push_back(maps::CSimplePointsMap::TMapDefinition());
   builder.initialize();
   Result r;
-  r.trajectory.reserve(log.size());
-  Pose2D last_odom = log.empty() ? Pose2D{} : log.front().odometry;
-  for (const Input& in : log) {
+  std::vector<StampedPose> laser;
+  laser.reserve(log.scans.size());
+  Pose2D last_odom = log.scans.front().odometry;
+  for (const LogScan& in : log.scans) {
     const std::size_t n = in.scan.ranges.size();
     auto obs = obs::CObservation2DRangeScan::Create();
     obs->timestamp = Clock::fromDouble(in.time);
     obs->aperture = static_cast<float>(in.scan.angle_increment * static_cast<double>(n - 1));
     obs->rightToLeft = true;
     obs->maxRange = in.scan.range_max;
-    // MRPT's beams span the aperture symmetrically about the sensor's x axis.
+    // MRPT's beams span the aperture symmetrically about the sensor's x axis; the odometry given
+    // is the laser's already.
     obs->sensorPose = poses::CPose3D(0, 0, 0, in.scan.angle_min + 0.5 * obs->aperture, 0, 0);
     obs->resizeScan(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -114,47 +123,87 @@ Result runMrpt(const std::vector<Input>& log) {
     frame.insert(obs);
     builder.processActionObservation(actions, frame);
     const poses::CPose3D p = builder.getCurrentPoseEstimation()->getMeanVal();
-    r.trajectory.push_back(StampedPose{in.time, Pose2D{p.x(), p.y(), p.yaw()}});
+    laser.push_back(StampedPose{in.time, Pose2D{p.x(), p.y(), p.yaw()}});
   }
+  r.trajectory = robotTrajectory(laser, log.mount);
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 
-void report(const char* name, const Result& r, double log_seconds, const std::vector<Relation>& relations) {
+RelationErrors report(const char* name, const Result& r, double log_seconds, const std::vector<Relation>& relations) {
   const RelationErrors e = relationErrors(r.trajectory, relations);
   std::printf("  %-24s %7.1f s  %6.1fx real time   translation %.4f +- %.4f m   rotation %.3f +- %.3f deg  (%zu relations)\n",
               name, r.wall, log_seconds / r.wall, e.translation_mean, e.translation_std, e.rotation_mean, e.rotation_std,
               e.scored);
+  std::fflush(stdout);
+  return e;
+}
+
+int usage() {
+  std::fprintf(stderr, "usage: slam_bench [--data ../shared/data] [--config config/rugbot.yaml] [--scans N] [--no-mrpt]\n");
+  return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: slam_bench BAG RELATIONS [--scans N]\n");
-    return 2;
+  std::string data = "../shared/data", config;
+  LogTopics topics;
+  bool mrpt = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--no-mrpt") {
+      mrpt = false;
+      continue;
+    }
+    if (i + 1 >= argc) return usage();
+    const std::string v = argv[++i];
+    if (a == "--data") data = v;
+    else if (a == "--config") config = v;
+    else if (a == "--scans") topics.limit = std::stoul(v);
+    else return usage();
   }
-  std::size_t limit = static_cast<std::size_t>(-1);
-  if (argc == 5 && std::string(argv[3]) == "--scans") limit = std::stoul(argv[4]);
   try {
-    const std::vector<Input> log = readLog(argv[1], limit);
-    if (log.size() < 2) {
-      std::fprintf(stderr, "slam_bench: fewer than 2 scans with odometry in %s\n", argv[1]);
+    const GraphSlamParams params = config.empty() ? GraphSlamParams{} : loadSlamConfig(config);
+    const std::vector<LogFiles> logs = findLogs(data);
+    if (logs.empty()) {
+      std::fprintf(stderr, "slam_bench: no log (a folder with NAME.bag and NAME.relations) under %s\n", data.c_str());
       return 1;
     }
-    const std::vector<Relation> relations = readRelations(argv[2]);
-    const double seconds = log.back().time - log.front().time;
-    std::printf("slam_bench: %zu scans, %.0f s of log, one thread each\n", log.size(), seconds);
-    std::fflush(stdout);
-    const Result ours = runOurs(log);
-    report("rugbot_mapping GraphSlam", ours, seconds, relations);
-    std::fflush(stdout);
-    const Result mrpt = runMrpt(log);
-    report("MRPT ICP-SLAM", mrpt, seconds, relations);
-    const RelationErrors e = relationErrors(ours.trajectory, relations);
-    std::printf("slam_bench: GraphSlam %.1fx real time (target 75x), %.2fx MRPT ICP-SLAM's speed; translation %.4f m "
-                "(goal: below Cartographer's 0.0229 m)\n",
-                seconds / ours.wall, mrpt.wall / ours.wall, e.translation_mean);
+    std::printf("slam_bench: %zu logs under %s, parameters of %s, one thread each\n", logs.size(), data.c_str(),
+                config.empty() ? "the compiled defaults" : config.c_str());
+    struct Row {
+      std::string name;
+      double ours, multiple, mrpt, cartographer;
+    };
+    std::vector<Row> rows;
+    bool all_better = true, all_fast = true;
+    for (const LogFiles& f : logs) {
+      const LaserLog log = readLaserLog(f.bag, topics);
+      const std::vector<Relation> relations = readRelations(f.relations);
+      const double seconds = log.duration();
+      std::printf("%s: %zu scans, %.0f s of log, laser at (%.2f, %.2f, %.2f) on %s\n", f.name.c_str(), log.scans.size(),
+                  seconds, log.mount.x, log.mount.y, log.mount.theta, log.base_frame.c_str());
+      std::fflush(stdout);
+      const Result ours = runOurs(log, params);
+      const RelationErrors e = report("rugbot_mapping GraphSlam", ours, seconds, relations);
+      std::printf("  %-24s %zu loop closures, %zu dropped by the graph\n", "", ours.closures, ours.rejected);
+      Row row{f.name, e.translation_mean, seconds / ours.wall, NAN, NAN};
+      if (mrpt) row.mrpt = report("MRPT ICP-SLAM", runMrpt(log), seconds, relations).translation_mean;
+      const auto c = kCartographer.find(f.name);
+      if (c != kCartographer.end()) {
+        row.cartographer = c->second;
+        all_better = all_better && row.ours < row.cartographer;
+      }
+      all_fast = all_fast && row.multiple >= 75.0;
+      rows.push_back(row);
+    }
+    std::printf("slam_bench: %-12s %10s %13s %10s %10s %8s\n", "log", "GraphSlam", "Cartographer", "ratio", "MRPT", "speed");
+    for (const Row& r : rows)
+      std::printf("slam_bench: %-12s %9.4fm %12.4fm %9.2fx %9.4fm %7.0fx\n", r.name.c_str(), r.ours, r.cartographer,
+                  r.ours / r.cartographer, r.mrpt, r.multiple);
+    std::printf("slam_bench: %s Cartographer on every log with a published figure; %s at least 75x real time\n",
+                all_better ? "better than" : "NOT better than", all_fast ? "every log" : "NOT every log");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "slam_bench: %s\n", e.what());
     return 1;

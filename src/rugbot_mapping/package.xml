@@ -19,6 +19,7 @@
   <depend>rugbot_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>yaml-cpp</depend>
   <build_depend>pluginlib</build_depend>
   <exec_depend>pluginlib</exec_depend>
   <test_depend>rostest</test_depend>

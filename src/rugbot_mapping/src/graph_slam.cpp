@@ -78,17 +78,41 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
   }
   const Pose2D prior = last_pose_ * last_odometry_.between(odometry);
   double inliers = 1.0;
-  const Pose2D pose = params_.matching ? matchFrontEnd(pts, prior, &inliers) : prior;
+  Pose2D pose = params_.matching ? matchFrontEnd(pts, prior, &inliers) : prior;
+  const auto implausible = [&](const Pose2D& from, const Pose2D& to, double fit) {
+    const Pose2D c = from.between(to);
+    return fit < params_.doubt_below || std::hypot(c.x, c.y) > params_.doubt_jump || std::abs(c.theta) > params_.doubt_turn;
+  };
+  bool doubtful = implausible(prior, pose, inliers);
+  if ((doubtful || inliers < params_.recover_below) && doubtful_run_ > 0 && params_.matching) {
+    // In a run of doubtful scans the odometry may be what is wrong (Freiburg 079's reports every
+    // reverse as forward): the run's own track, its last match moved on by odometry, is tried too,
+    // so that the run's matches do not drift off with the odometry's error until none fits.
+    const Pose2D tracked_prior = run_pose_ * run_odometry_.between(odometry);
+    double tracked_inliers = 0.0;
+    const Pose2D tracked = matchFrontEnd(pts, tracked_prior, &tracked_inliers);
+    if (tracked_inliers > inliers && !implausible(tracked_prior, tracked, tracked_inliers)) {
+      pose = tracked;
+      inliers = tracked_inliers;
+      doubtful = implausible(prior, pose, inliers);
+    }
+  }
   const int kf = static_cast<int>(scans_.size()) - 1;
   const Pose2D from_kf = graph_.poses()[kf].between(pose);
-  const Pose2D correction = prior.between(pose);
-  const bool jumped = std::hypot(correction.x, correction.y) > params_.doubt_jump || std::abs(correction.theta) > params_.doubt_turn;
-  if ((inliers < params_.doubt_below || jumped) && ++doubtful_run_ <= params_.doubt_max_run) {
+  if (doubtful && ++doubtful_run_ <= params_.doubt_max_run) {
     // A scan that fits nothing, or fits only far from where odometry puts it (the Intel log
     // repeats stale scans with fresh odometry): it gets a pose but neither the map nor the next
     // prior, which starts again from the last good scan.
     ++doubtful_;
     records_.push_back({time, kf, from_kf});
+    if (doubtful_run_ == 1) {
+      run_pose_ = last_pose_;
+      run_odometry_ = last_odometry_;
+    }
+    if (inliers >= params_.recover_below) {
+      run_pose_ = pose;
+      run_odometry_ = odometry;
+    }
     return true;
   }
   doubtful_run_ = 0;

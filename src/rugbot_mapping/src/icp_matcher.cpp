@@ -11,17 +11,22 @@ namespace rugbot_mapping {
 
 void LineCloud::add(const ScanPoints& scan, const Pose2D& pose) {
   constexpr int kHalf = 2;            // neighbours each side along the scan
-  constexpr double kReach = 0.25;     // [m] a neighbour further away is across a gap
+  // A neighbour further than this is across a gap. The beams of a wall spread with range (0.25 m
+  // apart at 14 m and 1 deg), so the reach grows with it: a fixed one left every wall beyond
+  // ~10 m without lines, and a building of long corridors (the Freiburg hospital) without
+  // anything to match along them.
+  constexpr double kReach = 0.25, kReachPerMetre = 0.06;  // [m], [m/m]
   constexpr double kFlatness = 0.05;  // smallest over largest spread: above it, not a line
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   const int n = static_cast<int>(scan.x.size());
   for (int k = 0; k < n; ++k) {
     if (!scan.hit[k]) continue;
+    const double reach = std::max(kReach, kReachPerMetre * std::hypot(scan.x[k], scan.y[k]));
     double sx = 0.0, sy = 0.0;
     int m = 0;
     double px[2 * kHalf + 1], py[2 * kHalf + 1];
     for (int q = std::max(0, k - kHalf); q <= std::min(n - 1, k + kHalf); ++q) {
-      if (!scan.hit[q] || std::hypot(scan.x[q] - scan.x[k], scan.y[q] - scan.y[k]) > kReach) continue;
+      if (!scan.hit[q] || std::hypot(scan.x[q] - scan.x[k], scan.y[q] - scan.y[k]) > reach) continue;
       px[m] = scan.x[q];
       py[m] = scan.y[q];
       sx += px[m];

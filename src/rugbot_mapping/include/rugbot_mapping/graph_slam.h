@@ -90,6 +90,7 @@ class GraphSlam {
   };
   std::vector<ScanRecord> records_;
   Pose2D last_odometry_, last_pose_;
+  Pose2D run_pose_, run_odometry_;  // a doubtful run's last good match, and its odometry
   std::size_t skipped_ = 0, loops_ = 0, recoveries_ = 0, doubtful_ = 0, rejected_ = 0;
   int doubtful_run_ = 0;
   double travel_ = 0.0;  // [m] keyframe to keyframe since the last closure

@@ -26,6 +26,7 @@
 
 #include "rugbot_mapping/graph_slam.h"
 #include "rugbot_mapping/ros_conversions.h"
+#include "rugbot_mapping/slam_params.h"
 
 namespace rugbot_mapping {
 
@@ -76,17 +77,15 @@ void SlamNodelet::onInit() {
   pnh.param("map_frame", map_frame_, map_frame_);
   pnh.param("odom_frame", odom_frame_, odom_frame_);
   pnh.param("base_frame", base_frame_, base_frame_);
-  pnh.param("resolution", p.front.grid.resolution, p.front.grid.resolution);
-  pnh.param("max_range", p.front.max_range, p.front.max_range);
-  pnh.param("max_free_range", p.front.max_free_range, p.front.max_free_range);
-  pnh.param("max_tilt", p.front.max_tilt, p.front.max_tilt);
-  pnh.param("keyframe_distance", p.keyframe_distance, p.keyframe_distance);
-  pnh.param("keyframe_angle", p.keyframe_angle, p.keyframe_angle);
-  pnh.param("loop_candidates", p.loop_candidates, p.loop_candidates);
-  pnh.param("loop_min_score", p.loop_min_score, p.loop_min_score);
   pnh.param("map_rate", map_rate, map_rate);
-  pnh.param("matching", p.matching, p.matching);
-  pnh.param("matcher_levels", p.front.matcher.levels, p.front.matcher.levels);
+  // The SLAM's own parameters: the list config/rugbot.yaml's slam: section and the offline tools read.
+  for (const SlamParam& s : slamParams(p)) {
+    switch (s.kind) {
+      case SlamParam::Kind::Double: pnh.param(s.name, *static_cast<double*>(s.field), *static_cast<double*>(s.field)); break;
+      case SlamParam::Kind::Int: pnh.param(s.name, *static_cast<int*>(s.field), *static_cast<int*>(s.field)); break;
+      case SlamParam::Kind::Bool: pnh.param(s.name, *static_cast<bool*>(s.field), *static_cast<bool*>(s.field)); break;
+    }
+  }
   pnh.param("save_on_shutdown", save_on_shutdown_, save_on_shutdown_);
   try {
     slam_ = std::make_unique<GraphSlam>(p);
