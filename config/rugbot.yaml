@@ -233,7 +233,8 @@ slam:                       # rugbot_mapping/slam; the one parameter set, also o
   matcher_max_correction: 0.5  # [m] a grid match moving the prior further is refused
   icp_iterations: 20        # point-to-line ICP after the grid match
   icp_max_distance: 0.25    # [m] ICP's pairing gate, first iterations ...
-  icp_min_distance: 0.08    # [m] ... shrinking to this
+  icp_min_distance: 0.08    # [m] ... shrinking to this ...
+  icp_gate_per_metre: 0.02  # [m/m] ... but never below this times the hit's range (far walls' points lie apart)
   icp_huber: 0.02           # [m] residuals beyond count linearly
   icp_max_correction: 0.3   # [m] an ICP result this far from its start is refused
   icp_keyframes: 8          # the front end's ICP reference: the last keyframes' lines

@@ -107,6 +107,7 @@ void IcpParams::validate() const {
   if (iterations < 1) throw std::invalid_argument("icp: iterations must be >= 1");
   if (!(min_distance > 0.0 && max_distance >= min_distance && huber > 0.0 && max_correction > 0.0))
     throw std::invalid_argument("icp: distances must be > 0 and max_distance >= min_distance");
+  if (!(gate_per_metre >= 0.0)) throw std::invalid_argument("icp: gate_per_metre must be >= 0");
 }
 
 double IcpResult::conditioning() const {
@@ -130,7 +131,7 @@ Pose2D IcpMatcher::match(const LineCloud& reference, const ScanPoints& scan, con
       if (!scan.hit[k]) continue;
       const double px = scan.x[k], py = scan.y[k];
       const double wx = pose.x + c * px - s * py, wy = pose.y + s * px + c * py;
-      const int q = reference.nearest(wx, wy, gate);
+      const int q = reference.nearest(wx, wy, std::max(gate, params_.gate_per_metre * std::hypot(px, py)));
       if (q < 0) continue;
       const double nx = reference.nx(q), ny = reference.ny(q);
       const double res = reference.lineDistance(q, wx, wy);
@@ -166,7 +167,7 @@ Pose2D IcpMatcher::match(const LineCloud& reference, const ScanPoints& scan, con
     if (!scan.hit[k]) continue;
     ++hits;
     const double wx = pose.x + c * scan.x[k] - s * scan.y[k], wy = pose.y + s * scan.x[k] + c * scan.y[k];
-    const int q = reference.nearest(wx, wy, params_.min_distance);
+    const int q = reference.nearest(wx, wy, std::max(params_.min_distance, params_.gate_per_metre * std::hypot(scan.x[k], scan.y[k])));
     if (q >= 0 && std::abs(reference.lineDistance(q, wx, wy)) < params_.huber * 2) ++on;
   }
   r.inliers = hits ? static_cast<double>(on) / hits : 0.0;

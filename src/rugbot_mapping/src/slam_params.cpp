@@ -19,6 +19,7 @@ std::vector<SlamParam> slamParams(GraphSlamParams& p) {
       {"icp_iterations", K::Int, &p.icp.iterations},
       {"icp_max_distance", K::Double, &p.icp.max_distance},
       {"icp_min_distance", K::Double, &p.icp.min_distance},
+      {"icp_gate_per_metre", K::Double, &p.icp.gate_per_metre},
       {"icp_huber", K::Double, &p.icp.huber},
       {"icp_max_correction", K::Double, &p.icp.max_correction},
       {"icp_keyframes", K::Int, &p.icp_keyframes},

@@ -46,7 +46,11 @@ class LineCloud {
 struct IcpParams {
   int iterations = 20;
   double max_distance = 0.25;  ///< [m] correspondence gate of the first iterations ...
-  double min_distance = 0.08;  ///< [m] ... shrinking to this
+  double min_distance = 0.08;  ///< [m] ... shrinking to this ...
+  /// [m/m] ... but never below this times the hit's range: the reference's points on a wall lie
+  /// further apart the further it is (0.35 m at 20 m and 1 deg), and a gate of 8 cm there paired
+  /// nothing, so far walls neither constrained the match nor counted as inliers.
+  double gate_per_metre = 0.02;
   double huber = 0.02;         ///< [m] residuals beyond this count linearly
   double max_correction = 0.3; ///< [m] a result further than this from the start is refused
   void validate() const;
