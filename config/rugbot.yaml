@@ -227,7 +227,8 @@ slam:                       # rugbot_mapping/slam; the one parameter set, also o
   map_rate: 1.0             # [Hz] the live map's publication
   resolution: 0.05          # [m] the map's cells
   max_range: 30.0           # [m] longer returns only clear space
-  max_free_range: 30.0      # [m] a beam without a return clears this far
+  max_free_range: 8.0       # [m] a beam without a return clears this far (a SICK sees 10 % black to 10 m;
+                            # beyond, no return means glass or a window as often as free space)
   max_tilt: 0.17            # [rad] scans taken tilted more (a ramp) are skipped
   matcher_levels: 3         # the grid matcher's coarse-to-fine levels
   matcher_max_correction: 0.5  # [m] a grid match moving the prior further is refused
@@ -252,7 +253,7 @@ slam:                       # rugbot_mapping/slam; the one parameter set, also o
   loop_radius: 3.5          # [m] loop candidates within this of the estimate
   loop_candidates: 3        # tried per search (0: no loop closure)
   loop_every: 2             # keyframes between searches
-  loop_window: 0.9          # [m] the correlative search's half width ...
+  loop_window: 0.4          # [m] the correlative search's half width ... (right after a closure)
   loop_window_growth: 0.02  # ... widened this much per metre since the last closure ...
   loop_max_window: 2.5      # [m] ... up to this
   loop_angle_window: 0.4    # [rad]

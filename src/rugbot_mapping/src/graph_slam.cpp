@@ -33,11 +33,18 @@ GraphSlam::GraphSlam(const GraphSlamParams& params)
   params_.validate();
 }
 
-OccupancyGrid GraphSlam::submap(int first, int last, double resolution) const {
+OccupancyGrid GraphSlam::submap(int first, int last, double resolution, bool hits_only) const {
   GridParams g = params_.front.grid;
   g.resolution = resolution;
   OccupancyGrid m(g);
-  for (int k = std::max(0, first); k <= last && k < static_cast<int>(scans_.size()); ++k) m.insert(scans_[k], graph_.poses()[k]);
+  // A loop closure's submap is only matched against: the walls and the space just in front of them.
+  constexpr double kFreeLength = 1.0;  // [m]
+  for (int k = std::max(0, first); k <= last && k < static_cast<int>(scans_.size()); ++k) {
+    if (hits_only)
+      m.insertHits(scans_[k], graph_.poses()[k], kFreeLength);
+    else
+      m.insert(scans_[k], graph_.poses()[k]);
+  }
   return m;
 }
 
@@ -229,7 +236,7 @@ void GraphSlam::closeLoops(int current) {
     if (static_cast<int>(tried.size()) >= params_.loop_candidates) break;
     if (std::any_of(tried.begin(), tried.end(), [&](int t) { return std::abs(t - j) < 10; })) continue;
     tried.push_back(j);
-    const OccupancyGrid coarse = submap(j - 8, j + 8, 0.1), fine = submap(j - 8, j + 8, params_.front.grid.resolution);
+    const OccupancyGrid coarse = submap(j - 8, j + 8, 0.1, true), fine = submap(j - 8, j + 8, params_.front.grid.resolution, true);
     Pose2D found;
     if (!correlativeSearch(coarse, scans_[current], here, window, params_.loop_angle_window, &found)) continue;
     double score = 0.0;

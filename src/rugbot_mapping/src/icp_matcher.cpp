@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_set>
 #include <stdexcept>
 
 #include <Eigen/Dense>
@@ -67,6 +69,7 @@ void LineCloud::index() {
     width_ = height_ = 0;
     return;
   }
+  thin();
   min_x_ = *std::min_element(x_.begin(), x_.end());
   min_y_ = *std::min_element(y_.begin(), y_.end());
   width_ = static_cast<int>((*std::max_element(x_.begin(), x_.end()) - min_x_) / cell_) + 1;
@@ -81,6 +84,27 @@ void LineCloud::index() {
   order_.resize(x_.size());
   std::vector<int> fill(start_.begin(), start_.end() - 1);
   for (std::size_t k = 0; k < x_.size(); ++k) order_[fill[bucket[k]]++] = static_cast<int>(k);
+}
+
+void LineCloud::thin() {
+  // One point per kThin square, the newest: the keyframes of a reference overlap, and eight copies
+  // of a wall cost eight times the lookups (most of the SLAM's time) for no better a line.
+  constexpr double kThin = 0.05;  // [m]
+  std::unordered_set<std::int64_t> taken;
+  taken.reserve(x_.size());
+  std::vector<char> keep(x_.size(), 0);
+  for (std::size_t k = x_.size(); k-- > 0;) {
+    const std::int64_t key = (static_cast<std::int64_t>(std::floor(x_[k] / kThin)) << 32) ^
+                             (static_cast<std::int64_t>(std::floor(y_[k] / kThin)) & 0xffffffff);
+    keep[k] = taken.insert(key).second;
+  }
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < x_.size(); ++k) {
+    if (!keep[k]) continue;
+    x_[n] = x_[k], y_[n] = y_[k], nx_[n] = nx_[k], ny_[n] = ny_[k];
+    ++n;
+  }
+  x_.resize(n), y_.resize(n), nx_.resize(n), ny_.resize(n);
 }
 
 int LineCloud::nearest(double x, double y, double radius) const {

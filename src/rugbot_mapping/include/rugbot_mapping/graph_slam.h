@@ -30,7 +30,7 @@ struct GraphSlamParams {
   double loop_radius = 3.5;         ///< [m] candidates within this of the current estimate
   int loop_candidates = 3;          ///< tried per keyframe, nearest first
   int loop_every = 2;               ///< keyframes between searches for closures
-  double loop_window = 0.9;         ///< [m] correlative search +- around the estimate ...
+  double loop_window = 0.4;         ///< [m] correlative search +- around the estimate right after a closure ...
   double loop_window_growth = 0.02; ///< ... widened this much a metre travelled since the last closure ...
   double loop_max_window = 2.5;     ///< [m] ... up to this (the candidates' radius grows with it)
   double loop_angle_window = 0.4;   ///< [rad]
@@ -67,7 +67,7 @@ class GraphSlam {
   std::size_t keyframes() const { return scans_.size(); }
 
  private:
-  OccupancyGrid submap(int first, int last, double resolution) const;
+  OccupancyGrid submap(int first, int last, double resolution, bool hits_only = false) const;
   void rebuildLocalMap();
   LineCloud lines(int first, int last) const;
   void closeLoops(int current);

@@ -22,6 +22,7 @@ class LineCloud {
 
   /** @brief Adds a scan's lines at `pose`; call index() before the next lookup. */
   void add(const ScanPoints& scan, const Pose2D& pose);
+  /** @brief Thins the points to one per 5 cm (the newest) and builds the lookup buckets. */
   void index();
 
   /** @brief The point nearest (x, y) within `radius` (<= the cell size), or -1. */
@@ -35,6 +36,8 @@ class LineCloud {
   double lineDistance(int k, double x, double y) const { return nx_[k] * (x - x_[k]) + ny_[k] * (y - y_[k]); }
 
  private:
+  void thin();
+
   double cell_;
   std::vector<double> x_, y_, nx_, ny_;
   // Buckets in compressed rows: the points of bucket b are order_[start_[b] .. start_[b + 1]).

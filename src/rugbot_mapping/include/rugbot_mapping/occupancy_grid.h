@@ -31,6 +31,11 @@ class OccupancyGrid {
   explicit OccupancyGrid(const GridParams& params);
 
   void insert(const ScanPoints& scan, const Pose2D& sensor_pose);
+  /**
+   * @brief Only the hits, each with the last `free_length` [m] of its beam free: a map to match
+   * against (the matchers look at the cells by the walls), at a fraction of the cost of whole beams.
+   */
+  void insertHits(const ScanPoints& scan, const Pose2D& sensor_pose, double free_length);
   /** @brief Occupancy probability at a world point, 0.5 where unknown. */
   double probability(double x, double y) const;
   /** @brief Log-odds of cell (i, j), 0 where unknown or outside. Inline: the matchers call it per beam. */

@@ -19,7 +19,10 @@ struct SlamParams {
   GridParams grid;
   MatcherParams matcher;
   double max_range = 30.0;      ///< [m] longer returns are inserted as free space up to max_free_range
-  double max_free_range = 30.0; ///< [m] a beam without a return clears this far (less: a tidier picture, worse matching)
+  /// [m] a beam without a return clears this far (at most the scan's range_max): a real laser sees
+  /// a dark wall to ~10 m, and beyond, a missing return is a window or glass as often as free space
+  /// (30 m cleared the Freiburg logs' maps through their windows, and cost a third of the time).
+  double max_free_range = 8.0;
   double max_tilt = 0.17;   ///< [rad] scans taken tilted more than this (a ramp) are skipped
   void validate() const;
 };
