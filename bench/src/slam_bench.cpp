@@ -67,7 +67,7 @@ std::vector<LogFiles> findLogs(const std::string& dir) {
 
 struct Result {
   double wall = 0.0;  ///< [s]
-  std::vector<StampedPose> trajectory;  ///< the robot's (base frame)
+  std::vector<StampedPose> trajectory;  ///< the laser's
   std::size_t closures = 0, rejected = 0;
 };
 
@@ -76,7 +76,7 @@ Result runOurs(const LaserLog& log, const GraphSlamParams& params) {
   GraphSlam slam{params};
   for (const LogScan& s : log.scans) slam.add(s.scan, s.odometry, s.time, s.tilt);
   Result r;
-  r.trajectory = robotTrajectory(slam.trajectory(), log.mount);
+  r.trajectory = slam.trajectory();
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.closures = slam.loopClosures();
   r.rejected = slam.rejectedClosures();
@@ -125,13 +125,15 @@ Result runMrpt(const LaserLog& log) {
     const poses::CPose3D p = builder.getCurrentPoseEstimation()->getMeanVal();
     laser.push_back(StampedPose{in.time, Pose2D{p.x(), p.y(), p.yaw()}});
   }
-  r.trajectory = robotTrajectory(laser, log.mount);
+  r.trajectory = laser;
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 
-RelationErrors report(const char* name, const Result& r, double log_seconds, const std::vector<Relation>& relations) {
-  const RelationErrors e = relationErrors(r.trajectory, relations);
+RelationErrors report(const char* name, const Result& r, double log_seconds, const std::vector<Relation>& relations,
+                      const LaserLog& log, RelationFrame frame) {
+  const RelationErrors e =
+      relationErrors(frame == RelationFrame::Laser ? r.trajectory : robotTrajectory(r.trajectory, log.mount), relations);
   std::printf("  %-24s %7.1f s  %6.1fx real time   translation %.4f +- %.4f m   rotation %.3f +- %.3f deg  (%zu relations)\n",
               name, r.wall, log_seconds / r.wall, e.translation_mean, e.translation_std, e.rotation_mean, e.rotation_std,
               e.scored);
@@ -182,14 +184,18 @@ int main(int argc, char** argv) {
       const LaserLog log = readLaserLog(f.bag, topics);
       const std::vector<Relation> relations = readRelations(f.relations);
       const double seconds = log.duration();
-      std::printf("%s: %zu scans, %.0f s of log, laser at (%.2f, %.2f, %.2f) on %s\n", f.name.c_str(), log.scans.size(),
-                  seconds, log.mount.x, log.mount.y, log.mount.theta, log.base_frame.c_str());
+      std::vector<StampedPose> odometry;
+      for (const LogScan& s : log.scans) odometry.push_back({s.time, s.odometry});
+      const RelationFrame frame = relationFrame(robotTrajectory(odometry, log.mount), log.mount, relations);
+      std::printf("%s: %zu scans, %.0f s of log, laser at (%.2f, %.2f, %.2f) on %s, relations of the %s frame\n",
+                  f.name.c_str(), log.scans.size(), seconds, log.mount.x, log.mount.y, log.mount.theta,
+                  log.base_frame.c_str(), frameName(frame));
       std::fflush(stdout);
       const Result ours = runOurs(log, params);
-      const RelationErrors e = report("rugbot_mapping GraphSlam", ours, seconds, relations);
+      const RelationErrors e = report("rugbot_mapping GraphSlam", ours, seconds, relations, log, frame);
       std::printf("  %-24s %zu loop closures, %zu dropped by the graph\n", "", ours.closures, ours.rejected);
       Row row{f.name, e.translation_mean, seconds / ours.wall, NAN, NAN};
-      if (mrpt) row.mrpt = report("MRPT ICP-SLAM", runMrpt(log), seconds, relations).translation_mean;
+      if (mrpt) row.mrpt = report("MRPT ICP-SLAM", runMrpt(log), seconds, relations, log, frame).translation_mean;
       const auto c = kCartographer.find(f.name);
       if (c != kCartographer.end()) {
         row.cartographer = c->second;

@@ -54,6 +54,21 @@ RelationErrors relationErrors(const std::vector<StampedPose>& trajectory, const 
   return e;
 }
 
+const char* frameName(RelationFrame frame) { return frame == RelationFrame::Laser ? "laser" : "base"; }
+
+RelationFrame relationFrame(const std::vector<StampedPose>& odometry, const Pose2D& mount, const std::vector<Relation>& relations) {
+  constexpr double kMaxSpan = 2.0, kMinTurn = 0.5;  // [s], [rad]: odometry is good over these
+  if (std::hypot(mount.x, mount.y) < 0.01) return RelationFrame::Base;
+  std::vector<Relation> turning;
+  for (const Relation& r : relations)
+    if (r.t2 - r.t1 <= kMaxSpan && std::abs(r.delta.theta) > kMinTurn) turning.push_back(r);
+  std::vector<StampedPose> laser(odometry);
+  for (StampedPose& p : laser) p.pose = p.pose * mount;
+  const RelationErrors base = relationErrors(odometry, turning), ahead = relationErrors(laser, turning);
+  if (base.scored < 10) return RelationFrame::Base;
+  return ahead.translation_mean < base.translation_mean ? RelationFrame::Laser : RelationFrame::Base;
+}
+
 std::string describe(const RelationErrors& e) {
   char line[200];
   std::snprintf(line, sizeof line, "relation errors (%zu relations, %zu without poses): translation %.4f +- %.4f m, rotation %.3f +- %.3f deg",

@@ -88,8 +88,13 @@ int main(int argc, char** argv) {
                 trajectory.size(), slam.skipped(), slam.doubtful(), slam.recoveries(), slam.keyframes(), slam.loopClosures(),
                 slam.rejectedClosures(), log.duration(), wall, log.duration() / std::max(wall, 1e-9), out.c_str());
     if (!relations.empty()) {
-      const RelationErrors e = relationErrors(trajectory, readRelations(relations));
-      std::printf("%s\n", describe(e).c_str());
+      // Scored in the frame the relations are of (the laser's or the robot's), read off the odometry.
+      const std::vector<Relation> truth = readRelations(relations);
+      std::vector<StampedPose> odometry;
+      for (const LogScan& s : log.scans) odometry.push_back({s.time, s.odometry});
+      const RelationFrame frame = relationFrame(robotTrajectory(odometry, log.mount), log.mount, truth);
+      const RelationErrors e = relationErrors(frame == RelationFrame::Laser ? slam.trajectory() : trajectory, truth);
+      std::printf("%s (poses of the %s frame)\n", describe(e).c_str(), frameName(frame));
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "slam_offline: %s\n", e.what());
