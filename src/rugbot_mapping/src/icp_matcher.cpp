@@ -23,12 +23,13 @@ void LineCloud::add(const ScanPoints& scan, const Pose2D& pose) {
   const int n = static_cast<int>(scan.x.size());
   for (int k = 0; k < n; ++k) {
     if (!scan.hit[k]) continue;
-    const double reach = std::max(kReach, kReachPerMetre * std::hypot(scan.x[k], scan.y[k]));
+    const double reach = std::max(kReach, kReachPerMetre * std::sqrt(scan.x[k] * scan.x[k] + scan.y[k] * scan.y[k]));
     double sx = 0.0, sy = 0.0;
     int m = 0;
     double px[2 * kHalf + 1], py[2 * kHalf + 1];
     for (int q = std::max(0, k - kHalf); q <= std::min(n - 1, k + kHalf); ++q) {
-      if (!scan.hit[q] || std::hypot(scan.x[q] - scan.x[k], scan.y[q] - scan.y[k]) > reach) continue;
+      const double dx = scan.x[q] - scan.x[k], dy = scan.y[q] - scan.y[k];
+      if (!scan.hit[q] || dx * dx + dy * dy > reach * reach) continue;
       px[m] = scan.x[q];
       py[m] = scan.y[q];
       sx += px[m];
@@ -155,7 +156,7 @@ Pose2D IcpMatcher::match(const LineCloud& reference, const ScanPoints& scan, con
       if (!scan.hit[k]) continue;
       const double px = scan.x[k], py = scan.y[k];
       const double wx = pose.x + c * px - s * py, wy = pose.y + s * px + c * py;
-      const int q = reference.nearest(wx, wy, std::max(gate, params_.gate_per_metre * std::hypot(px, py)));
+      const int q = reference.nearest(wx, wy, std::max(gate, params_.gate_per_metre * std::sqrt(px * px + py * py)));
       if (q < 0) continue;
       const double nx = reference.nx(q), ny = reference.ny(q);
       const double res = reference.lineDistance(q, wx, wy);
@@ -191,7 +192,7 @@ Pose2D IcpMatcher::match(const LineCloud& reference, const ScanPoints& scan, con
     if (!scan.hit[k]) continue;
     ++hits;
     const double wx = pose.x + c * scan.x[k] - s * scan.y[k], wy = pose.y + s * scan.x[k] + c * scan.y[k];
-    const int q = reference.nearest(wx, wy, std::max(params_.min_distance, params_.gate_per_metre * std::hypot(scan.x[k], scan.y[k])));
+    const int q = reference.nearest(wx, wy, std::max(params_.min_distance, params_.gate_per_metre * std::sqrt(scan.x[k] * scan.x[k] + scan.y[k] * scan.y[k])));
     if (q >= 0 && std::abs(reference.lineDistance(q, wx, wy)) < params_.huber * 2) ++on;
   }
   r.inliers = hits ? static_cast<double>(on) / hits : 0.0;

@@ -121,7 +121,7 @@ void OccupancyGrid::insertHits(const ScanPoints& scan, const Pose2D& pose, doubl
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   for (std::size_t k = 0; k < scan.x.size(); ++k) {
     if (!scan.hit[k]) continue;
-    const double r = std::hypot(scan.x[k], scan.y[k]);
+    const double r = std::sqrt(scan.x[k] * scan.x[k] + scan.y[k] * scan.y[k]);
     const double f = r > free_length ? (r - free_length) / r : 0.0;
     hits.x.push_back(pose.x + c * scan.x[k] - s * scan.y[k]);
     hits.y.push_back(pose.y + s * scan.x[k] + c * scan.y[k]);
