@@ -237,6 +237,7 @@ slam:                       # rugbot_mapping/slam; the one parameter set, also o
   icp_min_distance: 0.08    # [m] ... shrinking to this ...
   icp_gate_per_metre: 0.02  # [m/m] ... but never below this times the hit's range (far walls' points lie apart)
   icp_huber: 0.02           # [m] residuals beyond count linearly
+  icp_prior_weight: 0.01    # the odometry's pull on the match, per pair, as a share of one pair's
   icp_max_correction: 0.3   # [m] an ICP result this far from its start is refused
   icp_keyframes: 8          # the front end's ICP reference: the last keyframes' lines
   recover_below: 0.7        # a front-end match with fewer ICP inliers is searched again ...

@@ -35,12 +35,24 @@ namespace fs = std::filesystem;
 namespace {
 
 /// Cartographer's absolute translational relation error (Hess et al., ICRA 2016, Table II), by the
-/// bag's name. The hospital's relation set is not recorded with the log: its figure is the local
-/// set's, the one a relation set of 2820 mostly short relations compares with (docs in the mapping
-/// README).
-const std::map<std::string, double> kCartographer = {
-    {"intel", 0.0229}, {"fr079", 0.0452}, {"fr-clinic", 0.1078}, {"aces", 0.0375}, {"mit-csail", 0.0319},
-    {"mit-killian", 0.0395}};
+/// bag's name: one figure, or the local and global relation sets' where the benchmark has both.
+/// The hospital's file holds both kinds, unlabelled: its relations under kLocalSpan apart are
+/// scored against the local figure, the others (the same place visited minutes apart) against
+/// the global one.
+struct Published {
+  double local, global;  ///< [m]; global NAN where the log has one set
+};
+const std::map<std::string, Published> kCartographer = {
+    {"intel", {0.0229, NAN}}, {"fr079", {0.0452, NAN}}, {"fr-clinic", {0.1078, 5.2242}}, {"aces", {0.0375, NAN}},
+    {"mit-csail", {0.0319, NAN}}, {"mit-killian", {0.0395, NAN}}};
+constexpr double kLocalSpan = 30.0;  // [s]
+
+std::vector<Relation> spanning(const std::vector<Relation>& relations, bool local) {
+  std::vector<Relation> out;
+  for (const Relation& r : relations)
+    if ((r.t2 - r.t1 < kLocalSpan) == local) out.push_back(r);
+  return out;
+}
 
 struct LogFiles {
   std::string name, bag, relations;
@@ -177,6 +189,7 @@ int main(int argc, char** argv) {
     struct Row {
       std::string name;
       double ours, multiple, mrpt, cartographer;
+      std::string set;  ///< which relations: all, or the local or global ones
     };
     std::vector<Row> rows;
     bool all_better = true, all_fast = true;
@@ -194,20 +207,41 @@ int main(int argc, char** argv) {
       const Result ours = runOurs(log, params);
       const RelationErrors e = report("rugbot_mapping GraphSlam", ours, seconds, relations, log, frame);
       std::printf("  %-24s %zu loop closures, %zu dropped by the graph\n", "", ours.closures, ours.rejected);
-      Row row{f.name, e.translation_mean, seconds / ours.wall, NAN, NAN};
-      if (mrpt) row.mrpt = report("MRPT ICP-SLAM", runMrpt(log), seconds, relations, log, frame).translation_mean;
+      Row row{f.name, e.translation_mean, seconds / ours.wall, NAN, NAN, "all"};
+      Result theirs;
+      if (mrpt) {
+        theirs = runMrpt(log);
+        row.mrpt = report("MRPT ICP-SLAM", theirs, seconds, relations, log, frame).translation_mean;
+      }
       const auto c = kCartographer.find(f.name);
-      if (c != kCartographer.end()) {
-        row.cartographer = c->second;
-        all_better = all_better && row.ours < row.cartographer;
+      if (c == kCartographer.end() || std::isnan(c->second.global)) {
+        if (c != kCartographer.end()) row.cartographer = c->second.local;
+        if (c != kCartographer.end()) all_better = all_better && row.ours < row.cartographer;
+        rows.push_back(row);
+      } else {
+        for (bool local : {true, false}) {
+          const std::vector<Relation> part = spanning(relations, local);
+          const auto score = [&](const Result& r) {
+            return relationErrors(frame == RelationFrame::Laser ? r.trajectory : robotTrajectory(r.trajectory, log.mount), part);
+          };
+          Row sub = row;
+          sub.set = local ? "local" : "global";
+          sub.ours = score(ours).translation_mean;
+          sub.mrpt = mrpt ? score(theirs).translation_mean : NAN;
+          sub.cartographer = local ? c->second.local : c->second.global;
+          std::printf("  %-24s %s relations (%zu, %s 30 s apart): translation %.4f m, Cartographer %.4f m\n", "",
+                      sub.set.c_str(), part.size(), local ? "under" : "at least", sub.ours, sub.cartographer);
+          all_better = all_better && sub.ours < sub.cartographer;
+          rows.push_back(sub);
+        }
       }
       all_fast = all_fast && row.multiple >= 75.0;
-      rows.push_back(row);
     }
-    std::printf("slam_bench: %-12s %10s %13s %10s %10s %8s\n", "log", "GraphSlam", "Cartographer", "ratio", "MRPT", "speed");
+    std::printf("slam_bench: %-10s %-7s %10s %13s %10s %10s %8s\n", "log", "set", "GraphSlam", "Cartographer", "ratio", "MRPT",
+                "speed");
     for (const Row& r : rows)
-      std::printf("slam_bench: %-12s %9.4fm %12.4fm %9.2fx %9.4fm %7.0fx\n", r.name.c_str(), r.ours, r.cartographer,
-                  r.ours / r.cartographer, r.mrpt, r.multiple);
+      std::printf("slam_bench: %-10s %-7s %9.4fm %12.4fm %9.2fx %9.4fm %7.0fx\n", r.name.c_str(), r.set.c_str(), r.ours,
+                  r.cartographer, r.ours / r.cartographer, r.mrpt, r.multiple);
     std::printf("slam_bench: %s Cartographer on every log with a published figure; %s at least 75x real time\n",
                 all_better ? "better than" : "NOT better than", all_fast ? "every log" : "NOT every log");
   } catch (const std::exception& e) {

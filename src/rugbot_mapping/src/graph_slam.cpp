@@ -115,7 +115,8 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
     // repeats stale scans with fresh odometry): it gets a pose but neither the map nor the next
     // prior, which starts again from the last good scan.
     ++doubtful_;
-    records_.push_back({time, kf, from_kf});
+    // Its pose: the match's if it fitted (a stale scan lies where it was taken), else odometry's.
+    records_.push_back({time, kf, graph_.poses()[kf].between(inliers < params_.doubt_below ? prior : pose)});
     if (doubtful_run_ == 1) {
       run_pose_ = last_pose_;
       run_odometry_ = last_odometry_;

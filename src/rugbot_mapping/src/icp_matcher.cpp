@@ -133,12 +133,18 @@ void IcpParams::validate() const {
   if (!(min_distance > 0.0 && max_distance >= min_distance && huber > 0.0 && max_correction > 0.0))
     throw std::invalid_argument("icp: distances must be > 0 and max_distance >= min_distance");
   if (!(gate_per_metre >= 0.0)) throw std::invalid_argument("icp: gate_per_metre must be >= 0");
+  if (!(prior_weight >= 0.0)) throw std::invalid_argument("icp: prior_weight must be >= 0");
 }
 
 double IcpResult::conditioning() const {
   const double a = hessian(0, 0), b = hessian(0, 1), d = hessian(1, 1);
   return (a + d) / 2 - std::sqrt((a - d) * (a - d) / 4 + b * b);
 }
+
+namespace {
+constexpr double kPriorRadius = 2.0;  // [m] a turn of 1 rad weighs as 2 m: a wall 2 m off moves so far
+constexpr double kPriorHuber = 0.05;  // [m] the prior's error beyond which it pulls linearly
+}  // namespace
 
 IcpMatcher::IcpMatcher(const IcpParams& params) : params_(params) { params_.validate(); }
 
@@ -171,6 +177,18 @@ Pose2D IcpMatcher::match(const LineCloud& reference, const ScanPoints& scan, con
     r.hessian = h / pairs;
     // A little damping: along a corridor nothing pulls, and the step there stays zero.
     h.diagonal().array() += 1e-6 * h.trace();
+    if (params_.prior_weight > 0.0) {
+      // The start (odometry) as a measurement of its own, worth prior_weight of a pair per pair:
+      // where the scan pins the pose little (a sparse hall, a corridor), odometry holds it.
+      // Huber on it too: an odometry spike (the Intel log's) or a reverse reported as forward
+      // (Freiburg 079's) is the prior being wrong, and it must not hold a good match back.
+      const Eigen::Vector3d off(pose.x - start.x, pose.y - start.y, std::remainder(pose.theta - start.theta, 2.0 * M_PI));
+      const Eigen::Vector3d scale(1.0, 1.0, kPriorRadius * kPriorRadius);
+      const double norm = std::sqrt(off.dot(scale.cwiseProduct(off)));
+      const double w = params_.prior_weight * pairs * (norm < kPriorHuber ? 1.0 : kPriorHuber / norm);
+      h.diagonal() += w * scale;
+      g -= w * scale.cwiseProduct(off);
+    }
     const Eigen::Vector3d step = h.ldlt().solve(g);
     pose.x += step.x();
     pose.y += step.y();

@@ -21,6 +21,7 @@ std::vector<SlamParam> slamParams(GraphSlamParams& p) {
       {"icp_min_distance", K::Double, &p.icp.min_distance},
       {"icp_gate_per_metre", K::Double, &p.icp.gate_per_metre},
       {"icp_huber", K::Double, &p.icp.huber},
+      {"icp_prior_weight", K::Double, &p.icp.prior_weight},
       {"icp_max_correction", K::Double, &p.icp.max_correction},
       {"icp_keyframes", K::Int, &p.icp_keyframes},
       {"recover_below", K::Double, &p.recover_below},

@@ -123,8 +123,13 @@ TEST(LogPiece, Fr079ReversingWhileOdometrySaysForward) {
 // Freiburg hospital, 500-600 s: a hall whose walls are 10-50 m off, their points 0.3-1 m apart.
 // ICP paired a hit only with a reference point within 8 cm, so far walls neither held the match
 // nor counted as inliers, and a third of the scans stayed out of the map as "fitting nothing".
+// (Odometry's pull on the match, added since, holds the piece as well: within 0.1 m.)
 TEST(LogPiece, FrClinicFarWallsHoldTheMatch) {
   GraphSlamParams params = loadSlamConfig(RUGBOT_CONFIG);
+  const double with_prior = runPiece("fr-clinic_far_walls", params).translation_mean;
+  EXPECT_LT(with_prior, 0.1);
+  // The match alone, without odometry's pull (which since holds a poorly pinned match too).
+  params.icp.prior_weight = 0.0;
   std::size_t doubtful = 0, doubtful_fixed_gate = 0;
   const RelationErrors e = runPiece("fr-clinic_far_walls", params, nullptr, &doubtful);
   params.icp.gate_per_metre = 0.0;  // the gate that did not grow with range

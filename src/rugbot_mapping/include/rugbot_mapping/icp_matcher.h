@@ -54,6 +54,7 @@ struct IcpParams {
   /// further apart the further it is (0.35 m at 20 m and 1 deg), and a gate of 8 cm there paired
   /// nothing, so far walls neither constrained the match nor counted as inliers.
   double gate_per_metre = 0.02;
+  double prior_weight = 0.01;  ///< pull to the start, per pair, as a share of one pair's (0: none)
   double huber = 0.02;         ///< [m] residuals beyond this count linearly
   double max_correction = 0.3; ///< [m] a result further than this from the start is refused
   void validate() const;
