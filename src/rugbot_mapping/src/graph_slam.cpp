@@ -29,7 +29,12 @@ void GraphSlamParams::validate() const {
 }
 
 GraphSlam::GraphSlam(const GraphSlamParams& params)
-    : params_(params), matcher_(params.front.matcher), icp_(params.icp), local_(params.front.grid) {
+    : params_(params), matcher_(params.front.matcher), loop_matcher_([&] {
+        // After the correlative search at 10 cm a closure needs only the two finest levels.
+        MatcherParams m = params.front.matcher;
+        m.levels = std::min(m.levels, 2);
+        return m;
+      }()), icp_(params.icp), local_(params.front.grid) {
   params_.validate();
 }
 
@@ -178,7 +183,7 @@ Pose2D GraphSlam::matchFrontEnd(const ScanPoints& scan, const Pose2D& prior, dou
 }
 
 bool GraphSlam::correlativeSearch(const OccupancyGrid& coarse, const ScanPoints& scan, const Pose2D& guess, double window,
-                                  double angle_window, Pose2D* best) const {
+                                  double angle_window, Pose2D* best, double* share) const {
   // Brute force over the window at the coarse map's cell size, 0.02 rad in angle: how many hit
   // endpoints land on occupied cells. The occupied cells are copied once into a byte grid with a
   // margin of the window, so the inner loop is one load per endpoint and offset.
@@ -217,8 +222,16 @@ bool GraphSlam::correlativeSearch(const OccupancyGrid& coarse, const ScanPoints&
         }
       }
   }
+  if (share) {
+    const auto hits = std::count(scan.hit.begin(), scan.hit.end(), true);
+    *share = hits ? best_score / static_cast<double>(hits) : 0.0;
+  }
   return best_score > 0.0;
 }
+
+namespace {
+constexpr double kMinCoarseShare = 0.3;
+}  // namespace
 
 void GraphSlam::closeLoops(int current) {
   const Pose2D here = graph_.poses()[current];
@@ -237,11 +250,16 @@ void GraphSlam::closeLoops(int current) {
     if (static_cast<int>(tried.size()) >= params_.loop_candidates) break;
     if (std::any_of(tried.begin(), tried.end(), [&](int t) { return std::abs(t - j) < 10; })) continue;
     tried.push_back(j);
-    const OccupancyGrid coarse = submap(j - 8, j + 8, 0.1, true), fine = submap(j - 8, j + 8, params_.front.grid.resolution, true);
+    const OccupancyGrid coarse = submap(j - 8, j + 8, 0.1, true);
     Pose2D found;
-    if (!correlativeSearch(coarse, scans_[current], here, window, params_.loop_angle_window, &found)) continue;
+    double share = 0.0;
+    if (!correlativeSearch(coarse, scans_[current], here, window, params_.loop_angle_window, &found, &share)) continue;
+    // A place where under a third of the scan lands on the candidate's walls even at the best
+    // offset is not the candidate's: the 5 cm submap and the rest are not worth building.
+    if (share < kMinCoarseShare) continue;
+    const OccupancyGrid fine = submap(j - 8, j + 8, params_.front.grid.resolution, true);
     double score = 0.0;
-    found = matcher_.match(fine, scans_[current], found, &score);
+    found = loop_matcher_.match(fine, scans_[current], found, &score);
     if (score < params_.loop_min_score) continue;
     IcpResult icp;
     found = icp_.match(lines(j - 8, j + 8), scans_[current], found, &icp);

@@ -71,12 +71,13 @@ class GraphSlam {
   void rebuildLocalMap();
   LineCloud lines(int first, int last) const;
   void closeLoops(int current);
+  /** @param share if given, the share of the scan's hits on occupied cells at the best offset */
   bool correlativeSearch(const OccupancyGrid& coarse, const ScanPoints& scan, const Pose2D& guess, double window,
-                         double angle_window, Pose2D* best) const;
+                         double angle_window, Pose2D* best, double* share = nullptr) const;
   Pose2D matchFrontEnd(const ScanPoints& scan, const Pose2D& prior, double* inliers);
 
   GraphSlamParams params_;
-  ScanMatcher matcher_;
+  ScanMatcher matcher_, loop_matcher_;
   IcpMatcher icp_;
   LineCloud recent_;  // the last icp_keyframes keyframes' lines
   PoseGraph graph_;
