@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <cstdio>
-#include <cstdlib>
 
 namespace rugbot_mapping {
 
@@ -105,7 +103,6 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
     const Pose2D tracked_prior = run_pose_ * run_odometry_.between(odometry);
     double tracked_inliers = 0.0;
     const Pose2D tracked = matchFrontEnd(pts, tracked_prior, &tracked_inliers);
-    if (std::getenv("SLAM_TRACE")) { const Pose2D c = tracked_prior.between(tracked); std::fprintf(stderr, "TRACE %.2f tracked inl %.2f corr %.3f %.3f %.3f\n", time, tracked_inliers, c.x, c.y, c.theta); }
     if (tracked_inliers > inliers && !implausible(tracked_prior, tracked, tracked_inliers)) {
       pose = tracked;
       inliers = tracked_inliers;
@@ -114,7 +111,6 @@ bool GraphSlam::add(const PlanarScan& scan, const Pose2D& odometry, double time,
   }
   const int kf = static_cast<int>(scans_.size()) - 1;
   const Pose2D from_kf = graph_.poses()[kf].between(pose);
-  if (std::getenv("SLAM_TRACE")) { const Pose2D c = prior.between(pose); std::fprintf(stderr, "TRACE %.2f inl %.2f corr %.3f %.3f %.3f run %d\n", time, inliers, c.x, c.y, c.theta, doubtful_run_); }
   if (doubtful && ++doubtful_run_ <= params_.doubt_max_run) {
     // A scan that fits nothing, or fits only far from where odometry puts it (the Intel log
     // repeats stale scans with fresh odometry): it gets a pose but neither the map nor the next
