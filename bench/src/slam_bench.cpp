@@ -104,8 +104,7 @@ Result runMrpt(const LaserLog& log) {
   builder.ICP_options.mapInitializers.push_back(maps::CSimplePointsMap::TMapDefinition());
   builder.initialize();
   Result r;
-  std::vector<StampedPose> laser;
-  laser.reserve(log.scans.size());
+  r.trajectory.reserve(log.scans.size());
   Pose2D last_odom = log.scans.front().odometry;
   for (const LogScan& in : log.scans) {
     const std::size_t n = in.scan.ranges.size();
@@ -135,17 +134,15 @@ Result runMrpt(const LaserLog& log) {
     frame.insert(obs);
     builder.processActionObservation(actions, frame);
     const poses::CPose3D p = builder.getCurrentPoseEstimation()->getMeanVal();
-    laser.push_back(StampedPose{in.time, Pose2D{p.x(), p.y(), p.yaw()}});
+    r.trajectory.push_back(StampedPose{in.time, Pose2D{p.x(), p.y(), p.yaw()}});
   }
-  r.trajectory = laser;
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 
 RelationErrors report(const char* name, const Result& r, double log_seconds, const std::vector<Relation>& relations,
                       const LaserLog& log, RelationFrame frame) {
-  const RelationErrors e =
-      relationErrors(frame == RelationFrame::Laser ? r.trajectory : robotTrajectory(r.trajectory, log.mount), relations);
+  const RelationErrors e = relationErrors(inFrame(r.trajectory, log.mount, frame), relations);
   std::printf("  %-24s %7.1f s  %6.1fx real time   translation %.4f +- %.4f m   rotation %.3f +- %.3f deg  (%zu relations)\n",
               name, r.wall, log_seconds / r.wall, e.translation_mean, e.translation_std, e.rotation_mean, e.rotation_std,
               e.scored);
@@ -197,9 +194,7 @@ int main(int argc, char** argv) {
       const LaserLog log = readLaserLog(f.bag, topics);
       const std::vector<Relation> relations = readRelations(f.relations);
       const double seconds = log.duration();
-      std::vector<StampedPose> odometry;
-      for (const LogScan& s : log.scans) odometry.push_back({s.time, s.odometry});
-      const RelationFrame frame = relationFrame(robotTrajectory(odometry, log.mount), log.mount, relations);
+      const RelationFrame frame = relationFrame(odometryTrajectory(log), log.mount, relations);
       std::printf("%s: %zu scans, %.0f s of log, laser at (%.2f, %.2f, %.2f) on %s, relations of the %s frame\n",
                   f.name.c_str(), log.scans.size(), seconds, log.mount.x, log.mount.y, log.mount.theta,
                   log.base_frame.c_str(), frameName(frame));
@@ -222,7 +217,7 @@ int main(int argc, char** argv) {
         for (bool local : {true, false}) {
           const std::vector<Relation> part = spanning(relations, local);
           const auto score = [&](const Result& r) {
-            return relationErrors(frame == RelationFrame::Laser ? r.trajectory : robotTrajectory(r.trajectory, log.mount), part);
+            return relationErrors(inFrame(r.trajectory, log.mount, frame), part);
           };
           Row sub = row;
           sub.set = local ? "local" : "global";

@@ -93,11 +93,10 @@ LaserLog readLaserLog(const std::string& bag_path, const LogTopics& topics) {
   return log;
 }
 
-std::vector<StampedPose> robotTrajectory(const std::vector<StampedPose>& laser, const Pose2D& mount) {
+std::vector<StampedPose> odometryTrajectory(const LaserLog& log) {
   std::vector<StampedPose> out;
-  out.reserve(laser.size());
-  const Pose2D back = mount.inverse();
-  for (const StampedPose& p : laser) out.push_back({p.time, p.pose * back});
+  out.reserve(log.scans.size());
+  for (const LogScan& s : log.scans) out.push_back({s.time, s.odometry});
   return out;
 }
 

@@ -116,37 +116,38 @@ void OccupancyGrid::insert(const ScanPoints& scan, const Pose2D& pose) {
 }
 
 void OccupancyGrid::insertHits(const ScanPoints& scan, const Pose2D& pose, double free_length) {
-  ScanPoints hits;  // the hits, and the start of each one's free stretch, in the map's frame
-  std::vector<double> sx, sy;
+  // Each hit and the start of its free stretch, in the map's frame, and the box around them all.
+  std::vector<double> hx, hy, sx, sy;
+  double x0 = pose.x, x1 = pose.x, y0 = pose.y, y1 = pose.y;
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   for (std::size_t k = 0; k < scan.x.size(); ++k) {
     if (!scan.hit[k]) continue;
     const double r = std::sqrt(scan.x[k] * scan.x[k] + scan.y[k] * scan.y[k]);
     const double f = r > free_length ? (r - free_length) / r : 0.0;
-    hits.x.push_back(pose.x + c * scan.x[k] - s * scan.y[k]);
-    hits.y.push_back(pose.y + s * scan.x[k] + c * scan.y[k]);
-    sx.push_back(pose.x + f * (hits.x.back() - pose.x));
-    sy.push_back(pose.y + f * (hits.y.back() - pose.y));
+    const double x = pose.x + c * scan.x[k] - s * scan.y[k], y = pose.y + s * scan.x[k] + c * scan.y[k];
+    hx.push_back(x);
+    hy.push_back(y);
+    sx.push_back(pose.x + f * (x - pose.x));
+    sy.push_back(pose.y + f * (y - pose.y));
+    if (hx.size() == 1) x0 = x1 = x, y0 = y1 = y;
+    x0 = std::min({x0, x, sx.back()}), x1 = std::max({x1, x, sx.back()});
+    y0 = std::min({y0, y, sy.back()}), y1 = std::max({y1, y, sy.back()});
   }
-  if (hits.x.empty()) return;
+  if (hx.empty()) return;
   if (width_ == 0) {
-    origin_x_ = hits.x.front();
-    origin_y_ = hits.y.front();
+    origin_x_ = hx.front();
+    origin_y_ = hy.front();
   }
-  // Room for every cell first: the bounding box's two corners.
-  const auto [x0, x1] = std::minmax_element(sx.begin(), sx.end());
-  const auto [y0, y1] = std::minmax_element(sy.begin(), sy.end());
-  const auto [hx0, hx1] = std::minmax_element(hits.x.begin(), hits.x.end());
-  const auto [hy0, hy1] = std::minmax_element(hits.y.begin(), hits.y.end());
-  for (const auto& [x, y] : {std::pair{std::min(*x0, *hx0), std::min(*y0, *hy0)}, std::pair{std::max(*x1, *hx1), std::max(*y1, *hy1)}}) {
+  // Room for every cell first: the box's two corners.
+  for (const auto& [x, y] : {std::pair{x0, y0}, std::pair{x1, y1}}) {
     int i, j;
     cellOf(x, y, &i, &j);
     if (!(i >= 0 && j >= 0 && i < width_ && j < height_)) grow(i, j);
   }
-  for (std::size_t k = 0; k < hits.x.size(); ++k) {
+  for (std::size_t k = 0; k < hx.size(); ++k) {
     int i0, j0, i1, j1;
     cellOf(sx[k], sy[k], &i0, &j0);
-    cellOf(hits.x[k], hits.y[k], &i1, &j1);
+    cellOf(hx[k], hy[k], &i1, &j1);
     rugbot_common::forEachCellOnLine(i0, j0, i1, j1, [&](int x, int y) {
       update(x, y, miss_);
       return true;

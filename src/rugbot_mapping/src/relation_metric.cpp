@@ -56,15 +56,23 @@ RelationErrors relationErrors(const std::vector<StampedPose>& trajectory, const 
 
 const char* frameName(RelationFrame frame) { return frame == RelationFrame::Laser ? "laser" : "base"; }
 
-RelationFrame relationFrame(const std::vector<StampedPose>& odometry, const Pose2D& mount, const std::vector<Relation>& relations) {
+std::vector<StampedPose> inFrame(const std::vector<StampedPose>& laser, const Pose2D& mount, RelationFrame frame) {
+  if (frame == RelationFrame::Laser) return laser;
+  std::vector<StampedPose> robot(laser);
+  const Pose2D back = mount.inverse();
+  for (StampedPose& p : robot) p.pose = p.pose * back;
+  return robot;
+}
+
+RelationFrame relationFrame(const std::vector<StampedPose>& laser_odometry, const Pose2D& mount,
+                            const std::vector<Relation>& relations) {
   constexpr double kMaxSpan = 2.0, kMinTurn = 0.5;  // [s], [rad]: odometry is good over these
   if (std::hypot(mount.x, mount.y) < 0.01) return RelationFrame::Base;
   std::vector<Relation> turning;
   for (const Relation& r : relations)
     if (r.t2 - r.t1 <= kMaxSpan && std::abs(r.delta.theta) > kMinTurn) turning.push_back(r);
-  std::vector<StampedPose> laser(odometry);
-  for (StampedPose& p : laser) p.pose = p.pose * mount;
-  const RelationErrors base = relationErrors(odometry, turning), ahead = relationErrors(laser, turning);
+  const RelationErrors base = relationErrors(inFrame(laser_odometry, mount, RelationFrame::Base), turning),
+                       ahead = relationErrors(laser_odometry, turning);
   if (base.scored < 10) return RelationFrame::Base;
   return ahead.translation_mean < base.translation_mean ? RelationFrame::Laser : RelationFrame::Base;
 }

@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
       }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const std::vector<StampedPose> trajectory = robotTrajectory(slam.trajectory(), log.mount);
+    const std::vector<StampedPose> laser = slam.trajectory();
+    const std::vector<StampedPose> trajectory = inFrame(laser, log.mount, RelationFrame::Base);
     writeTum(trajectory, out + "/trajectory.tum");
     slam.map().save(out + "/map");
     std::printf("slam_offline: %zu scans (%zu skipped, %zu kept out of the map, %zu searched again), %zu keyframes, "
@@ -90,10 +91,8 @@ int main(int argc, char** argv) {
     if (!relations.empty()) {
       // Scored in the frame the relations are of (the laser's or the robot's), read off the odometry.
       const std::vector<Relation> truth = readRelations(relations);
-      std::vector<StampedPose> odometry;
-      for (const LogScan& s : log.scans) odometry.push_back({s.time, s.odometry});
-      const RelationFrame frame = relationFrame(robotTrajectory(odometry, log.mount), log.mount, truth);
-      const RelationErrors e = relationErrors(frame == RelationFrame::Laser ? slam.trajectory() : trajectory, truth);
+      const RelationFrame frame = relationFrame(odometryTrajectory(log), log.mount, truth);
+      const RelationErrors e = relationErrors(inFrame(laser, log.mount, frame), truth);
       std::printf("%s (poses of the %s frame)\n", describe(e).c_str(), frameName(frame));
     }
   } catch (const std::exception& e) {

@@ -98,7 +98,7 @@ RelationErrors runPiece(const std::string& piece, const GraphSlamParams& params,
   GraphSlam slam{params};
   for (const LogScan& s : log.scans) slam.add(s.scan, s.odometry, s.time, s.tilt);
   if (doubtful) *doubtful = slam.doubtful();
-  const RelationErrors e = relationErrors(robotTrajectory(slam.trajectory(), log.mount), readRelations(kData + "/" + piece + ".relations"));
+  const RelationErrors e = relationErrors(inFrame(slam.trajectory(), log.mount, RelationFrame::Base), readRelations(kData + "/" + piece + ".relations"));
   if (log_out) *log_out = log;
   return e;
 }

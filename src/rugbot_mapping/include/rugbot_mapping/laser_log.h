@@ -41,7 +41,7 @@ struct LogTopics {
  */
 LaserLog readLaserLog(const std::string& bag_path, const LogTopics& topics = LogTopics{});
 
-/** @brief The robot's trajectory (base_link) from the laser's: each pose times the mount's inverse. */
-std::vector<StampedPose> robotTrajectory(const std::vector<StampedPose>& laser, const Pose2D& mount);
+/** @brief The laser's poses by odometry, one a scan: the trajectory of the SLAM without matching. */
+std::vector<StampedPose> odometryTrajectory(const LaserLog& log);
 
 }  // namespace rugbot_mapping

@@ -38,15 +38,22 @@ enum class RelationFrame { Base, Laser };
 const char* frameName(RelationFrame frame);
 
 /**
+ * @brief A laser's trajectory in `frame`: as it is, or the robot's (each pose times the inverse of
+ * `mount`, the laser in base_link).
+ */
+std::vector<StampedPose> inFrame(const std::vector<StampedPose>& laser, const Pose2D& mount, RelationFrame frame);
+
+/**
  * @brief Which frame a relation set describes, read from the ground truth and the odometry alone
  * (no SLAM): over the short relations that turn more than 0.5 rad, the frame whose odometry
  * agrees with them better. With the laser ahead of the wheels the two differ by the mount times
  * the turn; the benchmark's logs do not say which frame their relations are of, and they differ
  * (Freiburg 079's are the laser's, the hospital's the robot's).
- * @param odometry the robot's (base) odometry at the scans' stamps; @param mount the laser in base.
+ * @param laser_odometry the laser's poses by odometry at the scans' stamps; @param mount the laser in base.
  * @return Base if the mount is under 1 cm or fewer than 10 such relations have both poses.
  */
-RelationFrame relationFrame(const std::vector<StampedPose>& odometry, const Pose2D& mount, const std::vector<Relation>& relations);
+RelationFrame relationFrame(const std::vector<StampedPose>& laser_odometry, const Pose2D& mount,
+                            const std::vector<Relation>& relations);
 
 /** @brief "relation errors (N relations, M without poses): translation ... m, rotation ... deg". */
 std::string describe(const RelationErrors& e);
