@@ -3,7 +3,7 @@
 #               make run [WORLD=file.world] [OUT=dir] [MINUTES=10] [START="x y yaw"] [SPEED=2]
 #                        [ROBOTS=2 [START2="x y yaw"]] [SEARCH=0]
 #   make test   every gtest, package rostest and top-level test/*.test; ends `N passed, N failed`
-.PHONY: all deps build test run bench fuzz clean
+.PHONY: all deps build test run bench suite fuzz clean
 
 OUT ?= out/mission
 WORLD ?= worlds/yellow_arena.world
@@ -26,6 +26,11 @@ run: build
 # Benchmarks (not tests): each prints its ratio against a baseline measured in the same run.
 bench: build
 	@scripts/bench
+
+# The mission suite (a benchmark too): N random arenas from FIRST_SEED (1000 on: report seeds).
+#   make suite [N=20] [FIRST_SEED=1000] [OUT=out/suite] [MINUTES=10]
+suite: build
+	@OUT="$(if $(filter out/mission,$(OUT)),out/suite,$(OUT))" MINUTES="$(MINUTES)" scripts/mission-suite $(or $(N),20) $(or $(FIRST_SEED),1000)
 
 fuzz: deps
 	@bench/fuzz_cube_decoder.sh

@@ -84,6 +84,10 @@ target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${PROJECT_NA
 # The Cube's firmware on a pseudo-terminal (ROS-free).
 add_executable(cube_emulator src/cube/cube_emulator_main.cpp)
 target_link_libraries(cube_emulator ${PROJECT_NAME}_cube)
+
+# Loads a world as the simulator does and settles the robot at its start (ROS-free).
+add_executable(world_check src/sim/world_check_main.cpp)
+target_link_libraries(world_check ${PROJECT_NAME}_sim)
 add_dependencies(${PROJECT_NAME}_nodelets ${catkin_EXPORTED_TARGETS})
 
 #############
@@ -135,7 +139,7 @@ endif()
 ## Install ##
 #############
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${PROJECT_NAME}_cube ${PROJECT_NAME}_nodelets cube_emulator
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_sim ${PROJECT_NAME}_cube ${PROJECT_NAME}_nodelets cube_emulator world_check
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

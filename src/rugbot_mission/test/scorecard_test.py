@@ -51,6 +51,14 @@ class Scorecard(unittest.TestCase):
         self.assertFalse(r.mask[r.cell(1.5, 0.8)[1], r.cell(1.5, 0.8)[0]])
         self.assertFalse(r.mask[r.cell(0.0, -0.5)[1], r.cell(0.0, -0.5)[0]], "inside the wall")
 
+    def test_a_point_is_reached_when_the_body_comes_within_reach_of_it(self):
+        r = ReachableArea(self.room, (-1.0, 0.0), radius=0.3)
+        self.assertTrue(r.reaches(1.0, -0.5, within=0.1))
+        # In the pocket: 0.4 m behind its wall's face, farther than 0.2 from any reachable cell.
+        self.assertFalse(r.reaches(1.5, 0.8, within=0.2))
+        self.assertTrue(r.reaches(1.5, 0.8, within=0.9))
+        self.assertFalse(r.reaches(10.0, 10.0), "outside the raster")
+
     def test_a_start_in_a_wall_or_a_world_without_walls_is_an_error(self):
         with self.assertRaisesRegex(ValueError, "not on free floor"):
             ReachableArea(self.room, (0.0, -0.5))
@@ -102,9 +110,14 @@ class Scorecard(unittest.TestCase):
         log.reports = [(1, "confirmed", -0.4, -2.3), (2, "pending", 0.0, 1.0)]  # world (1.3, -0.4), (-2, 0)
         log.reachable_area = 5.2
         log.ended_because = "test"
+        log.decoys = [("heater", -2.2, 0.1), ("far_heater", 1.0, 0.9)]
+        log.unreachable = {"victim_2"}
         card = scorecard.compute(log)
         v = card["victims"]
         self.assertEqual((v["true"], v["found"], v["false_reports"]), (2, 1, 1))
+        self.assertEqual((v["reachable"], v["found_reachable"], v["unreachable"]), (1, 1, ["victim_2"]))
+        # The false report at (-2, 0) is 0.22 m from the heater: the decoy was reported.
+        self.assertEqual(v["decoys_reported"], ["heater"])
         self.assertEqual(v["missed"], ["victim_2"])
         self.assertEqual(v["reports"][0]["matched"], "victim_1")
         self.assertEqual(v["reports"][0]["world"], [1.3, -0.4])
@@ -118,6 +131,7 @@ class Scorecard(unittest.TestCase):
         text = scorecard.summary(card)
         self.assertIn("victims found 1 of 2", text)
         self.assertIn("missed victim_2", text)
+        self.assertIn("decoys reported heater", text)
         # Written and read back; the pictures are PNGs with more than one colour.
         path = os.path.join(self.dir, "scorecard.yaml")
         scorecard.write_yaml(card, path)

@@ -49,6 +49,23 @@ class ReachableArea:
         """(column, row) of the cell holding world point (x, y)."""
         return int(math.floor((x - self.origin[0]) / self.resolution)), int(math.floor((y - self.origin[1]) / self.resolution))
 
+    def reaches(self, x, y, within=0.9):
+        """Whether the robot's body can come within `within` [m] of world point (x, y): a victim
+        there is one it can find (its cameras see it from that close). The arena generator and
+        the scorecard both ask this, so a victim the generator calls reachable counts as such."""
+        c, r = self.cell(x, y)
+        k = int(math.ceil(within / self.resolution))
+        r0, r1 = max(r - k, 0), min(r + k + 1, self.mask.shape[0])
+        c0, c1 = max(c - k, 0), min(c + k + 1, self.mask.shape[1])
+        if r0 >= r1 or c0 >= c1:
+            return False
+        rows, cols = np.nonzero(self.mask[r0:r1, c0:c1])
+        if rows.size == 0:
+            return False
+        cx = self.origin[0] + (cols + c0 + 0.5) * self.resolution
+        cy = self.origin[1] + (rows + r0 + 0.5) * self.resolution
+        return bool((np.hypot(cx - x, cy - y) <= within).any())
+
     def area(self):
         """[m^2]"""
         return self.cells * self.resolution ** 2

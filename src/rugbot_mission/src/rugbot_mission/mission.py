@@ -19,7 +19,7 @@ from rugbot_msgs.msg import AutonomyState, AutonomyTrace, SimEvent, SimVictimArr
 from rugbot_msgs.srv import ConfirmVictim, SaveMap
 from std_srvs.srv import Trigger
 
-from rugbot_mission import scorecard
+from rugbot_mission import scorecard, world_geometry
 from rugbot_mission.coverage import MapGrid, ReachableArea
 from rugbot_mission.scorecard import MissionLog, Pose2D
 from rugbot_mission.waiting import wait_until
@@ -245,6 +245,8 @@ class Mission:
         log.world_from_map = self.world_from_map_now()
         log.reachable_area = self.reachable.area()
         log.truth_victims = [(v.id, v.name, v.position.x, v.position.y) for v in self.sim_victims.victims]
+        log.unreachable = {name for _, name, x, y in log.truth_victims if not self.reachable.reaches(x, y)}
+        log.decoys = world_geometry.heat_sources(self.world)
         rospy.wait_for_service(self.ns + "autonomy/start", 60)
         start_srv = rospy.ServiceProxy(self.ns + "autonomy/start", Trigger)
         stop_srv = rospy.ServiceProxy(self.ns + "autonomy/stop", Trigger)

@@ -46,6 +46,8 @@ class MissionLog:
         self.answers = []               # [(t, victim id, accepted)]
         self.reports = []               # [(id, state name, map x, map y)] the victims at the end
         self.truth_victims = []         # [(id, name, x, y)] world frame
+        self.unreachable = set()        # names of true victims the robot's body cannot come near
+        self.decoys = []                # [(name, x, y)] heat sources that are not victims, world frame
         self.world_from_map = Pose2D()  # where the map frame lies in the world
         self.reachable_area = 0.0       # [m^2]
         self.ended_because = ""
@@ -73,6 +75,11 @@ def compute(log, max_error=0.5):
             "error_m": round(m[2], 3) if m else None,
         })
     errors = [m[2] for m in matched.values()]
+    found_names = {m[1] for m in matched.values()}
+    reachable = [name for _, name, _, _ in log.truth_victims if name not in log.unreachable]
+    # A false report within max_error of a heat source that is no victim: the decoy was reported.
+    decoys_reported = sorted({name for name, dx, dy in log.decoys for r in reports
+                              if r["matched"] is None and math.hypot(r["world"][0] - dx, r["world"][1] - dy) <= max_error})
     driven = max(log.t_end - log.t_start, 1e-9)
     total_behaviour = sum(log.behaviour_time.values()) or 1.0
     final_coverage = log.coverage[-1][1] if log.coverage else 0.0
@@ -83,12 +90,15 @@ def compute(log, max_error=0.5):
         "victims": {
             "true": len(log.truth_victims),
             "found": len(matched),
+            "reachable": len(reachable),
+            "found_reachable": sum(1 for name in reachable if name in found_names),
             "false_reports": len(log.reports) - len(matched),
+            "decoys_reported": decoys_reported,
             "mean_error_m": round(sum(errors) / len(errors), 3) if errors else None,
             "max_error_m": round(max(errors), 3) if errors else None,
             "within_m": max_error,
-            "missed": sorted(name for tid, name, _, _ in log.truth_victims
-                             if name not in {m[1] for m in matched.values()}),
+            "missed": sorted(name for tid, name, _, _ in log.truth_victims if name not in found_names),
+            "unreachable": sorted(log.unreachable),
             "reports": reports,
         },
         "coverage": {
@@ -160,9 +170,11 @@ def summary(card):
     v, c = card["victims"], card["coverage"]
     lines = [
         "scorecard: %s, %.0f sim s (%s)" % (card["world"], card["sim_time_s"], card["ended"]),
-        "  victims found %d of %d within %.1f m (mean error %s m), false reports %d%s" % (
+        "  victims found %d of %d within %.1f m (mean error %s m), false reports %d%s%s%s" % (
             v["found"], v["true"], v["within_m"], v["mean_error_m"], v["false_reports"],
-            ", missed " + ", ".join(v["missed"]) if v["missed"] else ""),
+            ", decoys reported " + ", ".join(v["decoys_reported"]) if v["decoys_reported"] else "",
+            ", missed " + ", ".join(v["missed"]) if v["missed"] else "",
+            " (unreachable: " + ", ".join(v["unreachable"]) + ")" if v["unreachable"] else ""),
         "  coverage %.0f %% of %.1f m^2 reachable, path %.1f m" % (100 * c["final"], c["reachable_area_m2"], card["path_length_m"]),
         "  falls %d, collisions %d, stuck %.0f s, operator interventions %d, victim answers %d" % (
             card["falls"], card["collisions"], card["time_stuck_s"], card["operator_interventions"], card["victim_answers"]),

@@ -57,3 +57,31 @@ def distance(rects, x, y):
         lx, ly = c * (x - cx) + s * (y - cy), -s * (x - cx) + c * (y - cy)
         best = min(best, math.hypot(max(abs(lx) - hx, 0.0), max(abs(ly) - hy, 0.0)))
     return best
+
+
+def _plugins(element):
+    return {p.get("filename") for p in element.findall("plugin")}
+
+
+def heat_sources(world_file):
+    """[(name, x, y)] of the models that are warm but no victim (a rugbot_thermal plugin and no
+    rugbot_victim one, on the model or, for an include without its own, in the model's file):
+    the decoys a mission must not report."""
+    root = ET.parse(world_file).getroot().find("world")
+    models_dir = os.path.join(os.path.dirname(world_file), "models")
+    found = []
+    for model in root.findall("model"):
+        if _plugins(model) >= {"rugbot_thermal"} and "rugbot_victim" not in _plugins(model):
+            p = _pose(model.findtext("pose"))
+            found.append((model.get("name"), p[0], p[1]))
+    for inc in root.findall("include"):
+        plugins = _plugins(inc)
+        if not plugins:
+            path = os.path.join(models_dir, inc.findtext("uri", "").replace("model://", ""), "model.sdf")
+            if os.path.exists(path):
+                for model in ET.parse(path).getroot().findall("model"):
+                    plugins |= _plugins(model)
+        if "rugbot_thermal" in plugins and "rugbot_victim" not in plugins:
+            p = _pose(inc.findtext("pose"))
+            found.append((inc.findtext("name", ""), p[0], p[1]))
+    return found
