@@ -268,6 +268,8 @@ victim_tracker:             # rugbot_victims/victim_tracker
   merge_distance: 0.5       # [m]
   min_detections: 2         # a place detected this often is a victim (one detection is mostly noise)
   sight_depth: 1.0          # [m] a blob on a victim's line of sight this near it is that victim (0: off)
+  behind_wall: 0.35         # [m] a detection this far beyond a wall of the map on its line of sight is the depth
+                            # of the blob's fringe, not of the body: dropped (0: off)
   co2_radius: 1.5           # [m] CO2 at the robot supports victims this close to it
   report_directory: ""      # "" = $ROS_HOME/rugbot/victims/<start time>/ (victims.md and images)
 
@@ -284,6 +286,8 @@ motion_detector:            # rugbot_victims/motion_detector (webcam, Sec. III-B
   centre_beyond: 0.15       # [m] the depth behind a blob is the body's near side: its centre is this much farther
   min_coverage: 0.3         # the depth points' density behind a blob against where the SwissRanger sees (about 1
                             # for a blob in its view); less, and the blob lies mostly outside its view: no place
+  surface_gap: 0.2          # [m] the points behind a blob split into surfaces at range jumps this large; the one
+                            # deepest inside the blob is the body (not the wall beyond it or a frame before it)
   frame_rate: 5.0           # [Hz] for victims/motion_still_time
   still_speed: 0.02         # [m/s] below this (and still_turn) the robot stands still
   still_turn: 0.03          # [rad/s]
@@ -297,6 +301,7 @@ thermal_detector:           # rugbot_victims/thermal_detector (Sec. III-D.4)
   horizontal_fov: 0.785     # [rad] of the thermal camera
   centre_beyond: 0.15       # [m] as motion_detector
   min_coverage: 0.3         # as motion_detector
+  surface_gap: 0.2          # [m] as motion_detector
 
 co2_monitor:                # rugbot_victims/co2_monitor
   rise: 300.0               # [ppm] above the background that counts as evidence

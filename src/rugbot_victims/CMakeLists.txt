@@ -31,8 +31,9 @@ add_library(${PROJECT_NAME}_core
   src/blob_locator.cpp
   src/co2_monitor.cpp
   src/victims_report.cpp
+  src/map_occlusion.cpp
 )
-target_include_directories(${PROJECT_NAME}_core PUBLIC include ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_include_directories(${PROJECT_NAME}_core PUBLIC include ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${rugbot_common_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core PUBLIC ${OpenCV_LIBS})
 
 add_library(${PROJECT_NAME}_nodelets

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
 
 namespace rugbot_victims {
 
@@ -29,14 +32,51 @@ void LocateParams::validate() const {
   if (min_support < 1) throw std::invalid_argument("min_support must be at least 1");
   if (!(min_coverage >= 0.0 && min_coverage <= 1.0)) throw std::invalid_argument("min_coverage must be in [0, 1] (0: any)");
   if (!(std::isfinite(beyond) && beyond >= 0.0)) throw std::invalid_argument("centre_beyond must be a number of metres >= 0");
+  if (!(std::isfinite(surface_gap) && surface_gap >= 0.0))
+    throw std::invalid_argument("surface_gap must be a number of metres >= 0 (0: off)");
 }
+
+namespace {
+
+/**
+ * The indices of `ranges` on the surface deepest inside the blob: sorted by range, split where
+ * consecutive ranges differ by more than `gap`, each surface scored by its points' depths inside
+ * the mask (`inside`, px from its edge) squared, so a fringe one pixel wide weighs little.
+ */
+std::vector<std::size_t> bodySurface(const std::vector<float>& ranges, const std::vector<float>& inside, double gap,
+                                     int min_support) {
+  std::vector<std::size_t> order(ranges.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ranges[a] < ranges[b]; });
+  std::size_t best_begin = 0, best_end = order.size();
+  double best_score = -1.0;
+  for (std::size_t begin = 0; begin < order.size();) {
+    std::size_t end = begin + 1;
+    while (end < order.size() && ranges[order[end]] - ranges[order[end - 1]] <= gap) ++end;
+    double score = 0.0;
+    for (std::size_t k = begin; k < end; ++k) score += static_cast<double>(inside[order[k]]) * inside[order[k]];
+    if (static_cast<int>(end - begin) >= min_support && score > best_score) {
+      best_score = score;
+      best_begin = begin;
+      best_end = end;
+    }
+    begin = end;
+  }
+  if (best_score < 0.0) return order;  // no surface alone has the support: all of them
+  return std::vector<std::size_t>(order.begin() + static_cast<std::ptrdiff_t>(best_begin),
+                                  order.begin() + static_cast<std::ptrdiff_t>(best_end));
+}
+
+}  // namespace
 
 std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,
                                    const LocateParams& params) {
   if (mask.empty() || mask.type() != CV_8UC1 || camera.width <= 0 || camera.height <= 0) return {};
   // The mask may be a reduction of the image (the motion detector works on a smaller one).
   const double sx = static_cast<double>(mask.cols) / camera.width, sy = static_cast<double>(mask.rows) / camera.height;
-  std::vector<float> xs, ys, zs;
+  std::vector<float> xs, ys, zs, inside;
+  cv::Mat depth_inside;  // [px] from the mask's edge, for telling the body from its fringe
+  if (params.surface_gap > 0.0) cv::distanceTransform(mask, depth_inside, cv::DIST_L2, 3);
   // Where the depth camera sees in the image (the box of every point's pixel) and how densely.
   cv::Point lo(camera.width, camera.height), hi(-1, -1);
   std::size_t in_image = 0;
@@ -51,6 +91,7 @@ std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, c
     xs.push_back(p.x());
     ys.push_back(p.y());
     zs.push_back(p.z());
+    if (!depth_inside.empty()) inside.push_back(depth_inside.at<float>(my, mx));
   }
   Location l;
   l.support = static_cast<int>(xs.size());
@@ -64,6 +105,14 @@ std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, c
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
     return v[v.size() / 2];
   };
+  if (params.surface_gap > 0.0) {
+    std::vector<float> ranges(xs.size());
+    for (std::size_t i = 0; i < xs.size(); ++i) ranges[i] = std::sqrt(xs[i] * xs[i] + ys[i] * ys[i] + zs[i] * zs[i]);
+    const std::vector<std::size_t> body = bodySurface(ranges, inside, params.surface_gap, std::max(1, params.min_support));
+    std::vector<float> bx, by, bz;
+    for (std::size_t i : body) bx.push_back(xs[i]), by.push_back(ys[i]), bz.push_back(zs[i]);
+    xs.swap(bx), ys.swap(by), zs.swap(bz);
+  }
   l.position = Eigen::Vector3f(median(xs), median(ys), median(zs));
   const float range = l.position.norm();
   if (range > 1e-3f) l.position *= (range + static_cast<float>(params.beyond)) / range;

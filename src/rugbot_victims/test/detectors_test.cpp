@@ -148,6 +148,41 @@ TEST(BlobLocator, TheDepthBehindTheBlobPlacesIt) {
   EXPECT_NEAR(beyond->position.normalized().dot(l->position.normalized()), 1.0f, 1e-5);
 }
 
+TEST(BlobLocator, TheBodyIsTheSurfaceFillingTheBlobNotTheWallBehindItOrAFrameBeforeIt) {
+  // A warm blob 8 px in radius, the body behind its inner 4 px at 3 m, the wall at its back
+  // (3.45 m) behind the fringe: the cameras' parallax gives the outline the wall's depth. Left of
+  // the blob's centre a door's frame at 1.5 m hides part of the fringe: most of the blob's
+  // points are not of the body.
+  const Pinhole cam = Pinhole::fromFov(160, 120, 0.785);
+  const cv::Point centre(90, 60);
+  cv::Mat mask(120, 160, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, centre, 8, cv::Scalar(255), cv::FILLED);
+  std::vector<Eigen::Vector3f> points;
+  for (int v = 0; v < cam.height; ++v)
+    for (int u = 0; u < cam.width; ++u) {
+      const double r = std::hypot(u - centre.x, v - centre.y);
+      const float range = r <= 4.0 ? 3.0f : (u < centre.x - 5 ? 1.5f : 3.45f);
+      points.push_back(Eigen::Vector3f(1.0f, (cam.cx - u) / cam.f, (cam.cy - v) / cam.f).normalized() * range);
+    }
+  LocateParams all, surfaces;
+  surfaces.surface_gap = 0.2;
+  const auto median = locateBlob(mask, cam, points, all);
+  const auto body = locateBlob(mask, cam, points, surfaces);
+  ASSERT_TRUE(median && body);
+  EXPECT_GT(std::abs(median->position.norm() - 3.0f), 0.2f) << "the median of all points is not on the body";
+  EXPECT_NEAR(body->position.norm(), 3.0, 0.01);
+  cv::Point at;
+  ASSERT_TRUE(cam.project(body->position, &at));
+  EXPECT_LE(std::hypot(at.x - centre.x, at.y - centre.y), 1.5);
+  EXPECT_EQ(body->support, median->support) << "coverage and support count every point behind the blob";
+  // One surface only (a body filling its blob): the same place as the median's.
+  std::vector<Eigen::Vector3f> flat;
+  for (const Eigen::Vector3f& p : points) flat.push_back(p.normalized() * 2.0f);
+  const auto one = locateBlob(mask, cam, flat, surfaces), one_median = locateBlob(mask, cam, flat, all);
+  ASSERT_TRUE(one && one_median);
+  EXPECT_LT((one->position - one_median->position).norm(), 1e-4);
+}
+
 /**
  * What a SwissRanger 8 cm right of the camera measures of a wall `range` ahead: its `cols` x
  * `rows` pixels over 47.5 x 39.6 deg (the simulator's), in the camera's frame.
@@ -203,6 +238,11 @@ TEST(BlobLocator, BadParametersAreRefused) {
   bad = LocateParams();
   bad.beyond = -0.1;
   EXPECT_THROW(bad.validate(), std::invalid_argument);
+  for (double gap : {-0.1, 1.0 / 0.0, 0.0 / 0.0}) {
+    bad = LocateParams();
+    bad.surface_gap = gap;
+    EXPECT_THROW(bad.validate(), std::invalid_argument) << gap;
+  }
 }
 
 TEST(Co2Monitor, ARiseAboveTheBackgroundIsEvidenceAndTheBackgroundClimbsSlowly) {

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
+#include "rugbot_victims/map_occlusion.h"
 #include "rugbot_victims/victim_tracker.h"
 
 #include <cmath>
@@ -201,3 +202,20 @@ TEST(VictimTracker, Co2SupportsNearbyVictimsButCreatesNone) {
   EXPECT_DOUBLE_EQ(t.victims()[0].last_seen, 3.0);
 }
 }  // namespace rugbot_victims
+
+TEST(MapOcclusion, HowFarADetectionLiesBeyondTheFirstWallOnItsLineOfSight) {
+  // A 4 x 2 m map at 5 cm, a wall along x = 2 (cells 40, 41), the camera at (0.5, 1).
+  OccupancyView grid;
+  grid.width = 80;
+  grid.height = 40;
+  grid.cells.assign(80 * 40, 0);
+  for (int j = 0; j < 40; ++j) grid.cells[j * 80 + 40] = grid.cells[j * 80 + 41] = 100;
+  EXPECT_DOUBLE_EQ(depthBehindOccupied(grid, 0.5, 1.0, 1.7, 1.0), 0.0) << "a victim before the wall";
+  EXPECT_NEAR(depthBehindOccupied(grid, 0.5, 1.0, 3.0, 1.0), 3.0 - 2.025, 0.03) << "one placed beyond it";
+  EXPECT_NEAR(depthBehindOccupied(grid, 0.5, 1.0, 2.05, 1.0), 0.025, 0.03) << "one on the wall's face";
+  grid.cells[20 * 80 + 40] = grid.cells[20 * 80 + 41] = -1;  // unknown is no wall
+  EXPECT_DOUBLE_EQ(depthBehindOccupied(grid, 0.5, 1.0, 3.0, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(depthBehindOccupied(grid, -5.0, 1.0, 3.0, 1.0), 0.0) << "the camera off the map";
+  EXPECT_DOUBLE_EQ(depthBehindOccupied(grid, 0.0 / 0.0, 1.0, 3.0, 1.0), 0.0) << "the camera not known";
+  EXPECT_DOUBLE_EQ(depthBehindOccupied(OccupancyView(), 0.5, 1.0, 3.0, 1.0), 0.0) << "no map yet";
+}

@@ -42,13 +42,21 @@ struct LocateParams {
   /// farther, so the place is moved this much on along the ray (a victim seen head-first through a
   /// gap was placed on its head, 0.35-0.5 m from its centre).
   double beyond = 0.0;
+  /// [m] The points behind a blob are of more than one surface where the blob's outline meets
+  /// what lies beyond the body (the wall at its back) or in front of it (a door's frame): the
+  /// cameras are 8 cm apart, so the outline takes their depth. Points are split into surfaces
+  /// where their ranges, sorted, jump by more than this, and the blob is placed on the surface
+  /// deepest inside the blob's mask (the body fills the blob; the others fringe it). 0: the
+  /// median of every point (a victim 5 m off was placed on a door's frame 2 m before it).
+  double surface_gap = 0.0;
   void validate() const;
 };
 
 /**
  * Locates an image blob in 3D from a depth cloud already in the camera's frame (the SwissRanger
  * cloud moved there with tf): the per-axis median of the points that project into the blob's
- * mask (which may be a reduction of the camera's image), moved on by `beyond`. A blob with
+ * mask (which may be a reduction of the camera's image), of the surface deepest inside the mask
+ * where they are of several (`surface_gap`), moved on by `beyond`. A blob with
  * fewer than `min_support` points behind it, or a coverage under `min_coverage`, has no place.
  */
 std::optional<Location> locateBlob(const cv::Mat& mask, const Pinhole& camera, const std::vector<Eigen::Vector3f>& points,

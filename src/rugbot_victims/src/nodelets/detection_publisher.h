@@ -34,13 +34,15 @@ struct DepthSource {
   ros::Subscriber sub;
 };
 
-/** The detectors' shared locating parameters, `centre_beyond` and `min_coverage`, from `pnh`; not validated. */
+/** The detectors' shared locating parameters (`centre_beyond`, `min_coverage`, `surface_gap`) from `pnh`; not validated. */
 inline LocateParams locateParams(const ros::NodeHandle& pnh) {
   LocateParams p;
   p.beyond = 0.15;
   p.min_coverage = 0.3;
   pnh.param("centre_beyond", p.beyond, p.beyond);
   pnh.param("min_coverage", p.min_coverage, p.min_coverage);
+  p.surface_gap = 0.2;
+  pnh.param("surface_gap", p.surface_gap, p.surface_gap);
   return p;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <geometry_msgs/PointStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rugbot_common/guarded_callback.h>
@@ -21,6 +22,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "rugbot_victims/map_occlusion.h"
 #include "rugbot_victims/ros_conversions.h"
 #include "rugbot_victims/sight_line.h"
 #include "rugbot_victims/victim_tracker.h"
@@ -41,13 +43,19 @@ class VictimTrackerNodelet : public nodelet::Nodelet {
 
   /** A located detection on or behind a teammate robot, seen from `sensor_frame`, is that robot (it moves: motion). */
   bool onTeammate(const geometry_msgs::PointStamped& in_map, const std::string& sensor_frame) const;
+  void mapCb(const nav_msgs::OccupancyGrid::ConstPtr& msg);
 
   std::string map_frame_ = "map";
   double co2_radius_ = 1.5;  // [m] CO2 at the robot supports the victims this close to it
   std::vector<std::string> teammate_frames_;  // other robots' base frames (several robots)
   double teammate_radius_ = 0.7;              // [m]
   std::size_t teammate_drops_ = 0;
-  ros::Subscriber detection_sub_;
+  /// [m] A detection this far or more beyond a wall the map has on its line of sight is dropped
+  /// (the depth of the blob's fringe, not the body: the body is before the wall). 0: off.
+  double behind_wall_ = 0.35;
+  std::size_t wall_drops_ = 0;
+  OccupancyView map_;  // the SLAM's latest, in map_frame_ (guarded by mutex_)
+  ros::Subscriber detection_sub_, map_sub_;
   ros::Publisher victims_pub_, markers_pub_;
   ros::ServiceServer confirm_srv_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
@@ -83,12 +91,15 @@ void VictimTrackerNodelet::onInit() {
   pnh.param("co2_radius", co2_radius_, co2_radius_);
   pnh.param("teammate_frames", teammate_frames_, teammate_frames_);
   pnh.param("teammate_radius", teammate_radius_, teammate_radius_);
+  pnh.param("behind_wall", behind_wall_, behind_wall_);
   std::string report_dir;
   pnh.param<std::string>("report_directory", report_dir, "");
   try {
     tracker_ = std::make_unique<VictimTracker>(p);
     if (!(co2_radius_ > 0.0)) throw std::invalid_argument("co2_radius must be > 0");
     if (!(teammate_radius_ > 0.0)) throw std::invalid_argument("teammate_radius must be > 0");
+    if (!(std::isfinite(behind_wall_) && behind_wall_ >= 0.0))
+      throw std::invalid_argument("behind_wall must be a number of metres >= 0 (0: off)");
   } catch (const std::exception& e) {
     NODELET_FATAL("victim_tracker: bad parameter in %s: %s", pnh.getNamespace().c_str(), e.what());
     return;
@@ -107,6 +118,25 @@ void VictimTrackerNodelet::onInit() {
   detection_sub_ = nh.subscribe<rugbot_msgs::VictimDetection>(
       "victim_detections", 20, guarded("victim_tracker: victim_detections", &VictimTrackerNodelet::detectionCb, this));
   confirm_srv_ = nh.advertiseService("victims/confirm", &VictimTrackerNodelet::confirmCb, this);
+  if (behind_wall_ > 0.0)
+    map_sub_ = nh.subscribe<nav_msgs::OccupancyGrid>("map", 1, guarded("victim_tracker: map", &VictimTrackerNodelet::mapCb, this));
+}
+
+void VictimTrackerNodelet::mapCb(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  if (msg->header.frame_id != map_frame_ || msg->data.size() != static_cast<std::size_t>(msg->info.width) * msg->info.height) {
+    NODELET_WARN_THROTTLE(30.0, "victim_tracker: map in frame '%s' (%ux%u, %zu cells) not used: the victims are in '%s'",
+                          msg->header.frame_id.c_str(), msg->info.width, msg->info.height, msg->data.size(), map_frame_.c_str());
+    return;
+  }
+  OccupancyView v;
+  v.width = static_cast<int>(msg->info.width);
+  v.height = static_cast<int>(msg->info.height);
+  v.resolution = msg->info.resolution;
+  v.origin_x = msg->info.origin.position.x;
+  v.origin_y = msg->info.origin.position.y;
+  v.cells = msg->data;
+  std::lock_guard<std::mutex> lock(mutex_);
+  map_ = std::move(v);
 }
 
 void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::ConstPtr& msg) {
@@ -158,6 +188,11 @@ void VictimTrackerNodelet::detectionCb(const rugbot_msgs::VictimDetection::Const
   d.time = msg->header.stamp.toSec();
   d.view_x = camera.point.x;
   d.view_y = camera.point.y;
+  if (behind_wall_ > 0.0 && depthBehindOccupied(map_, d.view_x, d.view_y, d.x, d.y) >= behind_wall_) {
+    if (++wall_drops_ % 20 == 1)
+      NODELET_INFO("victim_tracker: %zu detections dropped so far: behind a wall of the map, seen from the camera", wall_drops_);
+    return;
+  }
   const std::uint32_t id = tracker_->add(d);
   if (id == 0) return;  // a candidate: not a victim until detected again
   saveImage(id, *msg);
