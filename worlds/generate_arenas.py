@@ -249,8 +249,25 @@ def tests():
     yield ditch
     yield single("corner", "A corner to wedge the robot in: walls 0.07 m ahead of its flippers and beside it.",
                  lambda w: (w.wall(0.67, -1, 0.67, 0.45), w.wall(-1, 0.45, 0.67, 0.45)))
+    yield victim_shapes()
     yield single("dead_end", "A dead-end corridor, 1.9 m wide (room to turn in place), closed 1.2 m ahead of the robot, open 1.8 m behind it.",
                  lambda w: (w.wall(-1.5, -1.0, 1.5, -1.0), w.wall(-1.5, 1.0, 1.5, 1.0), w.wall(1.5, -1.0, 1.5, 1.0)))
+
+
+def victim_shapes():
+    """A wall along x = 2.3 with a victim of each of random_arena.py's shapes 0.3 m before it
+    (their true places), 3 m apart along y, so that a robot at (0, y) facing +x sees one:
+    victim_shapes.test places each within 0.3 m and reports each once, not again on the wall."""
+    import random_arena  # its shapes; imported here, as it imports this module
+    w = single("victim_shapes", "A victim of each shape 0.3 m before a wall at x = 2.3, 3 m apart along y "
+               "(torso y = 0, lying 3, sitting 6, cylinder 9, head 12, debris 15); robot starts at (0, y) facing +x.",
+               lambda w: w.wall(2.3, -1.5, 2.3, 16.5))
+    for k, shape in enumerate(random_arena.SHAPES):
+        x = 2.3 - WALL_T / 2 - (0.25 if shape == "sitting" else 0.3)
+        face = math.pi if shape not in ("lying", "cylinder") else math.pi / 2
+        values = dict(temperature=36.0, motion=0.0, period=2.0, co2=0)
+        random_arena.shaped_victim(w, shape, "victim_%d_%s" % (k + 1, shape), x, 3.0 * k, face, values)
+    return w
 
 
 def main():

@@ -319,9 +319,9 @@ def shaped_victim(w, shape, name, x, y, yaw, values):
         links += [link("body", (0, 0, 0.15, 1.5708, 0, 0), cylinder(0.15, 0.8), SKIN)]
     elif shape == "head":  # a head looking out of a hole in a low pile of debris
         links += [link("head", (0, 0, 0.2, 0, 0, 0), sphere(0.11), SKIN)]
-    elif shape == "debris":  # a torso and head, half hidden behind a slab leaning in front
-        links += [link("torso", (0, 0, 0.12, 0, 0, 0), box((0.5, 0.3, 0.24)), SKIN),
-                  link("head", (0.0, 0.3, 0.11, 0, 0, 0), sphere(0.1), SKIN)]
+    elif shape == "debris":  # a torso and head side by side (the origin between them), the torso behind a slab
+        links += [link("torso", (0, -0.12, 0.12, 0, 0, 0), box((0.5, 0.3, 0.24)), SKIN),
+                  link("head", (0.0, 0.16, 0.11, 0, 0, 0), sphere(0.1), SKIN)]
     text = '    <model name="%s">\n      <static>true</static>\n      <pose>%s</pose>\n%s    %s\n    </model>' % (
         name, " ".join("%.4g" % v for v in (x, y, 0, 0, 0, yaw)), "".join(links), plugin_xml(values).strip())
     w.models.append(text)
@@ -330,7 +330,7 @@ def shaped_victim(w, shape, name, x, y, yaw, values):
         for k, (u, v, sx, sy) in enumerate(((0.2, 0, 0.1, 0.5), (-0.2, 0, 0.1, 0.5), (0, 0.2, 0.3, 0.1), (0, -0.2, 0.3, 0.1))):
             w.box("%s_hole_%d" % (name, k), (x + c * u - s * v, y + s * u + c * v, 0.1), (sx, sy, 0.2), (0.5, 0.47, 0.42), rpy=(0, 0, yaw))
     if shape == "debris":  # a slab in front of the torso's half, the head beside it in view
-        w.box("%s_debris" % name, (x + c * 0.4 + s * 0.1, y + s * 0.4 - c * 0.1, 0.17), (0.08, 0.45, 0.34), (0.5, 0.47, 0.42), rpy=(0, 0, yaw))
+        w.box("%s_debris" % name, (x + c * 0.4 + s * 0.12, y + s * 0.4 - c * 0.12, 0.17), (0.08, 0.45, 0.34), (0.5, 0.47, 0.42), rpy=(0, 0, yaw))
 
 
 def footprint(shape):

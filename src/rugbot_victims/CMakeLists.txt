@@ -67,6 +67,10 @@ if(CATKIN_ENABLE_TESTING)
   foreach(scenario victim1 victim2 victim3 decoy)
     add_rostest(test/victims_sim_${scenario}.test)
   endforeach()
+  # worlds/test/victim_shapes.world: each of the random arenas' victim shapes before a wall, placed and reported once.
+  foreach(scenario shape_torso shape_lying shape_sitting shape_cylinder shape_head shape_debris)
+    add_rostest(test/victims_sim_${scenario}.test)
+  endforeach()
 endif()
 
 #############

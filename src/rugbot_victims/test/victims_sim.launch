@@ -1,9 +1,10 @@
 <launch>
   <!-- The detectors and the tracker on the Bullet simulator in the yellow arena, the robot standing
-       at a start pose of the scenario's choosing, every camera on, sim time at real time. -->
+       at a start pose of the scenario's choosing, every camera on, sim time at real time (world:=, default the yellow arena). -->
   <arg name="start_x"/>
   <arg name="start_y"/>
   <arg name="start_yaw"/>
+  <arg name="world" default="$(dirname)/../../../worlds/yellow_arena.world"/>
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../../../config/rugbot.yaml"/>
   <!-- No SLAM here: the tracker keeps victims in odom. -->
@@ -12,7 +13,7 @@
   <node pkg="nodelet" type="nodelet" name="base_manager" args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="sim" args="load rugbot_driver/simulator base_manager" output="screen">
     <rosparam command="load" file="$(dirname)/../../../config/simulator.yaml"/>
-    <param name="world" value="$(dirname)/../../../worlds/yellow_arena.world"/>
+    <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="1.0"/>
     <param name="seed" value="3"/>
     <param name="start_x" value="$(arg start_x)"/>

@@ -88,7 +88,7 @@ class VictimsInSim(unittest.TestCase):
         v = victims[0]
         error = math.hypot(v.position.x - tx, v.position.y - ty)
         rospy.loginfo("victims_sim: victim reported %.2f m from its true place", error)
-        self.assertLess(error, 0.5)
+        self.assertLess(error, rospy.get_param("~max_error", 0.5))
         self.assertEqual(v.id, 1)
         self.assertGreater(v.thermal_evidence, 0.5)
         if rospy.get_param("~moving", False):
