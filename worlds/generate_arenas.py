@@ -250,8 +250,21 @@ def tests():
     yield single("corner", "A corner to wedge the robot in: walls 0.07 m ahead of its flippers and beside it.",
                  lambda w: (w.wall(0.67, -1, 0.67, 0.45), w.wall(-1, 0.45, 0.67, 0.45)))
     yield victim_shapes()
+    yield narrow_door()
     yield single("dead_end", "A dead-end corridor, 1.9 m wide (room to turn in place), closed 1.2 m ahead of the robot, open 1.8 m behind it.",
                  lambda w: (w.wall(-1.5, -1.0, 1.5, -1.0), w.wall(-1.5, 1.0, 1.5, 1.0), w.wall(1.5, -1.0, 1.5, 1.0)))
+
+
+def narrow_door():
+    """Two 2 x 2 m rooms joined by a 0.8 m door, the robot in the west one facing the door, a
+    victim in the east one: the random arenas' narrow doors, 8 cm wider than the robot each side."""
+    w = single("narrow_door", "Two 2 x 2 m rooms, x from -2.05 to 2.05, joined at x = 0 by a 0.8 m door (y from -0.4 "
+               "to 0.4); the robot at (-1.2, -0.5) facing +x, a victim at (1.6, 0.6).", lambda w: w.outer(2.05, 1.05))
+    w.start = (-1.2, -0.5, 0, 0, 0, 0)
+    w.wall(0, -1.05, 0, -0.4 - WALL_T / 2)
+    w.wall(0, 0.4 + WALL_T / 2, 0, 1.05)
+    w.victim("victim_1", 1.6, 0.6, math.pi, 36.5, 0.03, 800)
+    return w
 
 
 def victim_shapes():
