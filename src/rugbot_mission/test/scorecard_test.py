@@ -11,7 +11,7 @@ import unittest
 import numpy as np
 import yaml
 
-from rugbot_mission import scorecard
+from rugbot_mission import scorecard, world_geometry
 from rugbot_mission.coverage import MapGrid, ReachableArea
 from rugbot_mission.scorecard import MissionLog, Pose2D
 from rugbot_mission.victim_matching import match
@@ -59,6 +59,23 @@ class Scorecard(unittest.TestCase):
         self.assertTrue(r.reaches(1.5, 0.8, within=0.9))
         self.assertFalse(r.reaches(10.0, 10.0), "outside the raster")
 
+    def test_heat_sources_and_what_the_robot_drives_onto_are_read_from_the_world(self):
+        path = os.path.join(self.dir, "things.world")
+        with open(path, "w") as f:
+            f.write('<?xml version="1.0"?><sdf version="1.7"><world name="t">'
+                    '<model name="heater"><pose>1 2 0 0 0 0</pose><plugin name="thermal" filename="rugbot_thermal"/></model>'
+                    '<model name="victim"><pose>3 2 0 0 0 0</pose><plugin name="t" filename="rugbot_thermal"/>'
+                    '<plugin name="v" filename="rugbot_victim"/></model>'
+                    '<model name="deck"><pose>0 0 0.05 0 0 0</pose><link name="l"><collision name="c"><geometry>'
+                    '<box><size>1 1 0.1</size></box></geometry></collision></link></model>'
+                    '<model name="ramp"><pose>0 0 0.1 0 -0.26 0</pose><link name="l"><collision name="c"><geometry>'
+                    '<box><size>1 1 0.05</size></box></geometry></collision></link></model>'
+                    '<model name="crate"><pose>0 0 0.15 0 0 0</pose><link name="l"><collision name="c"><geometry>'
+                    '<box><size>1 1 0.3</size></box></geometry></collision></link></model>'
+                    '</world></sdf>')
+        self.assertEqual(world_geometry.heat_sources(path), [("heater", 1.0, 2.0)])
+        self.assertEqual(world_geometry.driven_on(path), {"deck", "ramp"})
+
     def test_a_start_in_a_wall_or_a_world_without_walls_is_an_error(self):
         with self.assertRaisesRegex(ValueError, "not on free floor"):
             ReachableArea(self.room, (0.0, -0.5))
@@ -99,7 +116,8 @@ class Scorecard(unittest.TestCase):
         log = MissionLog("room.world", Pose2D(-1.0, 0.0, 0.0), 60.0)
         log.t_start, log.t_end = 10.0, 70.0
         log.path = [(10.0 + k, -1.0 + 0.1 * k, 0.0) for k in range(21)]  # 2 m
-        log.events = [(40.0, "collision", "w1::link::c", 0.5, 0.0)]
+        log.events = [(40.0, "collision", "w1::link::c", 0.5, 0.0), (45.0, "collision", "step::link::c", 0.6, 0.0)]
+        log.driven_on = {"step"}
         log.behaviour_time = {"motion_planner": 45.0, "obstacle_avoidance": 15.0}
         log.stuck_time = 3.0
         log.coverage = [(10.0, 0.1), (70.0, 0.6)]
@@ -127,6 +145,7 @@ class Scorecard(unittest.TestCase):
         self.assertEqual(card["coverage"]["over_time"], [[0.0, 0.1], [60.0, 0.6]])
         self.assertAlmostEqual(card["path_length_m"], 2.0)
         self.assertEqual((card["collisions"], card["falls"], card["operator_interventions"]), (1, 0, 1))
+        self.assertEqual(card["step_contacts"], 1, "a step the robot climbs is touched, not collided with")
         self.assertEqual(card["behaviour_share"], {"motion_planner": 0.75, "obstacle_avoidance": 0.25})
         text = scorecard.summary(card)
         self.assertIn("victims found 1 of 2", text)

@@ -247,6 +247,7 @@ class Mission:
         log.truth_victims = [(v.id, v.name, v.position.x, v.position.y) for v in self.sim_victims.victims]
         log.unreachable = {name for _, name, x, y in log.truth_victims if not self.reachable.reaches(x, y)}
         log.decoys = world_geometry.heat_sources(self.world)
+        log.driven_on = world_geometry.driven_on(self.world)
         rospy.wait_for_service(self.ns + "autonomy/start", 60)
         start_srv = rospy.ServiceProxy(self.ns + "autonomy/start", Trigger)
         stop_srv = rospy.ServiceProxy(self.ns + "autonomy/stop", Trigger)

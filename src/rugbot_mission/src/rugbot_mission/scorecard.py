@@ -48,6 +48,7 @@ class MissionLog:
         self.truth_victims = []         # [(id, name, x, y)] world frame
         self.unreachable = set()        # names of true victims the robot's body cannot come near
         self.decoys = []                # [(name, x, y)] heat sources that are not victims, world frame
+        self.driven_on = set()          # models the robot climbs (steps, decks, ramps): touching one is no collision
         self.world_from_map = Pose2D()  # where the map frame lies in the world
         self.reachable_area = 0.0       # [m^2]
         self.ended_because = ""
@@ -108,7 +109,8 @@ def compute(log, max_error=0.5):
         },
         "path_length_m": round(path_length(log.path), 2),
         "falls": sum(1 for e in log.events if e[1] in ("fall", "tip-over")),
-        "collisions": sum(1 for e in log.events if e[1] == "collision"),
+        "collisions": sum(1 for e in log.events if e[1] == "collision" and e[2].split("::")[0] not in log.driven_on),
+        "step_contacts": sum(1 for e in log.events if e[1] == "collision" and e[2].split("::")[0] in log.driven_on),
         "events": ["%.1f s %s %s at (%.2f, %.2f)" % (t - log.t_start, kind, what, x, y) for t, kind, what, x, y in log.events],
         "time_stuck_s": round(log.stuck_time, 1),
         "operator_interventions": len(log.interventions),
@@ -176,8 +178,9 @@ def summary(card):
             ", missed " + ", ".join(v["missed"]) if v["missed"] else "",
             " (unreachable: " + ", ".join(v["unreachable"]) + ")" if v["unreachable"] else ""),
         "  coverage %.0f %% of %.1f m^2 reachable, path %.1f m" % (100 * c["final"], c["reachable_area_m2"], card["path_length_m"]),
-        "  falls %d, collisions %d, stuck %.0f s, operator interventions %d, victim answers %d" % (
-            card["falls"], card["collisions"], card["time_stuck_s"], card["operator_interventions"], card["victim_answers"]),
+        "  falls %d, collisions %d (and %d touches of steps and ramps it climbs), stuck %.0f s, operator interventions %d, "
+        "victim answers %d" % (card["falls"], card["collisions"], card["step_contacts"], card["time_stuck_s"],
+                                card["operator_interventions"], card["victim_answers"]),
         "  behaviours: " + ", ".join("%s %.0f %%" % (k, 100 * s) for k, s in card["behaviour_share"].items()),
     ]
     return "\n".join(lines)

@@ -85,3 +85,33 @@ def heat_sources(world_file):
             p = _pose(inc.findtext("pose"))
             found.append((inc.findtext("name", ""), p[0], p[1]))
     return found
+
+
+def driven_on(world_file, max_top=0.15, max_slope_deg=20.0):
+    """Names of the world's top-level models the robot drives onto rather than into: every box
+    of theirs tops out at `max_top` [m] or less (10 cm decks, step fields, rubble, the 15 cm steps
+    the Rugbot climbs) or lies inclined like a ramp (pitch or roll up to `max_slope_deg`). A
+    track touching one of them side-on is climbing, not a collision."""
+    root = ET.parse(world_file).getroot().find("world")
+    names = set()
+    for model in root.findall("model"):
+        p = _pose(model.findtext("pose"))
+        boxes, ok = 0, True
+        for link in model.findall("link"):
+            lp = _pose(link.findtext("pose"))
+            for col in link.findall("collision"):
+                size = col.find("geometry/box/size")
+                if size is None:
+                    ok = False
+                    continue
+                sx, sy, sz = [float(v) for v in size.text.split()]
+                roll, pitch = abs(p[3] + lp[3]), abs(p[4] + lp[4])
+                if 1e-6 < max(roll, pitch) <= math.radians(max_slope_deg):
+                    boxes += 1
+                    continue  # a ramp's slab
+                top = p[2] + lp[2] + sz / 2
+                boxes += 1
+                ok = ok and top <= max_top + 1e-6
+        if boxes and ok:
+            names.add(model.get("name"))
+    return names
