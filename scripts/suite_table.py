@@ -7,7 +7,7 @@ import sys
 
 import yaml
 
-COLUMNS = ["seed", "arena", "victims found", "false reports", "decoys reported", "falls", "collisions",
+COLUMNS = ["seed", "arena", "victims found", "false reports", "decoys reported", "falls", "collisions (step contacts)",
            "interventions", "coverage", "sim min"]
 
 
@@ -38,10 +38,10 @@ def main(folders):
                 head = f.read(400)
             size = head.split("(")[1].split(",")[0] if "(" in head else ""
         missed = "" if v["found_reachable"] == v["reachable"] else " (missed %s)" % ", ".join(v["missed"])
-        lines.append("| %s | %s | %d of %d%s | %d | %d | %d | %d | %d | %.0f %% | %.1f |" % (
+        lines.append("| %s | %s | %d of %d%s | %d | %d | %d | %d (%d) | %d | %.0f %% | %.1f |" % (
             seed, size, v["found_reachable"], v["reachable"], missed, v["false_reports"], len(v["decoys_reported"]),
-            card["falls"], card["collisions"], card["operator_interventions"], 100 * card["coverage"]["final"],
-            card["sim_time_s"] / 60.0))
+            card["falls"], card["collisions"], card.get("step_contacts", 0), card["operator_interventions"],
+            100 * card["coverage"]["final"], card["sim_time_s"] / 60.0))
         total["missions"] += 1
         total["reachable"] += v["reachable"]
         total["found"] += v["found_reachable"]
