@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
                     e.height, p.x(), p.y(), p.z());
       if (sim.time() - t0 >= next_line) {
         const double pitch = std::asin(std::clamp(-out.robot.pose.linear()(2, 0), -1.0, 1.0));
-        std::printf("%.0f s: at (%.2f, %.2f, %.3f), pitch %.0f deg\n", sim.time() - t0, p.x(), p.y(), p.z(), pitch * 180 / M_PI);
+        std::printf("%.0f s: at (%.2f, %.2f, %.3f), pitch %.0f deg, flipper %.2f rad\n", sim.time() - t0, p.x(), p.y(), p.z(),
+                    pitch * 180 / M_PI, out.robot.flipper);
         ++next_line;
       }
     }
