@@ -144,15 +144,25 @@ class Arena:
                 self.edges[e] = self.rng.choices(["open", "door", "narrow"], [0.45, 0.4, 0.15])[0]
 
     def place_ramps(self):
-        """Ramp passages on up to two openings between cells that hold nothing else."""
-        candidates = sorted(e for e, kind in self.edges.items() if kind != "wall"
-                            and (0, 0) not in e)
+        """Ramp passages on up to two openings between cells that hold nothing else, each in a
+        lane: the cells before and after it along the ramp are opened onto it, so that the robot
+        can come at the ramp straight. A ramp's foot is 0.9-1.1 m from the wall of its cell: a
+        robot that comes in from the side has no room to turn onto it (report seed 1000 had one
+        so, the only way on, under the generator before this rule: seeds 1000-1099 were seen and
+        are not reported on)."""
+        candidates = sorted(e for e, kind in self.edges.items() if kind != "wall" and (0, 0) not in e)
         self.rng.shuffle(candidates)
         placed, wanted = 0, self.rng.choice([1, 2])
         for a, b in candidates:
-            if placed == wanted or a in self.cell_use or b in self.cell_use:
+            d = (b[0] - a[0], b[1] - a[1])
+            before, after = (a[0] - d[0], a[1] - d[1]), (b[0] + d[0], b[1] + d[1])
+            inside = all(0 <= c[0] < self.nx and 0 <= c[1] < self.ny for c in (before, after))
+            if placed == wanted or not inside or any(c in self.cell_use for c in (a, b)):
                 continue
             self.edges[(a, b)] = "ramp"
+            for e in (self.edge(before, a), self.edge(b, after)):
+                if self.edges[e] == "wall":
+                    self.edges[e] = "door"
             self.cell_use[a] = self.cell_use[b] = "ramp"
             placed += 1
 
