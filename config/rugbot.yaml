@@ -25,6 +25,9 @@ situation:                  # rugbot_perception/situation
     fall_min: 0.04          # h_l^f [m]
     fall_max: 0.18          # h_u^f [m]
     median_beams: 5         # heights are the median of this many neighbouring beams (1: off)
+    max_slope: 0.364        # [m a metre driven] a rise or fall that grew no faster is a slope (a ramp's crest or
+                            # foot), not a ditch or a step: tan 20 deg (0: off)
+    slope_flat: 0.02        # [m] heights within this are flat ground
     beams: 682
     max_age: 0.3            # [s] an inclined scan further from the front scan is not applied
     calibration_scans: 20   # scans averaged by ~calibrate_inclined_laser

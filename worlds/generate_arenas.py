@@ -251,8 +251,28 @@ def tests():
                  lambda w: (w.wall(0.67, -1, 0.67, 0.45), w.wall(-1, 0.45, 0.67, 0.45)))
     yield victim_shapes()
     yield narrow_door()
+    yield ramp_passage()
     yield single("dead_end", "A dead-end corridor, 1.9 m wide (room to turn in place), closed 1.2 m ahead of the robot, open 1.8 m behind it.",
                  lambda w: (w.wall(-1.5, -1.0, 1.5, -1.0), w.wall(-1.5, 1.0, 1.5, 1.0), w.wall(1.5, -1.0, 1.5, 1.0)))
+
+
+def ramp_passage():
+    """Two 3 x 2 m rooms whose only way between is the random arenas' ramp passage (15 deg up
+    0.2 m, a 0.6 m plateau, 15 deg down, side walls), the robot in the west one, a victim in the
+    east one behind a wall stub that hides it from the west: the robot has to climb, cross and come down
+    to find it."""
+    import random_arena
+    w = single("ramp_passage", "Two rooms (x from -3 to 3, y from -1 to 1) joined only by a ramp passage at x = 0: "
+               "15 deg up 0.2 m, a 0.6 m plateau, 15 deg down; the robot at (-2.3, -0.5) facing +x; a victim at "
+               "(2.55, 0.5) behind a wall along x = 1.9 from y = -0.3 to 1.", lambda w: w.outer(3.0, 1.0))
+    w.start = (-2.3, -0.5, 0, 0, 0, 0)
+    random_arena.ramp_over(w, "1", 0.0, 0.0, 1.0, 0.0, 0.2)
+    gap = random_arena.RAMP_WIDTH / 2 + WALL_T  # the passage's side walls stand at +-0.65
+    w.wall(0, -1.0, 0, -gap + WALL_T / 2)
+    w.wall(0, gap - WALL_T / 2, 0, 1.0)
+    w.wall(1.9, -0.3, 1.9, 1.0)
+    w.victim("victim_1", 2.55, 0.5, math.pi, 36.5, 0.03, 800)
+    return w
 
 
 def narrow_door():

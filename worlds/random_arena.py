@@ -215,34 +215,39 @@ def write_walls(arena, w):
 
 
 def ramp_passage(arena, w, a, b):
-    """A 15 deg ramp up from cell a, a plateau on the edge, a ramp down into cell b, between side
-    walls along the plateau and the ramps' upper halves (no drop at the sides)."""
+    """A 15 deg ramp up from cell a, a plateau on the edge, a ramp down into cell b."""
     ax, ay = arena.centre(a)
     bx, by = arena.centre(b)
-    mx, my = (ax + bx) / 2, (ay + by) / 2
-    dx, dy = (bx - ax) / CELL, (by - ay) / CELL
-    yaw = math.atan2(dy, dx)
     rise = arena.rng.uniform(0.12, 0.20)
+    n = len(arena.features) + 1
+    ramp_over(w, "%d" % n, (ax + bx) / 2, (ay + by) / 2, (bx - ax) / CELL, (by - ay) / CELL, rise)
+    arena.features.append("ramp passage %d: %.0f deg up %.2f m, from cell %s to %s" % (n, RAMP_DEG, rise, a, b))
+
+
+def ramp_over(w, name, mx, my, dx, dy, rise):
+    """A ramp passage centred at (mx, my) along the unit vector (dx, dy): 15 deg up by `rise`, a
+    plateau, 15 deg down, between side walls along the plateau and the ramps' upper halves (no
+    drop at the sides). Returns its length on the floor [m]."""
+    yaw = math.atan2(dy, dx)
     alpha = math.radians(RAMP_DEG)
     length = rise / math.sin(alpha)
     run = length * math.cos(alpha)
     t = 0.05
-    n = len(arena.features) + 1
-    for sign, name in ((-1.0, "up"), (1.0, "down")):
-        # A slab rising towards the plateau from its foot, `sign` sides of the edge.
+    for sign, part in ((-1.0, "up"), (1.0, "down")):
+        # A slab rising towards the plateau from its foot, `sign` sides of the middle.
         fx, fy = mx + sign * dx * (PLATEAU / 2 + run), my + sign * dy * (PLATEAU / 2 + run)
         along = length / 2 * math.cos(alpha) + t / 2 * math.sin(alpha)
         cz = length / 2 * math.sin(alpha) - t / 2 * math.cos(alpha)
-        w.box("ramp_%d_%s" % (n, name), (fx - sign * dx * along, fy - sign * dy * along, cz), (length, RAMP_WIDTH, t), GREY,
+        w.box("ramp_%s_%s" % (name, part), (fx - sign * dx * along, fy - sign * dy * along, cz), (length, RAMP_WIDTH, t), GREY,
               rpy=(0, -alpha, yaw if sign < 0 else yaw + math.pi))
-    w.box("plateau_%d" % n, (mx, my, rise / 2), (PLATEAU, RAMP_WIDTH, rise), GREY, rpy=(0, 0, yaw))
+    w.box("plateau_%s" % name, (mx, my, rise / 2), (PLATEAU, RAMP_WIDTH, rise), GREY, rpy=(0, 0, yaw))
     half = PLATEAU / 2 + run / 2
     off = RAMP_WIDTH / 2 + WALL_T / 2
     px, py = -dy, dx
     for side in (-1.0, 1.0):
         sx, sy = mx + side * px * off, my + side * py * off
         w.wall(sx - dx * (half - WALL_T / 2), sy - dy * (half - WALL_T / 2), sx + dx * (half - WALL_T / 2), sy + dy * (half - WALL_T / 2))
-    arena.features.append("ramp passage %d: %.0f deg up %.2f m, from cell %s to %s" % (n, RAMP_DEG, rise, a, b))
+    return PLATEAU + 2 * run
 
 
 def place_floor(arena, w):

@@ -31,6 +31,7 @@ add_library(${PROJECT_NAME}_core
   src/victim_flags.cpp
   src/disc_obstacles.cpp
   src/steep_obstacles.cpp
+  src/slope_filter.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
@@ -61,7 +62,7 @@ target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_conversions ${PRO
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  catkin_add_gtest(${PROJECT_NAME}_core_test test/front_laser_severity_test.cpp
+  catkin_add_gtest(${PROJECT_NAME}_core_test test/front_laser_severity_test.cpp test/slope_filter_test.cpp
     test/situation_builder_test.cpp
     test/stuck_attitude_test.cpp
     test/rep117_safety_test.cpp

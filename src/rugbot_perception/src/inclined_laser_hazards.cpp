@@ -105,6 +105,8 @@ InclinedHazards InclinedLaserHazards::compute(const LaserScan& scan, double pitc
     const double fall = v < 0 ? ramp(-v, params_.fall_min, params_.fall_max) : 0.0;
     out.obstacle |= v >= params_.obstacle_min;
     out.ditch |= -v >= params_.fall_min;
+    out.highest = std::max(out.highest, v);
+    out.deepest = std::max(out.deepest, -v);
     const bool front = std::abs(a) < params_.front_half_angle;
     double* o = front ? &out.obstacle_front : (a > 0 ? &out.obstacle_left : &out.obstacle_right);
     double* f = front ? &out.fall_front : (a > 0 ? &out.fall_left : &out.fall_right);

@@ -40,6 +40,8 @@ struct InclinedHazards {
   bool obstacle = false;  ///< some beam saw a step up of at least obstacle_min
   bool ditch = false;     ///< some beam saw a drop of at least fall_min (or no floor at all)
   bool blind = false;     ///< a direction had no usable beam: its obstacle severity is 1
+  double highest = 0.0;   ///< [m] the highest rise of the median-filtered heights (0: none)
+  double deepest = 0.0;   ///< [m] the deepest fall, positive (0: none; no floor at all: infinity)
 };
 
 /**

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,7 @@
 #include "rugbot_perception/inclined_laser_hazards.h"
 #include "rugbot_perception/situation_builder.h"
 #include "rugbot_perception/situation_markers.h"
+#include "rugbot_perception/slope_filter.h"
 #include "rugbot_perception/stuck_detector.h"
 
 namespace rugbot_perception {
@@ -88,6 +90,9 @@ class SituationNodelet : public nodelet::Nodelet {
 
   std::mutex mutex_;  // guards everything below: written by callbacks on several threads
   std::unique_ptr<StuckDetector> stuck_;
+  std::unique_ptr<SlopeFilter> slope_;  // a ramp's crest and foot are not a ditch and a step
+  double travel_ = 0.0;                 // [m] odometry's path length
+  std::optional<std::pair<double, double>> last_xy_;
   std::unique_ptr<InclinedLaserHazards> inclined_;  // null until the mount is known from tf
   InclinedLaserParams inclined_params_;
   std::vector<double> pending_calibration_;  // loaded from the file before the mount was known
@@ -204,6 +209,10 @@ void SituationNodelet::onInit() {
     builder_ = std::make_unique<SituationBuilder>(
         loadSituationParams(ros::NodeHandle(pnh, "priorities")));
     stuck_ = std::make_unique<StuckDetector>(loadStuckParams(ros::NodeHandle(pnh, "stuck")));
+    SlopeParams slope;
+    pnh.param("inclined_laser/max_slope", slope.max_slope, slope.max_slope);
+    pnh.param("inclined_laser/slope_flat", slope.flat, slope.flat);
+    slope_ = std::make_unique<SlopeFilter>(slope, inclined_params_);
     attitude_monitor_ =
         std::make_unique<AttitudeMonitor>(loadAttitudeParams(ros::NodeHandle(pnh, "attitude")));
     pnh.param("stuck/min_drive_speed", min_drive_speed_, min_drive_speed_);
@@ -355,6 +364,10 @@ void SituationNodelet::victimsCb(const rugbot_msgs::VictimArray::ConstPtr& msg) 
 void SituationNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
   const double yaw = rollPitchYaw(msg->pose.pose.orientation);
   std::lock_guard<std::mutex> lock(mutex_);
+  const double x = msg->pose.pose.position.x, y = msg->pose.pose.position.y;
+  if (last_xy_ && std::isfinite(x) && std::isfinite(y))
+    travel_ += std::hypot(x - last_xy_->first, y - last_xy_->second);
+  if (std::isfinite(x) && std::isfinite(y)) last_xy_ = std::make_pair(x, y);
   if (driving_)
     stuck_->addOdometry(msg->header.stamp.toSec(), msg->pose.pose.position.x,
                         msg->pose.pose.position.y, yaw);
@@ -413,6 +426,7 @@ void SituationNodelet::inclinedScanCb(const sensor_msgs::LaserScan::ConstPtr& ms
   calibration_cv_.notify_all();  // a calibration waits for the mount or for its scans
   inclined_hazards_ = scanProblem(scan).empty() ? inclined_->compute(scan, pitch_)
                                                 : inclined_->compute(LaserScan(), pitch_);  // blind
+  slope_->apply(travel_, &inclined_hazards_);
   inclined_stamp_ = msg->header.stamp;
 }
 
