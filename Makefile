@@ -27,10 +27,10 @@ run: build
 bench: build
 	@scripts/bench
 
-# The mission suite (a benchmark too): N random arenas from FIRST_SEED (1100 on: report seeds).
-#   make suite [N=20] [FIRST_SEED=1100] [OUT=out/suite] [MINUTES=10]
+# The mission suite (a benchmark too): N random arenas from FIRST_SEED (2000 on: report seeds).
+#   make suite [N=20] [FIRST_SEED=2000] [OUT=out/suite] [MINUTES=10]
 suite: build
-	@OUT="$(if $(filter out/mission,$(OUT)),out/suite,$(OUT))" MINUTES="$(MINUTES)" scripts/mission-suite $(or $(N),20) $(or $(FIRST_SEED),1100)
+	@OUT="$(if $(filter out/mission,$(OUT)),out/suite,$(OUT))" MINUTES="$(MINUTES)" scripts/mission-suite $(or $(N),20) $(or $(FIRST_SEED),2000)
 
 fuzz: deps
 	@bench/fuzz_cube_decoder.sh

@@ -148,8 +148,8 @@ class Arena:
         lane: the cells before and after it along the ramp are opened onto it, so that the robot
         can come at the ramp straight. A ramp's foot is 0.9-1.1 m from the wall of its cell: a
         robot that comes in from the side has no room to turn onto it (report seed 1000 had one
-        so, the only way on, under the generator before this rule: seeds 1000-1099 were seen and
-        are not reported on)."""
+        so, the only way on, under the generator before this rule; seeds below 2000 are not
+        reported on)."""
         candidates = sorted(e for e, kind in self.edges.items() if kind != "wall" and (0, 0) not in e)
         self.rng.shuffle(candidates)
         placed, wanted = 0, self.rng.choice([1, 2])
