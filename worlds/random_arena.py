@@ -166,9 +166,6 @@ class Arena:
             self.cell_use[a] = self.cell_use[b] = "ramp"
             placed += 1
 
-    def dead_ends(self):
-        return [c for c in sorted(self.cell_neighbours_open()) if len(self.cell_neighbours_open()[c]) == 1]
-
     def cell_neighbours_open(self):
         out = {}
         for (a, b), kind in self.edges.items():
@@ -348,11 +345,6 @@ def shaped_victim(w, shape, name, x, y, yaw, values):
         w.box("%s_debris" % name, (x + c * 0.4 + s * 0.12, y + s * 0.4 - c * 0.12, 0.17), (0.08, 0.45, 0.34), (0.5, 0.47, 0.42), rpy=(0, 0, yaw))
 
 
-def footprint(shape):
-    """[m] how far the victim reaches from its origin, towards its front (+x) and elsewhere."""
-    return {"torso": 0.45, "lying": 0.95, "sitting": 0.55, "cylinder": 0.4, "head": 0.25, "debris": 0.45}[shape]
-
-
 def place_things(arena, w, reachable):
     """Victims and heater decoys against walls, each reachable; a void's back first."""
     count = arena.rng.randint(3, 5)
@@ -364,7 +356,7 @@ def place_things(arena, w, reachable):
     others = [c for c in cells if c not in voids]
     arena.rng.shuffle(others)
     order = voids + others
-    used, placed = set(), []
+    used = set()
     truth = []
     for k in range(count + decoys):
         is_victim = k < count
@@ -406,7 +398,6 @@ def place_things(arena, w, reachable):
                 w.include("heater", name, (x, y, z, 0, 0, face + math.pi / 2))
                 w.marks.append(("heater", name, x, y))
                 arena.features.append("%s in cell %s" % (name, c))
-            placed.append(name)
             break
     return truth
 
