@@ -127,7 +127,8 @@ autonomy:                   # rugbot_autonomy/autonomy
     priority: 0.8
     flags: {stuck: 1.0, ditch: 1.0, roll_pitch: 1.0, motors_stalling: 1.0}
     distance: 0.4           # [m] reversed
-    max_distance: 1.2       # [m] in all, reversing further while a turn would swing a corner into something
+    max_distance: 2.4       # [m] in all, reversing further while a turn would swing a corner into something: out
+                            # of a dead end 2 m deep and too narrow to turn in (within the 3 m trail kept)
     speed: 0.25             # [m/s] reversing
     max_time: 6.0           # [s] reversing ends after this even if short of distance
     lookahead: 0.25         # [m] of trail taken beyond distance, to steer by at its end

@@ -165,8 +165,12 @@ class Scenario(unittest.TestCase):
             return
         self.assertIn("needs the operator", message, "autonomy stopped: " + message)
         helped.append(self.now())
-        rospy.loginfo("arena: the operator restarts the autonomy at %.1f s: %s", self.now() - t0, message)
-        self.assertLessEqual(len(helped), max_help, "autonomy asked for help %d times: %s" % (len(helped), message))
+        with self.lock:
+            recent = "\n".join(self.recent)
+        rospy.loginfo("arena: the operator restarts the autonomy at %.1f s: %s\nthe last cycles:\n%s",
+                      self.now() - t0, message, recent)
+        self.assertLessEqual(len(helped), max_help, "autonomy asked for help %d times: %s\nthe last cycles:\n%s"
+                             % (len(helped), message, recent))
         self.run_autonomy()
 
     def driving(self):

@@ -742,7 +742,7 @@ TEST(TrackDrive, PathFollowerReversesAlongAPath) {
 
 TEST(BackOff, WithNoRoomToTurnItReversesFurtherAlongTheTrailUpToItsBound) {
   // A corridor 1.3 m wide: the robot cannot turn anywhere in it (0.7 m sweep), so Back Off keeps
-  // reversing along the trail, 0.4 m at a time, up to max_distance 1.2 m, then gives up.
+  // reversing along the trail, 0.4 m at a time, up to max_distance 2.4 m, then gives up.
   BackOffRig r;
   for (int k = 0; k <= 60; ++k) r.trail.add(Pose2D{-2.0 + 0.05 * k, 0.0, 0.0});
   r.pose = Pose2D{1.0, 0.0, 0.0};
@@ -761,13 +761,13 @@ TEST(BackOff, WithNoRoomToTurnItReversesFurtherAlongTheTrailUpToItsBound) {
     st = r.b.step(r.in, &c);
   }
   EXPECT_EQ(st, Status::kDeclined);
-  EXPECT_NEAR(min_x, 1.0 - 1.2, 0.06) << "three reversals of 0.4 m";
+  EXPECT_NEAR(min_x, 1.0 - 2.4, 0.06) << "six reversals of 0.4 m";
   EXPECT_NEAR(r.pose.y, 0.0, 0.02);
 }
 
 TEST(BackOff, ATurnTheCollisionGuardRefusesSendsItFurtherBackLikeOneTheScanRefuses) {
   // The scan is open all round, but the guard (which remembers the blind side) refuses every turn
-  // in place: Back Off reverses 0.4 m at a time up to max_distance 1.2 m, and never turns there.
+  // in place: Back Off reverses 0.4 m at a time up to max_distance 2.4 m, and never turns there.
   BackOffRig r;
   for (int k = 0; k <= 60; ++k) r.trail.add(Pose2D{-2.0 + 0.05 * k, 0.0, 0.0});
   r.pose = Pose2D{1.0, 0.0, 0.0};
@@ -790,8 +790,8 @@ TEST(BackOff, ATurnTheCollisionGuardRefusesSendsItFurtherBackLikeOneTheScanRefus
     st = r.b.step(r.in, &c);
   }
   EXPECT_EQ(st, Status::kDeclined);
-  EXPECT_NEAR(min_x, 1.0 - 1.2, 0.06);
-  EXPECT_EQ(refused, 3) << "asked once after each reversal";
+  EXPECT_NEAR(min_x, 1.0 - 2.4, 0.06);
+  EXPECT_EQ(refused, 6) << "asked once after each reversal";
   // Where the guard allows it, the same Back Off turns.
   r.in.safe = [](const TrackCommand&) { return true; };
   r.in.time += 40.0;  // out of the retry window
@@ -943,6 +943,43 @@ TEST(BackOff, WedgedAtASlantWithItsTailAtAWallItPlansSlowArcsOutToWhereItTurns) 
   EXPECT_GT(r.pose.x, start.x + 0.05) << "away from the wall its tail was at";
   // From there the guard lets it turn on the spot: it is out of the corner.
   EXPECT_TRUE(r.in.safe(g.command(0.0, 0.8)) || r.in.safe(g.command(0.0, -0.8)));
+}
+
+TEST(BackOff, InAPocketTooNarrowToTurnItBacksAlongTheTrailToWhereATurnFits) {
+  // The robot came north past the pocket's mouth and east into it, 1.4 m wide and 2 m deep, and
+  // stopped 0.3 m before its end wall. Back Off reverses along the trail until a turn fits, out of
+  // the pocket, and turns to the opening there; the real guard on the walls judges every command.
+  const auto walls = fixtures::northEastPocket();
+  const auto wall_points = fixtures::pointsOf(walls);
+  CollisionGuard guard;
+  guard.setMapWalls(wall_points);
+  BackOffRig r;
+  for (int k = 0; k <= 16; ++k) r.trail.add(Pose2D{1.2, 1.4 + 0.05 * k, 90 * kDeg});
+  for (int k = 0; k <= 40; ++k) r.trail.add(Pose2D{1.2 + 0.05 * k, 2.2, 0.0});
+  r.pose = Pose2D{3.2, 2.2, 0.0};
+  r.in.laser_mount = Pose2D{0.2, 0.0, 0.0};
+  r.in.safe = [&](const TrackCommand& c) { return guard.safe(c, r.pose, &r.trail); };
+  r.in.safe_from = [&](const TrackCommand& c, const Pose2D& p) { return guard.safe(c, p, &r.trail); };
+  r.in.clearance = [&](const Pose2D& p) { return guard.clearance(p); };
+  auto rescan = [&] { r.scan = castScan(walls, compose(r.pose, r.in.laser_mount)); };
+  rescan();
+  ASSERT_FALSE(r.in.front_scan && turnInPlaceClear(r.scan, r.in.laser_mount, 0.7)) << "no turn fits at the start";
+  TrackCommand c;
+  Status st = r.b.start(r.in, &c);
+  int n = 0;
+  for (; st == Status::kRunning && n < 900; ++n) {
+    c = guard.guard(c, r.pose, nullptr, &r.trail);  // as the autonomy nodelet does
+    drive(c, 0.1, &r.pose);
+    r.trail.add(r.pose);  // as the nodelet does with every odometry message
+    r.in.time += 0.1;
+    rescan();
+    st = r.b.step(r.in, &c);
+  }
+  EXPECT_NE(st, Status::kRunning) << "bounded";
+  EXPECT_TRUE(r.b.helpRequest().empty()) << r.b.helpRequest();
+  EXPECT_GT(std::abs(normalizeAngle(r.pose.yaw)), 60 * kDeg)
+      << "it turned out of the pocket's direction, at (" << r.pose.x << ", " << r.pose.y << ", " << r.pose.yaw / kDeg
+      << " deg)";
 }
 
 TEST(BackOff, BoxedInAgainWhereItWasOnceTheWindowIsOverItAsksTheOperator) {

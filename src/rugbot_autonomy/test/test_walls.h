@@ -34,5 +34,16 @@ inline std::vector<rugbot_perception::Point3> pointsOf(const std::vector<Segment
  */
 inline std::vector<Segment> wedgedCorner() { return {{0.05, -1.0, 0.05, 3.0}, {0.05, -0.95, 0.75, -0.95}}; }
 
+/**
+ * @brief The yellow arena's north-east pocket by its faces: 1.4 m wide (y 1.55 to 2.95), closed at
+ * x = 3.95, open west of x = 1.95 where the wall along its south side ends. Too narrow for the
+ * robot to turn on the spot (0.7 m sweep and the guard's margin), and deeper than Back Off's
+ * reversals reached: a mission's robot backed out 1.2 m, stood at (2.27, 2.21), and asked the
+ * operator three times.
+ */
+inline std::vector<Segment> northEastPocket() {
+  return {{1.95, 1.55, 3.95, 1.55}, {3.95, 1.55, 3.95, 2.95}, {-0.5, 2.95, 3.95, 2.95}, {1.95, 1.45, 1.95, 1.55}};
+}
+
 }  // namespace testing
 }  // namespace rugbot_autonomy

@@ -67,7 +67,7 @@ class BackOff : public Behaviour {
   /** @brief Ends the run boxed in (or, boxed in here before, asks the operator). */
   Status boxedIn(const BehaviourInput& in, TrackCommand* cmd);
 
-  double max_distance_ = 1.2;  ///< [m] reversed in all, when turns keep being blocked
+  double max_distance_ = 2.4;  ///< [m] reversed in all, when turns keep being blocked
   double reversed_ = 0.0;      ///< [m] asked for so far in this run
   double target_ = 0.0;        ///< [m] this reversing's length: distance, or the shorter trail
   double distance_ = 0.4, speed_ = 0.25, max_time_ = 6.0, lookahead_ = 0.25, max_turn_rate_ = 1.0;
