@@ -23,6 +23,10 @@ from rugbot_mission.coverage import ReachableArea  # noqa: E402
 SEEDS = range(10)
 
 
+def arena_ditches(seed):
+    return random_arena.generate(seed)[1].ditches
+
+
 class RandomArena(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -67,9 +71,11 @@ class RandomArena(unittest.TestCase):
             self.assertTrue(all(d[0].startswith("heater_decoy") for d in decoys), decoys)
             with open(path) as f:
                 head = f.read().split("-->")[0]
-            features |= {k for k in ("ramp passage", "step field", "10 cm deck", "(a void)") if k in head}
+            features |= {k for k in ("ramp passage", "step field", "10 cm deck", "ditch", "(a void)") if k in head}
+            for x0, y0, x1, y1 in arena_ditches(seed):  # a pit is no floor to reach
+                self.assertFalse(reach.reaches((x0 + x1) / 2, (y0 + y1) / 2, within=0.05), "seed %d: a ditch is reachable" % seed)
         self.assertEqual(shapes, set(random_arena.SHAPES))
-        self.assertEqual(features, {"ramp passage", "step field", "10 cm deck", "(a void)"})
+        self.assertEqual(features, {"ramp passage", "step field", "10 cm deck", "ditch", "(a void)"})
 
     def test_a_negative_seed_is_refused(self):
         r = subprocess.run([sys.executable, os.path.join(ROOT, "worlds", "random_arena.py"), "-1"],

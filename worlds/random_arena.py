@@ -6,7 +6,8 @@ The arena is a maze on a grid of 2 m cells (a random spanning tree, so it has de
 voids, with some walls removed again so that it also has loops), its openings full, 1.2 m doors
 or narrow 0.8 m doors just wider than the 0.64 m robot. Some openings are ramp passages: a 15 deg
 ramp up, a plateau and a ramp down between side walls. Cells may hold a 10 cm deck (a step up
-and down), a step field of 5-15 cm blocks, loose debris, heater decoys and victims of several
+and down), a step field of 5-15 cm blocks, a ditch (a 0.3 m deep pit against a wall, to be seen
+and kept off), loose debris, heater decoys and victims of several
 shapes: the torso-and-head model, a lying body, a sitting body against a wall, a cylinder, a
 head alone in a hole, a victim behind debris. Each victim's temperature, motion and CO2 are
 drawn from ranges. Every victim is reachable: the generator checks it with the scorecard's own
@@ -40,6 +41,8 @@ NARROW = 0.8         # [m] clear: the robot is 0.64 m wide
 RAMP_DEG = 15.0
 RAMP_WIDTH = 1.2     # [m] clear between the passage's side walls
 PLATEAU = 0.6        # [m] long
+DITCH_DEPTH = 0.3    # [m] deeper than the 18 cm the Rugbot drops unharmed (Remark 3.2's h_u^f)
+DITCH_SIZE = (0.6, 1.2)  # [m] into the cell from its wall, and along the wall: 1.3 m clear beside it
 ROBOT_RADIUS = 0.33  # [m] what the mission's scorecard uses
 SIZES = [(8, 6), (10, 6), (10, 8), (12, 8)]
 SHAPES = ["torso", "lying", "sitting", "cylinder", "head", "debris"]
@@ -60,6 +63,10 @@ class ArenaWorld(World):
         super().box(name, centre, size, rgb, rpy, temperature)
         self.boxes.append((name, centre, size, rpy[2]))
 
+    def slab(self, name, x0, y0, x1, y1, depth):
+        """A floor slab from (x0, y0) to (x1, y1), its top at the floor: not drawn (the floor)."""
+        super().box(name, ((x0 + x1) / 2, (y0 + y1) / 2, -depth / 2), (x1 - x0, y1 - y0, depth), GREY)
+
 
 def draw(w, arena, path):
     """A top view of the arena: walls black, floor features shaded by height, victims green,
@@ -76,6 +83,9 @@ def draw(w, arena, path):
         top = cz + sz / 2
         colour = "black" if top >= 0.9 else plt.cm.copper(min(top / 0.4, 1.0))
         ax.add_patch(Polygon(corners, closed=True, color=colour, lw=0))
+    for x0, y0, x1, y1 in arena.ditches:
+        ax.add_patch(Polygon([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], closed=True, facecolor="tab:blue", alpha=0.5,
+                             hatch="xx", lw=0))
     for kind, name, x, y in w.marks:
         ax.plot(x, y, "o" if kind == "victim" else "s", color="tab:green" if kind == "victim" else "tab:red", ms=9)
         ax.annotate(name.replace("victim_", "").replace("heater_decoy_", "heater "), (x, y), xytext=(5, 5),
@@ -85,7 +95,7 @@ def draw(w, arena, path):
     ax.set_xlim(arena.x0 - 0.2, -arena.x0 + 0.2)
     ax.set_ylim(arena.y0 - 0.2, -arena.y0 + 0.2)
     ax.set_aspect("equal")
-    ax.set_title("arena seed %d: %g x %g m (walls black; ramps, decks, steps by height)" % (arena.seed, arena.width, arena.height), fontsize=9)
+    ax.set_title("arena seed %d: %g x %g m (walls black; ramps, decks, steps by height; ditches blue)" % (arena.seed, arena.width, arena.height), fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=80)
     plt.close(fig)
@@ -102,7 +112,8 @@ class Arena:
         self.x0, self.y0 = -self.width / 2.0, -self.height / 2.0
         # Edge (a, b) between neighbouring cells a < b: "wall", "open", "door", "narrow", "ramp".
         self.edges = {}
-        self.cell_use = {}   # cell -> what occupies its floor ("start", "deck", "steps", "ramp")
+        self.cell_use = {}   # cell -> what occupies its floor ("start", "deck", "steps", "ramp", "ditch")
+        self.ditches = []    # (x0, y0, x1, y1) of each pit in the floor
         self.features = []   # one line each, for --describe and the world's comment
 
     def centre(self, c):
@@ -279,6 +290,48 @@ def place_floor(arena, w):
               (sx, sy, sz), (0.52, 0.48, 0.42), rpy=(0, 0, arena.rng.uniform(0, math.pi)))
 
 
+def place_ditches(arena):
+    """Up to one ditch, in a cell nothing else uses: a pit against one of the cell's walls, the
+    way past it beside it. The robot must see it (the inclined laser) and keep off it."""
+    free = [c for c in sorted((i, j) for i in range(arena.nx) for j in range(arena.ny)) if c not in arena.cell_use]
+    arena.rng.shuffle(free)
+    for c in free[:arena.rng.choice([0, 1, 1])]:
+        sides = arena.closed_sides(c)
+        if not sides:
+            continue
+        dx, dy = arena.rng.choice(sides)
+        cx, cy = arena.centre(c)
+        into, along = DITCH_SIZE
+        # From the wall's face into the cell.
+        face = CELL / 2 - WALL_T / 2
+        mx, my = cx + dx * (face - into / 2), cy + dy * (face - into / 2)
+        hx, hy = (into / 2, along / 2) if dx else (along / 2, into / 2)
+        arena.ditches.append((mx - hx, my - hy, mx + hx, my + hy))
+        arena.cell_use[c] = "ditch"
+        arena.features.append("ditch %.1f x %.1f m, %.1f m deep, against the wall of cell %s" % (into, along, DITCH_DEPTH, c))
+
+
+def write_floor(arena, w):
+    """With a ditch, the ground plane lies DITCH_DEPTH down and the floor is a slab per cell, the
+    cell of a pit in up to four slabs around it. Without one, the ground plane is the floor."""
+    if not arena.ditches:
+        return
+    w.ground_z = -DITCH_DEPTH
+    for i in range(arena.nx):
+        for j in range(arena.ny):
+            x0, y0 = arena.x0 + i * CELL, arena.y0 + j * CELL
+            x1, y1 = x0 + CELL, y0 + CELL
+            pits = [d for d in arena.ditches if d[0] < x1 and d[2] > x0 and d[1] < y1 and d[3] > y0]
+            if not pits:
+                w.slab("floor_%d_%d" % (i, j), x0, y0, x1, y1, DITCH_DEPTH)
+                continue
+            px0, py0, px1, py1 = max(pits[0][0], x0), max(pits[0][1], y0), min(pits[0][2], x1), min(pits[0][3], y1)
+            parts = [(x0, y0, x1, py0), (x0, py1, x1, y1), (x0, py0, px0, py1), (px1, py0, x1, py1)]
+            for k, (a, b, c, d) in enumerate(parts):
+                if c - a > 1e-6 and d - b > 1e-6:
+                    w.slab("floor_%d_%d_%d" % (i, j, k), a, b, c, d, DITCH_DEPTH)
+
+
 def victim_plugin(rng):
     moving = rng.random() < 0.6
     return dict(temperature=round(rng.uniform(33.0, 38.0), 1),
@@ -417,6 +470,8 @@ def generate(seed):
     w = ArenaWorld("arena_%d" % seed, "", arena.rng.choice(WALL_RGB), start)
     write_walls(arena, w)
     place_floor(arena, w)
+    place_ditches(arena)
+    write_floor(arena, w)
     # The reachable area of the walls so far (victims and heaters are below its 0.40 m, or are
     # obstacles it then sees): written to a temporary file so the scorecard's own code reads it.
     with tempfile.NamedTemporaryFile("w", suffix=".world", dir=HERE, delete=False) as f:

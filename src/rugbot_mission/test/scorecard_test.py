@@ -59,6 +59,30 @@ class Scorecard(unittest.TestCase):
         self.assertTrue(r.reaches(1.5, 0.8, within=0.9))
         self.assertFalse(r.reaches(10.0, 10.0), "outside the raster")
 
+    def test_a_ditch_in_a_floor_of_slabs_is_no_floor_to_reach(self):
+        # The room's ground plane 0.3 m down, its floor two slabs with a 0.6 m ditch between
+        # them across the left half (x from -1.3 to -0.7, y from -1 to 0.2): the body keeps off
+        # it and passes it at its open end (0.8 m clear to the wall at y = 1).
+        half_pi = math.pi / 2
+        path = world(os.path.join(self.dir, "ditch.world"), [
+            (0, -1, 0, 4.1), (0, 1, 0, 4.1), (-2, 0, half_pi, 2.1), (2, 0, half_pi, 2.1)])
+        slab = ('<model name="{n}"><static>true</static><pose>{x} {y} -0.15 0 0 0</pose><link name="link">'
+                '<collision name="c"><geometry><box><size>{sx} {sy} 0.3</size></box></geometry></collision></link></model>')
+        floor = "".join(slab.format(n="f%d" % i, x=x, y=y, sx=sx, sy=sy) for i, (x, y, sx, sy) in enumerate(
+            [(-1.65, 0, 0.7, 2.0), (0.65, 0, 2.7, 2.0), (-1.0, 0.6, 0.6, 0.8)]))
+        ground = ('<model name="ground"><static>true</static><pose>0 0 -0.3 0 0 0</pose><link name="link">'
+                  '<collision name="c"><geometry><plane><normal>0 0 1</normal></plane></geometry></collision></link></model>')
+        with open(path) as f:
+            text = f.read()
+        with open(path, "w") as f:
+            f.write(text.replace("</world>", ground + floor + "</world>"))
+        r = ReachableArea(path, (-1.65, -0.5), radius=0.3)
+        self.assertFalse(r.reaches(-1.0, -0.5, within=0.05), "in the ditch")
+        self.assertTrue(r.reaches(1.0, -0.5, within=0.05), "past it, round its open end")
+        self.assertTrue(r.mask[r.cell(-1.0, 0.6)[1], r.cell(-1.0, 0.6)[0]], "on the slab beyond its end")
+        level = ReachableArea(self.room, (-1.0, 0.0), radius=0.3)
+        self.assertTrue(level.reaches(-1.0, -0.5, within=0.05), "a ground plane at the floor is floor everywhere")
+
     def test_heat_sources_and_what_the_robot_drives_onto_are_read_from_the_world(self):
         path = os.path.join(self.dir, "things.world")
         with open(path, "w") as f:

@@ -12,9 +12,11 @@ class ReachableArea:
     """Cells (world frame, `resolution` [m]) of the floor that the robot's body can sweep: the
     free floor at laser height, eroded by `radius` (where the body's centre fits), flood-filled
     from `start`, and dilated back by `radius`. Voids behind gaps narrower than the body are not
-    reachable, even where the lasers see into them."""
+    reachable, even where the lasers see into them. Where the world's ground plane lies more than
+    `drop` [m] below the start's floor, the floor is its slabs (`world_geometry.floor_rectangles`)
+    and a ditch or a drop between them counts as a wall: the body must keep off it."""
 
-    def __init__(self, world_file, start, radius=0.33, resolution=0.05, height=0.40):
+    def __init__(self, world_file, start, radius=0.33, resolution=0.05, height=0.40, drop=0.05):
         walls = world_geometry.rectangles(world_file, height)
         if not walls:
             raise ValueError("%s: no walls at %.2f m, nothing bounds the reachable area" % (world_file, height))
@@ -34,6 +36,14 @@ class ReachableArea:
             c, s = math.cos(yaw), math.sin(yaw)
             lx, ly = c * (gx - x0) + s * (gy - y0), -s * (gx - x0) + c * (gy - y0)
             occupied |= (np.abs(lx) <= hx + resolution / 2) & (np.abs(ly) <= hy + resolution / 2)
+        ground = world_geometry.ground_height(world_file)
+        if ground is not None and ground < -drop:
+            floor = np.zeros(gx.shape, dtype=bool)
+            for x0, y0, yaw, hx, hy in world_geometry.floor_rectangles(world_file, lowest=-drop):
+                c, s = math.cos(yaw), math.sin(yaw)
+                lx, ly = c * (gx - x0) + s * (gy - y0), -s * (gx - x0) + c * (gy - y0)
+                floor |= (np.abs(lx) <= hx + resolution / 2) & (np.abs(ly) <= hy + resolution / 2)
+            occupied |= ~floor
         clearance = ndimage.distance_transform_edt(~occupied) * resolution
         centre_fits = clearance > radius
         sc, sr = self.cell(start[0], start[1])

@@ -29,8 +29,8 @@ def _boxes_of(model, pose):
             yield _compose(link_pose, (cp[0], cp[1], cp[2], cp[5])), [float(x) for x in size.text.split()]
 
 
-def rectangles(world_file, height):
-    """[(cx, cy, yaw, half_x, half_y)] of the boxes whose vertical extent contains `height`."""
+def _all_boxes(world_file):
+    """[(centre (x, y, z, yaw), size)] of every collision box of the world's models and includes."""
     root = ET.parse(world_file).getroot().find("world")
     models_dir = os.path.join(os.path.dirname(world_file), "models")
     found = []
@@ -45,8 +45,34 @@ def rectangles(world_file, height):
         p = _pose(inc.findtext("pose"))
         for model in ET.parse(path).getroot().findall("model"):
             found += list(_boxes_of(model, (p[0], p[1], p[2], p[5])))
-    return [(c[0], c[1], c[3], s[0] / 2, s[1] / 2) for c, s in found
+    return found
+
+
+def rectangles(world_file, height):
+    """[(cx, cy, yaw, half_x, half_y)] of the boxes whose vertical extent contains `height`."""
+    return [(c[0], c[1], c[3], s[0] / 2, s[1] / 2) for c, s in _all_boxes(world_file)
             if c[2] - s[2] / 2 <= height <= c[2] + s[2] / 2]
+
+
+def ground_height(world_file):
+    """[m] The height of the world's ground planes (the highest of them); None without one."""
+    root = ET.parse(world_file).getroot().find("world")
+    heights = []
+    for model in root.findall("model"):
+        p = _pose(model.findtext("pose"))
+        for link in model.findall("link"):
+            lp = _pose(link.findtext("pose"))
+            if any(col.find("geometry/plane") is not None for col in link.findall("collision")):
+                heights.append(p[2] + lp[2])
+    return max(heights) if heights else None
+
+
+def floor_rectangles(world_file, lowest=-0.05, highest=0.25):
+    """[(cx, cy, yaw, half_x, half_y)] of the boxes whose top lies within [lowest, highest] [m]: the
+    floor slabs of a world whose ground plane lies lower (a ditch or a drop is where none is),
+    with the decks, steps and debris on them."""
+    return [(c[0], c[1], c[3], s[0] / 2, s[1] / 2) for c, s in _all_boxes(world_file)
+            if lowest <= c[2] + s[2] / 2 <= highest]
 
 
 def distance(rects, x, y):
