@@ -1,6 +1,13 @@
 # Parameters of the Rugbot stack, SI units. Each top-level key is a nodelet's private
 # namespace. Table I of the paper (Pathak et al., SSRR 2007) with its values converted to SI.
 
+ground_filter:              # rugbot_perception/ground_filter: scan_front -> scan_front_level for the Situation
+                            # and the autonomy (the SLAM keeps scan_front)
+  margin: 0.1               # [m] a return this far or more below the ground the robot stands on (level frame, by
+                            # the IMU) is the ground lower down, not an obstacle: +Inf (0: off)
+  imu_max_age: 0.5          # [s] without an attitude this recent the scan passes unchanged
+  base_frame: base_link
+
 situation:                  # rugbot_perception/situation
   front_laser:              # Table I, Algorithms III.1 and III.2
     f_right_min: 0.0

@@ -10,6 +10,7 @@
   <arg name="frame_prefix" default=""/>
   <group if="$(eval frame_prefix != '')">
     <param name="situation/base_frame" value="$(arg frame_prefix)base_link"/>
+    <param name="ground_filter/base_frame" value="$(arg frame_prefix)base_link"/>
     <param name="swissranger_filter/target_frame" value="$(arg frame_prefix)odom"/>
     <param name="swissranger_filter/base_frame" value="$(arg frame_prefix)base_link"/>
     <param name="stereo_filter/target_frame" value="$(arg frame_prefix)odom"/>
@@ -24,8 +25,18 @@
     <param name="co2_monitor/base_frame" value="$(arg frame_prefix)base_link"/>
     <param name="victim_tracker/map_frame" value="$(arg frame_prefix)map"/>
   </group>
+  <!-- The front laser's returns that are the ground below the robot (the floor at a ramp's foot
+       seen from the ramp) cleared by the IMU's attitude: the Situation and the autonomy read
+       scan_front_level; the SLAM keeps scan_front (it skips tilted scans itself). -->
+  <node pkg="nodelet" type="nodelet" name="ground_filter"
+        args="load rugbot_perception/ground_filter $(arg manager) $(arg bond)">
+    <remap from="scan" to="scan_front"/>
+    <remap from="scan_level" to="scan_front_level"/>
+  </node>
   <node pkg="nodelet" type="nodelet" name="situation"
-        args="load rugbot_perception/situation $(arg manager) $(arg bond)"/>
+        args="load rugbot_perception/situation $(arg manager) $(arg bond)">
+    <remap from="scan_front" to="scan_front_level"/>
+  </node>
   <!-- 3D: each depth sensor's filter chain, then the OctoMap of both. -->
   <node pkg="nodelet" type="nodelet" name="swissranger_filter"
         args="load rugbot_perception/cloud_filter $(arg manager) $(arg bond)">
@@ -43,7 +54,9 @@
   <node pkg="nodelet" type="nodelet" name="slam"
         args="load rugbot_mapping/slam $(arg manager) $(arg bond)"/>
   <node if="$(arg autonomy)" pkg="nodelet" type="nodelet" name="autonomy"
-        args="load rugbot_autonomy/autonomy $(arg manager) $(arg bond)"/>
+        args="load rugbot_autonomy/autonomy $(arg manager) $(arg bond)">
+    <remap from="scan_front" to="scan_front_level"/>
+  </node>
   <node pkg="nodelet" type="nodelet" name="motion_detector"
         args="load rugbot_victims/motion_detector $(arg manager) $(arg bond)"/>
   <node pkg="nodelet" type="nodelet" name="thermal_detector"

@@ -28,7 +28,7 @@
   <test_depend>rugbot_driver</test_depend>
   <test_depend>rugbot_mapping</test_depend>
   <test_depend>rugbot_victims</test_depend>
-  <test_depend>rugbot_mission</test_depend>  <!-- rugbot_mission.waiting -->
+  <test_depend>rugbot_mission</test_depend>  <!-- rugbot_mission.waiting, world_geometry -->
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

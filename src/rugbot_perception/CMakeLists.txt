@@ -32,6 +32,7 @@ add_library(${PROJECT_NAME}_core
   src/disc_obstacles.cpp
   src/steep_obstacles.cpp
   src/slope_filter.cpp
+  src/ground_returns.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
@@ -52,6 +53,7 @@ add_dependencies(${PROJECT_NAME}_conversions ${catkin_EXPORTED_TARGETS})
 add_library(${PROJECT_NAME}_nodelets
   src/nodelets/situation_nodelet.cpp
   src/nodelets/cloud_filter_nodelet.cpp
+  src/nodelets/ground_filter_nodelet.cpp
   src/nodelets/octomap_nodelet.cpp
 )
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_conversions ${PROJECT_NAME}_octomap ${catkin_LIBRARIES})
@@ -63,6 +65,7 @@ target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_conversions ${PRO
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(${PROJECT_NAME}_core_test test/front_laser_severity_test.cpp test/slope_filter_test.cpp
+    test/ground_returns_test.cpp
     test/situation_builder_test.cpp
     test/stuck_attitude_test.cpp
     test/rep117_safety_test.cpp
@@ -90,8 +93,9 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests ${PROJECT_NAME}_octomap_sim_rostest)
   add_rostest(test/octomap_sim_ramp.test DEPENDENCIES ${PROJECT_NAME}_octomap_sim_rostest)
   add_rostest(test/octomap_sim_step.test DEPENDENCIES ${PROJECT_NAME}_octomap_sim_rostest)
-  # The Situation in the Bullet simulator: facing a wall, at a ditch edge, on a ramp, in a corner.
-  foreach(scenario wall ditch ramp corner)
+  # The Situation in the Bullet simulator: facing a wall, at a ditch edge, up a ramp, over a ramp
+  # passage (the ground filter), in a corner.
+  foreach(scenario wall ditch ramp ramp_passage corner)
     add_rostest(test/situation_sim_${scenario}.test)
   endforeach()
 endif()

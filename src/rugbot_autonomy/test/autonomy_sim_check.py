@@ -16,6 +16,7 @@ from nav_msgs.msg import Odometry
 from rugbot_msgs.msg import AutonomyState, AutonomyTrace, SimEvent, TrackCommand, VictimArray, Victim
 from rugbot_msgs.srv import ConfirmVictim
 from std_srvs.srv import Trigger
+from rugbot_mission import world_geometry
 from rugbot_mission.waiting import wait_until
 
 EVENT_NAMES = {SimEvent.COLLISION: "collision", SimEvent.FALL: "fall", SimEvent.TIP_OVER: "tip-over"}
@@ -34,6 +35,10 @@ class Scenario(unittest.TestCase):
         self.cmds = []           # (sim time of arrival, TrackCommand), the last few seconds
         self.path_length = 0.0
         self._last_xy = None
+        # The models the robot drives onto (ramps, steps): touching one side-on is climbing, as
+        # the mission's scorecard counts it, not a collision.
+        world = rospy.get_param("~world", "")
+        self.driven_on = world_geometry.driven_on(world) if world else set()
         self.subs = [
             rospy.Subscriber("sim/ground_truth", Odometry, self._on_truth),
             rospy.Subscriber("sim/events", SimEvent, self._on_event),
@@ -70,6 +75,8 @@ class Scenario(unittest.TestCase):
             self._last_xy = xy
 
     def _on_event(self, m):
+        if m.type == SimEvent.COLLISION and m.what.split("::")[0] in self.driven_on:
+            return
         with self.lock:
             self.events.append("%s %s at %.1f s" % (EVENT_NAMES.get(m.type, "?"), m.what, m.header.stamp.to_sec()))
 
@@ -285,6 +292,31 @@ class Scenario(unittest.TestCase):
         self.assertGreater(self.winners.get("back_off", 0), 0)
         x, y = self.position()
         self.assertTrue(-3.4 < x < 0.6 and abs(y) < 1.5, "still on the deck: (%.2f, %.2f)" % (x, y))
+
+    def scenario_ramp(self):
+        """Two rooms joined only by a ramp passage (x = 0: up 0.2 m at 15 deg, a 0.6 m plateau,
+        down again to its foot at x = 1.05): the frontiers beyond take the robot up, over the
+        crest and down, without a fall, a collision or the operator."""
+        self.run_autonomy()
+        deadline = rospy.get_param("~deadline", 150.0)
+        furthest = [-10.0]
+        lines = []
+
+        def beyond():
+            x = self.position()[0]
+            if x > furthest[0] + 0.1 or (x > -0.8 and len(lines) < 400 and self.recent):
+                lines.append(self.recent[-1])
+            furthest[0] = max(furthest[0], x)
+            return (x > 1.4 and self.truth.pose.pose.position.z < 0.03) or bool(self.events) or \
+                self.state.mode == AutonomyState.STOPPED
+        reached = wait_until(beyond, deadline, 4.0 * deadline + 30.0, lock=self.lock, poll=0.05)
+        with self.lock:
+            seen = "cycles won %s; on and near the ramp:\n%s" % (self.winners, "\n".join(lines[-150:]))
+            self.assertEqual(self.events, [], "the simulator saw: " + "; ".join(self.events) + "\n" + seen)
+        if not reached:
+            self.fail("the robot got no further than x = %.2f in %.0f sim s; %s" % (furthest[0], deadline, seen))
+        self.assertNotEqual(self.state.mode, AutonomyState.STOPPED, "autonomy stopped: " + self.state.message)
+        rospy.loginfo("ramp: beyond its foot after %.1f m; cycles won: %s", self.path_length, self.winners)
 
     def scenario_victim(self):
         self.run_autonomy()

@@ -3,6 +3,7 @@
        world, in simulated time at real time, for the scenarios of situation_sim_*.test. -->
   <arg name="world"/>
   <arg name="start_x" default="0.0"/>
+  <arg name="start_y" default="0.0"/>
   <arg name="start_yaw" default="0.0"/>
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../../../config/rugbot.yaml"/>
@@ -15,11 +16,17 @@
     <param name="cameras" value="false"/>
     <param name="seed" value="7"/>
     <param name="start_x" value="$(arg start_x)"/>
-    <param name="start_y" value="0.0"/>
+    <param name="start_y" value="$(arg start_y)"/>
     <param name="start_yaw" value="$(arg start_yaw)"/>
   </node>
   <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"/>
+  <!-- As launch/processing.launch: the Situation reads the front scan without its ground returns. -->
+  <node pkg="nodelet" type="nodelet" name="ground_filter" args="load rugbot_perception/ground_filter manager" output="screen">
+    <remap from="scan" to="scan_front"/>
+    <remap from="scan_level" to="scan_front_level"/>
+  </node>
   <node pkg="nodelet" type="nodelet" name="situation" args="load rugbot_perception/situation manager" output="screen">
+    <remap from="scan_front" to="scan_front_level"/>
     <!-- A file of the test's own, so the test neither reads nor overwrites a user's calibration. -->
     <param name="inclined_laser/calibration_file" value="$(optenv ROS_LOG_DIR /tmp)/situation_sim_test/calibration.txt"/>
   </node>

@@ -15,6 +15,7 @@ import rospy
 import rostest
 from nav_msgs.msg import Odometry
 from rugbot_msgs.msg import SimEvent, Situation, SituationFlag, TrackCommand
+from sensor_msgs.msg import LaserScan
 from std_srvs.srv import Trigger
 
 F = SituationFlag
@@ -156,6 +157,69 @@ class Scenario(unittest.TestCase):
         self.assertLess(seen["worst_front"], 0.35, "the ramp read as a wall")  # measured 0.25
         self.assertLess(seen["worst_ditch"], 0.35, "the crest read as a drop")  # measured 0.20-0.23
         self.assertEqual(seen["roll_pitch"], 0, "15 deg is below the pitch warning (25 deg)")
+
+    def scenario_ramp_passage(self):
+        """Over the ramp passage's crest and down (worlds/test/ramp_passage.world, up 0.2 m at 15
+        deg, a 0.6 m plateau, down to the foot at x = 1.05). Pitched down the ramp, the front
+        laser's beams meet the floor beyond the foot: the ground filter clears those returns
+        (scan_front_level, what the Situation and the autonomy read), and on level ground it
+        clears none; the floor beyond the foot is no wall."""
+        self.speed = 0.3
+        seen = {"descending": 0, "worst_front": 0.0, "cleared_descending": 0, "cleared_level": 0, "level": 0}
+        raw = {}  # stamp -> ranges of scan_front, for its scan_front_level twin
+
+        def on_raw(msg):
+            with self.lock:
+                raw[msg.header.stamp] = msg.ranges
+                for k in [k for k in raw if k < msg.header.stamp - rospy.Duration(1.0)]:
+                    del raw[k]
+
+        def on_level(msg):
+            with self.lock:
+                truth, before = self.truth, raw.get(msg.header.stamp)
+            if truth is None or before is None:
+                return
+            cleared = sum(1 for a, b in zip(before, msg.ranges) if math.isfinite(a) and b == float("inf"))
+            pitch = pitch_of(truth.pose.pose.orientation)
+            if pitch > 0.17:  # 10 deg nose down
+                seen["cleared_descending"] += cleared
+            elif abs(pitch) < 0.03:
+                seen["level"] += 1
+                seen["cleared_level"] += cleared
+
+        def watch(msg):
+            with self.lock:
+                truth = self.truth
+            if truth is not None and pitch_of(truth.pose.pose.orientation) > 0.17:
+                seen["descending"] += 1
+                seen["worst_front"] = max(seen["worst_front"], msg.flags[F.OBSTACLE].directional[F.FRONT])
+
+        subs = [rospy.Subscriber("situation", Situation, watch), rospy.Subscriber("scan_front", LaserScan, on_raw),
+                rospy.Subscriber("scan_front_level", LaserScan, on_level)]
+        furthest = [-10.0]
+
+        def past_the_foot():
+            p = self.truth.pose.pose
+            furthest[0] = max(furthest[0], p.position.x)
+            return p.position.x > 1.2 and p.position.z < 0.02 and abs(pitch_of(p.orientation)) < 0.05
+
+        try:
+            self.wait_for(past_the_foot, "the robot past the ramp's foot", sim_timeout=40.0)
+        except AssertionError as e:
+            p = self.truth.pose.pose
+            raise AssertionError("%s: furthest x %.2f, now at (%.2f, %.2f, %.2f) pitched %.0f deg" % (
+                e, furthest[0], p.position.x, p.position.y, p.position.z, math.degrees(pitch_of(p.orientation))))
+        self.speed = 0.0
+        for sub in subs:
+            sub.unregister()
+        rospy.loginfo("ramp passage: %d Situations descending, worst obstacle front %.2f; ground returns cleared: %d "
+                      "descending, %d in %d level scans", seen["descending"], seen["worst_front"],
+                      seen["cleared_descending"], seen["cleared_level"], seen["level"])
+        self.assertGreater(seen["descending"], 5, "never pitched down the ramp")
+        self.assertGreater(seen["cleared_descending"], 100, "the floor beyond the foot was not cleared")
+        self.assertGreater(seen["level"], 20)
+        self.assertEqual(seen["cleared_level"], 0, "returns cleared on level ground")
+        self.assertLess(seen["worst_front"], 0.35, "the floor beyond the ramp's foot read as a wall")
 
     # Into the corner: walls 0.07 m ahead of the flippers and 0.4 m to the left of base_link.
     def scenario_corner(self):
