@@ -307,7 +307,10 @@ class Scenario(unittest.TestCase):
             if x > furthest[0] + 0.1 or (x > -0.8 and len(lines) < 400 and self.recent):
                 lines.append(self.recent[-1])
             furthest[0] = max(furthest[0], x)
-            return (x > 1.4 and self.truth.pose.pose.position.z < 0.03) or bool(self.events) or \
+            # Past the foot and level on the floor (the east room ends at a wall stub at x = 1.9).
+            q = self.truth.pose.pose.orientation
+            level = abs(math.asin(max(-1.0, min(1.0, 2 * (q.w * q.y - q.z * q.x))))) < 0.05
+            return (x > 1.2 and self.truth.pose.pose.position.z < 0.02 and level) or bool(self.events) or \
                 self.state.mode == AutonomyState.STOPPED
         reached = wait_until(beyond, deadline, 4.0 * deadline + 30.0, lock=self.lock, poll=0.05)
         with self.lock:
