@@ -23,10 +23,6 @@ from rugbot_mission.coverage import ReachableArea  # noqa: E402
 SEEDS = range(10)
 
 
-def arena_ditches(seed):
-    return random_arena.generate(seed)[1].ditches
-
-
 class RandomArena(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -57,7 +53,7 @@ class RandomArena(unittest.TestCase):
                                stderr=subprocess.STDOUT, text=True, timeout=120)
             self.assertEqual(r.returncode, 0, "seed %d: %s" % (seed, r.stdout[-2000:]))
             self.assertNotIn("skipped", r.stdout, "seed %d: the simulator skipped part of the arena" % seed)
-            _, _, names = random_arena.generate(seed)
+            _, arena, names = random_arena.generate(seed)
             loaded = re.findall(r"^victim \d+ (\S+) at \(([-\d.]+), ([-\d.]+)", r.stdout, re.M)
             self.assertEqual([n for n, _, _ in loaded], names, "seed %d" % seed)
             self.assertGreaterEqual(len(names), 3, "seed %d" % seed)
@@ -72,7 +68,7 @@ class RandomArena(unittest.TestCase):
             with open(path) as f:
                 head = f.read().split("-->")[0]
             features |= {k for k in ("ramp passage", "step field", "10 cm deck", "ditch", "(a void)") if k in head}
-            for x0, y0, x1, y1 in arena_ditches(seed):  # a pit is no floor to reach
+            for x0, y0, x1, y1 in arena.ditches:  # a pit is no floor to reach
                 self.assertFalse(reach.reaches((x0 + x1) / 2, (y0 + y1) / 2, within=0.05), "seed %d: a ditch is reachable" % seed)
         self.assertEqual(shapes, set(random_arena.SHAPES))
         self.assertEqual(features, {"ramp passage", "step field", "10 cm deck", "ditch", "(a void)"})

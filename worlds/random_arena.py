@@ -235,7 +235,7 @@ def ramp_passage(arena, w, a, b):
 def ramp_over(w, name, mx, my, dx, dy, rise):
     """A ramp passage centred at (mx, my) along the unit vector (dx, dy): 15 deg up by `rise`, a
     plateau, 15 deg down, between side walls along the plateau and the ramps' upper halves (no
-    drop at the sides). Returns its length on the floor [m]."""
+    drop at the sides)."""
     yaw = math.atan2(dy, dx)
     alpha = math.radians(RAMP_DEG)
     length = rise / math.sin(alpha)
@@ -255,7 +255,6 @@ def ramp_over(w, name, mx, my, dx, dy, rise):
     for side in (-1.0, 1.0):
         sx, sy = mx + side * px * off, my + side * py * off
         w.wall(sx - dx * (half - WALL_T / 2), sy - dy * (half - WALL_T / 2), sx + dx * (half - WALL_T / 2), sy + dy * (half - WALL_T / 2))
-    return PLATEAU + 2 * run
 
 
 def place_floor(arena, w):
@@ -313,7 +312,8 @@ def place_ditches(arena):
 
 def write_floor(arena, w):
     """With a ditch, the ground plane lies DITCH_DEPTH down and the floor is a slab per cell, the
-    cell of a pit in up to four slabs around it. Without one, the ground plane is the floor."""
+    cell of a pit (one at most: a ditch's cell is its own) in up to four slabs around it. Without
+    one, the ground plane is the floor."""
     if not arena.ditches:
         return
     w.ground_z = -DITCH_DEPTH
@@ -321,11 +321,11 @@ def write_floor(arena, w):
         for j in range(arena.ny):
             x0, y0 = arena.x0 + i * CELL, arena.y0 + j * CELL
             x1, y1 = x0 + CELL, y0 + CELL
-            pits = [d for d in arena.ditches if d[0] < x1 and d[2] > x0 and d[1] < y1 and d[3] > y0]
-            if not pits:
+            pit = next((d for d in arena.ditches if d[0] < x1 and d[2] > x0 and d[1] < y1 and d[3] > y0), None)
+            if pit is None:
                 w.slab("floor_%d_%d" % (i, j), x0, y0, x1, y1, DITCH_DEPTH)
                 continue
-            px0, py0, px1, py1 = max(pits[0][0], x0), max(pits[0][1], y0), min(pits[0][2], x1), min(pits[0][3], y1)
+            px0, py0, px1, py1 = max(pit[0], x0), max(pit[1], y0), min(pit[2], x1), min(pit[3], y1)
             parts = [(x0, y0, x1, py0), (x0, py1, x1, y1), (x0, py0, px0, py1), (px1, py0, x1, py1)]
             for k, (a, b, c, d) in enumerate(parts):
                 if c - a > 1e-6 and d - b > 1e-6:

@@ -891,6 +891,31 @@ LaserScan castScan(const std::vector<fixtures::Segment>& walls, const Pose2D& la
     return static_cast<float>(best < 5.0 ? best : std::numeric_limits<double>::infinity());
   });
 }
+
+/**
+ * Back Off among walls as the autonomy nodelet runs it: the real collision guard, on the walls as
+ * the map's, judges every command (with `guard_trail`, as the nodelet passes its trail), and the
+ * front laser's scan is the one the walls cast.
+ */
+struct WalledBackOff {
+  std::vector<fixtures::Segment> walls;
+  std::vector<rugbot_perception::Point3> wall_points;
+  CollisionGuard guard;
+  BackOffRig r;
+  WalledBackOff(std::vector<fixtures::Segment> segments, const Pose2D& start, bool guard_trail)
+      : walls(std::move(segments)), wall_points(fixtures::pointsOf(walls)) {
+    guard.setMapWalls(wall_points);
+    r.pose = start;
+    r.in.laser_mount = Pose2D{0.2, 0.0, 0.0};
+    const Trail* trail = guard_trail ? &r.trail : nullptr;
+    r.in.safe = [this, trail](const TrackCommand& c) { return guard.safe(c, r.pose, trail); };
+    r.in.safe_from = [this, trail](const TrackCommand& c, const Pose2D& p) { return guard.safe(c, p, trail); };
+    r.in.clearance = [this](const Pose2D& p) { return guard.clearance(p); };
+    rescan();
+  }
+  WalledBackOff(const WalledBackOff&) = delete;  // the rig's callbacks point into it
+  void rescan() { r.scan = castScan(walls, compose(r.pose, r.in.laser_mount)); }
+};
 }  // namespace
 
 TEST(BackOff, WedgedAtASlantWithItsTailAtAWallItPlansSlowArcsOutToWhereItTurns) {
@@ -899,23 +924,11 @@ TEST(BackOff, WedgedAtASlantWithItsTailAtAWallItPlansSlowArcsOutToWhereItTurns) 
   // corner and 16 cm off the flippers'. Straight back, the tail closes on the wall; a turn on the
   // spot at the full rate swings a corner into one wall or the other; the scan's circle holds
   // both. The real guard, on the walls as the map's, judges every command, as in the nodelet.
-  const auto walls = fixtures::wedgedCorner();
-  const auto wall_points = fixtures::pointsOf(walls);
-  CollisionGuard guard;
-  guard.setMapWalls(wall_points);
-  BackOffRig r;
-  r.pose = Pose2D{0.44, -0.15, -81 * kDeg};
+  WalledBackOff w(fixtures::wedgedCorner(), Pose2D{0.44, -0.15, -81 * kDeg}, false);
+  BackOffRig& r = w.r;
   // Its trail: it had come south 0.25 m off the wall, turned left on the spot and driven on; Back
   // Off had reversed along that, but cut the turn and ended 0.2 m beside the trail, at the wall.
   for (int k = 0; k <= 20; ++k) r.trail.add(Pose2D{0.66, 0.91 - 0.05 * k, -90 * kDeg});
-  r.in.laser_mount = Pose2D{0.2, 0.0, 0.0};
-  r.in.safe = [&](const TrackCommand& c) { return guard.safe(c, r.pose); };
-  r.in.safe_from = [&](const TrackCommand& c, const Pose2D& p) { return guard.safe(c, p); };
-  r.in.clearance = [&](const Pose2D& p) { return guard.clearance(p); };
-  auto rescan = [&] {
-    r.scan = castScan(walls, compose(r.pose, r.in.laser_mount));
-  };
-  rescan();
   const TrackGeometry g;
   ASSERT_FALSE(r.in.safe(g.command(-0.25, 0.0))) << "straight back is refused";
   ASSERT_FALSE(r.in.safe(g.command(0.0, 0.8)));
@@ -925,12 +938,12 @@ TEST(BackOff, WedgedAtASlantWithItsTailAtAWallItPlansSlowArcsOutToWhereItTurns) 
   Status st = r.b.start(r.in, &c);
   int n = 0;
   for (; st == Status::kRunning && n < 600; ++n) {
-    c = guard.guard(c, r.pose);  // as the autonomy nodelet does
+    c = w.guard.guard(c, r.pose);  // as the autonomy nodelet does
     drive(c, 0.1, &r.pose);
     r.in.time += 0.1;
-    rescan();
+    w.rescan();
     st = r.b.step(r.in, &c);
-    for (const auto& p : wall_points) {  // the body's box, flippers included, never touches a wall
+    for (const auto& p : w.wall_points) {  // the body's box, flippers included, never touches a wall
       double bx, by;
       toLocal(r.pose, p.x, p.y, &bx, &by);
       ASSERT_FALSE(bx > -0.30 && bx < 0.56 && by > -0.32 && by < 0.32) << "touched at (" << p.x << ", " << p.y << ")";
@@ -949,30 +962,20 @@ TEST(BackOff, InAPocketTooNarrowToTurnItBacksAlongTheTrailToWhereATurnFits) {
   // The robot came north past the pocket's mouth and east into it, 1.4 m wide and 2 m deep, and
   // stopped 0.3 m before its end wall. Back Off reverses along the trail until a turn fits, out of
   // the pocket, and turns to the opening there; the real guard on the walls judges every command.
-  const auto walls = fixtures::northEastPocket();
-  const auto wall_points = fixtures::pointsOf(walls);
-  CollisionGuard guard;
-  guard.setMapWalls(wall_points);
-  BackOffRig r;
+  WalledBackOff w(fixtures::northEastPocket(), Pose2D{3.2, 2.2, 0.0}, true);
+  BackOffRig& r = w.r;
   for (int k = 0; k <= 16; ++k) r.trail.add(Pose2D{1.2, 1.4 + 0.05 * k, 90 * kDeg});
   for (int k = 0; k <= 40; ++k) r.trail.add(Pose2D{1.2 + 0.05 * k, 2.2, 0.0});
-  r.pose = Pose2D{3.2, 2.2, 0.0};
-  r.in.laser_mount = Pose2D{0.2, 0.0, 0.0};
-  r.in.safe = [&](const TrackCommand& c) { return guard.safe(c, r.pose, &r.trail); };
-  r.in.safe_from = [&](const TrackCommand& c, const Pose2D& p) { return guard.safe(c, p, &r.trail); };
-  r.in.clearance = [&](const Pose2D& p) { return guard.clearance(p); };
-  auto rescan = [&] { r.scan = castScan(walls, compose(r.pose, r.in.laser_mount)); };
-  rescan();
   ASSERT_FALSE(r.in.front_scan && turnInPlaceClear(r.scan, r.in.laser_mount, 0.7)) << "no turn fits at the start";
   TrackCommand c;
   Status st = r.b.start(r.in, &c);
   int n = 0;
   for (; st == Status::kRunning && n < 900; ++n) {
-    c = guard.guard(c, r.pose, nullptr, &r.trail);  // as the autonomy nodelet does
+    c = w.guard.guard(c, r.pose, nullptr, &r.trail);  // as the autonomy nodelet does
     drive(c, 0.1, &r.pose);
     r.trail.add(r.pose);  // as the nodelet does with every odometry message
     r.in.time += 0.1;
-    rescan();
+    w.rescan();
     st = r.b.step(r.in, &c);
   }
   EXPECT_NE(st, Status::kRunning) << "bounded";

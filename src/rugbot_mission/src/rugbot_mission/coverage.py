@@ -8,6 +8,16 @@ from scipy import ndimage
 from rugbot_mission import world_geometry
 
 
+def _covered(rects, gx, gy, resolution):
+    """The cells (centres gx, gy) that rectangles [(cx, cy, yaw, half_x, half_y)] touch."""
+    out = np.zeros(gx.shape, dtype=bool)
+    for x0, y0, yaw, hx, hy in rects:
+        c, s = math.cos(yaw), math.sin(yaw)
+        lx, ly = c * (gx - x0) + s * (gy - y0), -s * (gx - x0) + c * (gy - y0)
+        out |= (np.abs(lx) <= hx + resolution / 2) & (np.abs(ly) <= hy + resolution / 2)
+    return out
+
+
 class ReachableArea:
     """Cells (world frame, `resolution` [m]) of the floor that the robot's body can sweep: the
     free floor at laser height, eroded by `radius` (where the body's centre fits), flood-filled
@@ -31,19 +41,10 @@ class ReachableArea:
         cx = self.origin[0] + (np.arange(nx) + 0.5) * resolution
         cy = self.origin[1] + (np.arange(ny) + 0.5) * resolution
         gx, gy = np.meshgrid(cx, cy)  # [row = y, column = x]
-        occupied = np.zeros(gx.shape, dtype=bool)
-        for x0, y0, yaw, hx, hy in walls:
-            c, s = math.cos(yaw), math.sin(yaw)
-            lx, ly = c * (gx - x0) + s * (gy - y0), -s * (gx - x0) + c * (gy - y0)
-            occupied |= (np.abs(lx) <= hx + resolution / 2) & (np.abs(ly) <= hy + resolution / 2)
+        occupied = _covered(walls, gx, gy, resolution)
         ground = world_geometry.ground_height(world_file)
         if ground is not None and ground < -drop:
-            floor = np.zeros(gx.shape, dtype=bool)
-            for x0, y0, yaw, hx, hy in world_geometry.floor_rectangles(world_file, lowest=-drop):
-                c, s = math.cos(yaw), math.sin(yaw)
-                lx, ly = c * (gx - x0) + s * (gy - y0), -s * (gx - x0) + c * (gy - y0)
-                floor |= (np.abs(lx) <= hx + resolution / 2) & (np.abs(ly) <= hy + resolution / 2)
-            occupied |= ~floor
+            occupied |= ~_covered(world_geometry.floor_rectangles(world_file, lowest=-drop), gx, gy, resolution)
         clearance = ndimage.distance_transform_edt(~occupied) * resolution
         centre_fits = clearance > radius
         sc, sr = self.cell(start[0], start[1])

@@ -365,12 +365,11 @@ void SituationNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
   const double yaw = rollPitchYaw(msg->pose.pose.orientation);
   std::lock_guard<std::mutex> lock(mutex_);
   const double x = msg->pose.pose.position.x, y = msg->pose.pose.position.y;
-  if (last_xy_ && std::isfinite(x) && std::isfinite(y))
-    travel_ += std::hypot(x - last_xy_->first, y - last_xy_->second);
-  if (std::isfinite(x) && std::isfinite(y)) last_xy_ = std::make_pair(x, y);
-  if (driving_)
-    stuck_->addOdometry(msg->header.stamp.toSec(), msg->pose.pose.position.x,
-                        msg->pose.pose.position.y, yaw);
+  if (std::isfinite(x) && std::isfinite(y)) {
+    if (last_xy_) travel_ += std::hypot(x - last_xy_->first, y - last_xy_->second);
+    last_xy_ = std::make_pair(x, y);
+  }
+  if (driving_) stuck_->addOdometry(msg->header.stamp.toSec(), x, y, yaw);
 }
 
 void SituationNodelet::imuCb(const sensor_msgs::Imu::ConstPtr& msg) {
