@@ -31,6 +31,8 @@ situation:                  # rugbot_perception/situation
     obstacle_max: 0.13      # h_u^o [m]
     fall_min: 0.04          # h_l^f [m]
     fall_max: 0.18          # h_u^f [m]
+    swath_half_width: 0.40  # [m] a fall raises DITCH only this near the centre line (in the way forward); further out
+                            # (past a ramp's open side) it is a side severity only
     median_beams: 5         # heights are the median of this many neighbouring beams (1: off)
     max_slope: 0.364        # [m a metre driven] a rise or fall that grew no faster is a slope (a ramp's crest or
                             # foot), not a ditch or a step: tan 20 deg (0: off)

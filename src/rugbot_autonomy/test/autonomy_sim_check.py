@@ -318,7 +318,8 @@ class Scenario(unittest.TestCase):
             self.assertEqual(self.events, [], "the simulator saw: " + "; ".join(self.events) + "\n" + seen)
         if not reached:
             self.fail("the robot got no further than x = %.2f in %.0f sim s; %s" % (furthest[0], deadline, seen))
-        self.assertNotEqual(self.state.mode, AutonomyState.STOPPED, "autonomy stopped: " + self.state.message)
+        self.assertNotEqual(self.state.mode, AutonomyState.STOPPED, "autonomy stopped at x = %.2f (furthest %.2f): %s; %s"
+                            % (self.position()[0], furthest[0], self.state.message, seen))
         rospy.loginfo("ramp: beyond its foot after %.1f m; cycles won: %s", self.path_length, self.winners)
 
     def scenario_victim(self):

@@ -19,6 +19,7 @@ void InclinedLaserParams::validate() const {
         "inclined laser: front_half_angle must be in (0, max_beam_angle)");
   check(obstacle_min >= 0.0 && obstacle_min < obstacle_max, "inclined laser: need 0 <= obstacle_min < obstacle_max");
   check(fall_min >= 0.0 && fall_min < fall_max, "inclined laser: need 0 <= fall_min < fall_max");
+  check(swath_half_width > 0.0, "inclined laser: swath_half_width must be > 0");
   check(median_beams >= 1 && median_beams % 2 == 1 && median_beams <= 31,
         "inclined laser: median_beams must be odd, 1..31");
 }
@@ -46,9 +47,15 @@ InclinedLaserHazards::InclinedLaserHazards(const InclinedLaserParams& params, co
 }
 
 std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double pitch) const {
+  return heights(scan, pitch, nullptr);
+}
+
+std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double pitch,
+                                                  std::vector<double>* lateral) const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const size_t n = scan.ranges.size();
   std::vector<double> h(n, nan);
+  if (lateral) lateral->assign(n, nan);
   if (n == 0 || !(scan.angle_increment > 0.0f)) return h;
   const bool calibrated = calibration_.size() == n;
   const double s = std::sin(mount_.tilt + pitch);
@@ -65,10 +72,14 @@ std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double 
     if (a >= -params_.max_beam_angle) {
       const float r = scan.ranges[i];
       const float d = scan.distance(i);  // -Inf becomes 0: an obstacle right at the sensor
-      if (r == INFINITY)
+      if (r == INFINITY) {
         h[i] = -std::numeric_limits<double>::infinity();  // no floor within range: a deep fall
-      else if (!std::isnan(d))
+        // Where flat ground would have been: the hole is at least that far out.
+        if (lateral && s > 0.0) (*lateral)[i] = mount_.height * sin_a / (cos_a * s);
+      } else if (!std::isnan(d)) {
         h[i] = mount_.height - d * cos_a * s - (calibrated ? calibration_[i] : 0.0);
+        if (lateral) (*lateral)[i] = d * sin_a;
+      }
     }
     const double c = cos_a * cos_inc - sin_a * sin_inc;
     sin_a = sin_a * cos_inc + cos_a * sin_inc;
@@ -79,7 +90,8 @@ std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double 
 
 InclinedHazards InclinedLaserHazards::compute(const LaserScan& scan, double pitch) const {
   InclinedHazards out;
-  const std::vector<double> h = heights(scan, pitch);
+  std::vector<double> lateral;
+  const std::vector<double> h = heights(scan, pitch, &lateral);
   std::array<double, 31> window;  // median_beams <= 31
   const int n = static_cast<int>(h.size());
   const int k = params_.median_beams / 2;
@@ -104,9 +116,13 @@ InclinedHazards InclinedLaserHazards::compute(const LaserScan& scan, double pitc
     const double obstacle = v > 0 ? ramp(v, params_.obstacle_min, params_.obstacle_max) : 0.0;
     const double fall = v < 0 ? ramp(-v, params_.fall_min, params_.fall_max) : 0.0;
     out.obstacle |= v >= params_.obstacle_min;
-    out.ditch |= -v >= params_.fall_min;
+    // A beam without a flat-ground place (pitched past the vertical) counts as in the way.
+    const bool in_swath = !(std::abs(lateral[i]) > params_.swath_half_width);
+    if (in_swath) {
+      out.ditch |= -v >= params_.fall_min;
+      out.deepest = std::max(out.deepest, -v);
+    }
     out.highest = std::max(out.highest, v);
-    out.deepest = std::max(out.deepest, -v);
     const bool front = std::abs(a) < params_.front_half_angle;
     double* o = front ? &out.obstacle_front : (a > 0 ? &out.obstacle_left : &out.obstacle_right);
     double* f = front ? &out.fall_front : (a > 0 ? &out.fall_left : &out.fall_right);

@@ -88,6 +88,29 @@ TEST(InclinedLaser, ObstacleAndFallSeveritiesByRemark32) {
   EXPECT_DOUBLE_EQ(big.fall_left, 1.0);
 }
 
+// The crest of worlds/test/ramp_passage.world (measured in the simulator): level on the plateau,
+// the side beams pass over the ramp's open side and meet the room's floor 0.2 m below, 0.73 m out.
+TEST(InclinedLaser, AFallBesideTheWayIsASideSeverityNotADitch) {
+  LaserScan s = flatScan();
+  const int side = beam(s, 0.85);  // 48.7 deg: on flat ground 0.47 m out, at 0.2 m down 0.70 m
+  setPatch(&s, side, -0.20);
+  InclinedHazards z = hazards().compute(s, 0.0);
+  EXPECT_DOUBLE_EQ(z.fall_left, 1.0) << "the drop is still shown on its side";
+  EXPECT_FALSE(z.ditch) << "a drop 0.7 m beside the centre line is not in the way";
+  EXPECT_NEAR(z.deepest, 0.0, 1e-6);
+  const int near = beam(s, 0.5);  // 28.6 deg: at 0.2 m down 0.37 m out, under the track
+  setPatch(&s, near, -0.20);
+  z = hazards().compute(s, 0.0);
+  EXPECT_TRUE(z.ditch);
+  EXPECT_NEAR(z.deepest, 0.20, 1e-5);
+  s = flatScan();
+  setPatchRange(&s, side, INFINITY);  // no floor at all out there: where flat ground was, 0.47 m out
+  EXPECT_FALSE(hazards().compute(s, 0.0).ditch);
+  InclinedLaserParams wide;
+  wide.swath_half_width = 0.8;  // a wider robot has that drop in its way
+  EXPECT_TRUE(InclinedLaserHazards(wide, InclinedLaserMount{kHeight, kTilt}).compute(s, 0.0).ditch);
+}
+
 TEST(InclinedLaser, NoFloorIsAFallTooCloseIsAnObstacleNaNIsIgnored) {
   LaserScan s = flatScan();
   setPatchRange(&s, beam(s, 0.0), INFINITY);
@@ -208,6 +231,9 @@ TEST(InclinedLaser, RefusesBadParameters) {
   EXPECT_THROW(InclinedLaserHazards(p, InclinedLaserMount()), std::invalid_argument);
   p = InclinedLaserParams();
   p.median_beams = 4;
+  EXPECT_THROW(InclinedLaserHazards(p, InclinedLaserMount()), std::invalid_argument);
+  p = InclinedLaserParams();
+  p.swath_half_width = 0.0;
   EXPECT_THROW(InclinedLaserHazards(p, InclinedLaserMount()), std::invalid_argument);
 }
 

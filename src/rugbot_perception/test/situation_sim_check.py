@@ -163,9 +163,12 @@ class Scenario(unittest.TestCase):
         deg, a 0.6 m plateau, down to the foot at x = 1.05). Pitched down the ramp, the front
         laser's beams meet the floor beyond the foot: the ground filter clears those returns
         (scan_front_level, what the Situation and the autonomy read), and on level ground it
-        clears none; the floor beyond the foot is no wall."""
+        clears none; the floor beyond the foot is no wall. And the crest is no ditch: level on the
+        plateau the inclined laser's side beams pass over the open sides of the ramp's lower half to
+        the room's floor 0.2 m below, which is beside the way, not in it."""
         self.speed = 0.3
-        seen = {"descending": 0, "worst_front": 0.0, "cleared_descending": 0, "cleared_level": 0, "level": 0}
+        seen = {"descending": 0, "worst_front": 0.0, "cleared_descending": 0, "cleared_level": 0, "level": 0,
+                "on_passage": 0, "ditch": [], "side_fall": 0.0}
         raw = {}  # stamp -> ranges of scan_front, for its scan_front_level twin
 
         def on_raw(msg):
@@ -190,7 +193,17 @@ class Scenario(unittest.TestCase):
         def watch(msg):
             with self.lock:
                 truth = self.truth
-            if truth is not None and pitch_of(truth.pose.pose.orientation) > 0.17:
+            if truth is None:
+                return
+            x = truth.pose.pose.position.x
+            if -1.05 < x < 1.05:
+                seen["on_passage"] += 1
+                d = msg.flags[F.DITCH].directional
+                seen["side_fall"] = max(seen["side_fall"], d[F.LEFT], d[F.RIGHT])
+                if msg.flags[F.DITCH].set:
+                    seen["ditch"].append("x %.2f pitch %.0f deg severity %.2f" % (
+                        x, math.degrees(pitch_of(truth.pose.pose.orientation)), msg.flags[F.DITCH].severity))
+            if pitch_of(truth.pose.pose.orientation) > 0.17:
                 seen["descending"] += 1
                 seen["worst_front"] = max(seen["worst_front"], msg.flags[F.OBSTACLE].directional[F.FRONT])
 
@@ -213,13 +226,16 @@ class Scenario(unittest.TestCase):
         for sub in subs:
             sub.unregister()
         rospy.loginfo("ramp passage: %d Situations descending, worst obstacle front %.2f; ground returns cleared: %d "
-                      "descending, %d in %d level scans", seen["descending"], seen["worst_front"],
-                      seen["cleared_descending"], seen["cleared_level"], seen["level"])
+                      "descending, %d in %d level scans; DITCH in %d of %d Situations on the passage %s, the worst side fall %.2f",
+                      seen["descending"], seen["worst_front"], seen["cleared_descending"], seen["cleared_level"],
+                      seen["level"], len(seen["ditch"]), seen["on_passage"], seen["ditch"][:10], seen["side_fall"])
         self.assertGreater(seen["descending"], 5, "never pitched down the ramp")
         self.assertGreater(seen["cleared_descending"], 100, "the floor beyond the foot was not cleared")
         self.assertGreater(seen["level"], 20)
         self.assertEqual(seen["cleared_level"], 0, "returns cleared on level ground")
         self.assertLess(seen["worst_front"], 0.35, "the floor beyond the ramp's foot read as a wall")
+        self.assertGreater(seen["on_passage"], 50)
+        self.assertEqual(seen["ditch"], [], "DITCH on the ramp passage")
 
     # Into the corner: walls 0.07 m ahead of the flippers and 0.4 m to the left of base_link.
     def scenario_corner(self):

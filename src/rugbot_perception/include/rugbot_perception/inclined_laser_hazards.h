@@ -17,6 +17,11 @@ struct InclinedLaserParams {
   double obstacle_max = 0.13;          ///< h_u^o [m]: severity 1 from here (the wheel radius)
   double fall_min = 0.04;              ///< h_l^f [m]
   double fall_max = 0.18;              ///< h_u^f [m]
+  /// [m] A fall raises DITCH only where its beam meets the ground within this of the laser's
+  /// centre line: in the robot's way forward (half its 0.64 m width and a margin). Further out it
+  /// is a side severity only: the side beams reach 0.5-0.75 m out, past a ramp's open side to the
+  /// floor below, which the robot drives beside, not into. Turning brings a drop into the swath.
+  double swath_half_width = 0.40;
   /// Heights are the median of this many neighbouring beams (odd; 1 = none) before the bands:
   /// a single beam's noise (1 cm on a URG-04LX, so 3 sigma on 284 beams happens every scan)
   /// must not raise a 3 cm obstacle, while anything a few beams wide (1-2 cm) still counts.
@@ -38,10 +43,10 @@ struct InclinedHazards {
   double obstacle_front = 0.0, obstacle_left = 0.0, obstacle_right = 0.0;
   double fall_front = 0.0, fall_left = 0.0, fall_right = 0.0;
   bool obstacle = false;  ///< some beam saw a step up of at least obstacle_min
-  bool ditch = false;     ///< some beam saw a drop of at least fall_min (or no floor at all)
+  bool ditch = false;     ///< a beam in the swath saw a drop of at least fall_min (or no floor at all)
   bool blind = false;     ///< a direction had no usable beam: its obstacle severity is 1
   double highest = 0.0;   ///< [m] the highest rise of the median-filtered heights (0: none)
-  double deepest = 0.0;   ///< [m] the deepest fall, positive (0: none; no floor at all: infinity)
+  double deepest = 0.0;   ///< [m] the deepest fall in the swath, positive (0: none; no floor: infinity)
 };
 
 /**
@@ -51,7 +56,8 @@ struct InclinedHazards {
  * (REP 103: positive nose down) is added to the tilt as the paper prefers. Severities follow
  * Remark 3.2. A beam with no return within range (+Inf) looking at where the floor should be
  * means there is no floor: a fall of severity 1; -Inf (too close) is an obstacle of severity 1;
- * NaN and out-of-range codes are ignored.
+ * NaN and out-of-range codes are ignored. Every beam gives the directional severities; only those
+ * meeting the ground within swath_half_width of the centre line give DITCH (see there).
  */
 class InclinedLaserHazards {
  public:
@@ -81,6 +87,10 @@ class InclinedLaserHazards {
   void setMount(const InclinedLaserMount& mount) { mount_ = mount; }
 
  private:
+  /** heights(), and each used beam's lateral offset [m] where it meets the ground (the flat
+   *  ground's for a beam without a return). */
+  std::vector<double> heights(const LaserScan& scan, double pitch, std::vector<double>* lateral) const;
+
   InclinedLaserParams params_;
   InclinedLaserMount mount_;
   std::vector<double> calibration_;  // applied only when its size is the scan's beam count

@@ -138,6 +138,7 @@ InclinedLaserParams loadInclinedLaserParams(const ros::NodeHandle& nh) {
   nh.param("obstacle_max", p.obstacle_max, p.obstacle_max);
   nh.param("fall_min", p.fall_min, p.fall_min);
   nh.param("fall_max", p.fall_max, p.fall_max);
+  nh.param("swath_half_width", p.swath_half_width, p.swath_half_width);
   nh.param("median_beams", p.median_beams, p.median_beams);
   p.validate();
   return p;
