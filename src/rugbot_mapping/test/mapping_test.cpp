@@ -140,6 +140,31 @@ TEST(IcpMatcher, RecoversKnownOffsetsInARoomToAMillimetre) {
   }
 }
 
+TEST(LineCloud, NearestIsTheBruteForceNearestWithinARadiusUpToABlock) {
+  std::mt19937 rng(11);
+  LineCloud cloud;
+  cloud.add(ScanSlam::points(roomScan(Pose2D{0.2, -0.3, 0.4}, 360, 2 * M_PI, &rng), 20.0, 20.0), Pose2D{0.5, 0.1, 0.2});
+  cloud.index();
+  ASSERT_GT(cloud.size(), 200u);
+  std::uniform_real_distribution<double> at(-4.5, 4.5), radius(0.01, 0.3);  // the 0.1 m buckets to a block
+  int found = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const double x = at(rng), y = at(rng), r = radius(rng);
+    int best = -1;
+    double best_d2 = r * r;
+    for (int k = 0; k < static_cast<int>(cloud.size()); ++k) {
+      const double d2 = (cloud.x(k) - x) * (cloud.x(k) - x) + (cloud.y(k) - y) * (cloud.y(k) - y);
+      if (d2 < best_d2) best_d2 = d2, best = k;
+    }
+    const int got = cloud.nearest(x, y, r);
+    ASSERT_EQ(got < 0, best < 0) << "at (" << x << ", " << y << ") within " << r;
+    if (best < 0) continue;
+    ++found;
+    EXPECT_DOUBLE_EQ(std::hypot(cloud.x(got) - x, cloud.y(got) - y), std::sqrt(best_d2));
+  }
+  EXPECT_GT(found, 100) << "the test asks near the walls often enough";
+}
+
 TEST(IcpMatcher, ACorridorPinsTheMatchAcrossButNotAlong) {
   // Two parallel walls 2 m apart along x, 40 m long: nothing says where along them the scan is.
   ScanPoints wall;
