@@ -3,8 +3,8 @@
 // obstacles, inclined-laser obstacles and ditches, Stuck from odometry, RollPitch from the gyro,
 // MotorsStalling from motor_status, the victim flags from the tracker's `victims`; and the
 // markers that draw it.
+#include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -15,6 +15,7 @@
 
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <rugbot_common/guarded_callback.h>
 #include <rugbot_msgs/MotorStatus.h>
@@ -58,6 +59,8 @@ class SituationNodelet : public nodelet::Nodelet {
 
   /** Looks up a sensor's pose in base_link once (the mounts are fixed joints of the URDF). */
   bool lookupMount(const std::string& frame, tf2::Transform* mount);
+  /** @brief Makes inclined_ from the laser's mount in tf once; false while tf lacks it. mutex_ not held. */
+  bool ensureInclined(const std::string& frame);
   /** @brief Found victims as discs in the front scan (victims/obstacle_radius). */
   void shadeVictims(const sensor_msgs::LaserScan& msg, LaserScan* scan);
   /** Warns (throttled, once per topic and problem) about a scan that does not fit the config. */
@@ -97,7 +100,7 @@ class SituationNodelet : public nodelet::Nodelet {
   InclinedLaserParams inclined_params_;
   std::vector<double> pending_calibration_;  // loaded from the file before the mount was known
   bool driving_ = false;
-  double pitch_ = 0.0;
+  double pitch_ = 0.0, roll_ = 0.0;  // the IMU's, for Eq. (1)
   AttitudeSeverity attitude_;
   bool stall_left_ = false, stall_right_ = false, stall_flipper_ = false;
   InclinedHazards inclined_hazards_;
@@ -106,10 +109,6 @@ class SituationNodelet : public nodelet::Nodelet {
   std::string victims_frame_;
   double victim_obstacle_radius_ = 0.4;  // [m] found victims are obstacles this wide (0: not)
   ros::Time inclined_stamp_;
-  // Calibration in progress: the service waits for `calibration_wanted_` scans.
-  std::condition_variable calibration_cv_;
-  std::vector<LaserScan> calibration_scans_taken_;
-  std::size_t calibration_wanted_ = 0;
 };
 
 namespace {
@@ -380,6 +379,7 @@ void SituationNodelet::imuCb(const sensor_msgs::Imu::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   attitude_ = a;
   pitch_ = std::isfinite(pitch) ? pitch : 0.0;
+  roll_ = std::isfinite(roll) ? roll : 0.0;
 }
 
 void SituationNodelet::motorCb(const rugbot_msgs::MotorStatus::ConstPtr& msg) {
@@ -389,71 +389,88 @@ void SituationNodelet::motorCb(const rugbot_msgs::MotorStatus::ConstPtr& msg) {
   stall_flipper_ = msg->flipper_stalled;
 }
 
+bool SituationNodelet::ensureInclined(const std::string& frame) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (inclined_) return true;
+  }
+  tf2::Transform mount;
+  if (!lookupMount(frame, &mount)) return false;
+  double roll, tilt;
+  const double yaw = rollPitchYaw(mount.getRotation(), &roll, &tilt);
+  if (std::abs(roll) > 0.02 || std::abs(yaw) > 0.02)
+    NODELET_WARN("situation: %s is rolled %.3f and yawed %.3f rad in %s; Eq. (1) uses its pitch only",
+                 frame.c_str(), roll, yaw, base_frame_.c_str());
+  auto hazards = std::make_unique<InclinedLaserHazards>(
+      inclined_params_, InclinedLaserMount{mount.getOrigin().z(), tilt});
+  NODELET_INFO("situation: inclined laser %s at %.3f m, tilted %.1f deg down (from tf)",
+               frame.c_str(), mount.getOrigin().z(), tilt * 180.0 / M_PI);
+  // Where its beams meet flat ground, for the ditch markers: x = h / tan(tilt) ahead of it.
+  const double h = mount.getOrigin().z();
+  const double x = mount.getOrigin().x() + h / std::tan(tilt);
+  const double lateral = h / std::sin(tilt);  // y = lateral * tan(a)
+  const double a_front = inclined_params_.front_half_angle, a_max = inclined_params_.max_beam_angle;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (inclined_) return true;  // another thread made it meanwhile
+  layout_.ditch_right = Strip{x, -lateral * std::tan(a_max), -lateral * std::tan(a_front)};
+  layout_.ditch_front = Strip{x, -lateral * std::tan(a_front), lateral * std::tan(a_front)};
+  layout_.ditch_left = Strip{x, lateral * std::tan(a_front), lateral * std::tan(a_max)};
+  hazards->setCalibration(std::move(pending_calibration_));
+  inclined_ = std::move(hazards);
+  return true;
+}
+
 void SituationNodelet::inclinedScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) {
   checkScan("scan_down", *msg, inclined_beams_, &inclined_problem_);
-  std::unique_lock<std::mutex> lock(mutex_);
-  if (!inclined_) {
-    lock.unlock();
-    tf2::Transform mount;
-    if (!lookupMount(msg->header.frame_id, &mount)) return;
-    double roll, tilt;
-    const double yaw = rollPitchYaw(mount.getRotation(), &roll, &tilt);
-    if (std::abs(roll) > 0.02 || std::abs(yaw) > 0.02)
-      NODELET_WARN("situation: %s is rolled %.3f and yawed %.3f rad in %s; Eq. (1) uses its pitch only",
-                   msg->header.frame_id.c_str(), roll, yaw, base_frame_.c_str());
-    auto hazards = std::make_unique<InclinedLaserHazards>(
-        inclined_params_, InclinedLaserMount{mount.getOrigin().z(), tilt});
-    NODELET_INFO("situation: inclined laser %s at %.3f m, tilted %.1f deg down (from tf)",
-                 msg->header.frame_id.c_str(), mount.getOrigin().z(), tilt * 180.0 / M_PI);
-    // Where its beams meet flat ground, for the ditch markers: x = h / tan(tilt) ahead of it.
-    const double h = mount.getOrigin().z();
-    const double x = mount.getOrigin().x() + h / std::tan(tilt);
-    const double lateral = h / std::sin(tilt);  // y = lateral * tan(a)
-    const double a_front = inclined_params_.front_half_angle, a_max = inclined_params_.max_beam_angle;
-    lock.lock();
-    layout_.ditch_right = Strip{x, -lateral * std::tan(a_max), -lateral * std::tan(a_front)};
-    layout_.ditch_front = Strip{x, -lateral * std::tan(a_front), lateral * std::tan(a_front)};
-    layout_.ditch_left = Strip{x, lateral * std::tan(a_front), lateral * std::tan(a_max)};
-    hazards->setCalibration(std::move(pending_calibration_));
-    inclined_ = std::move(hazards);
-  }
+  if (!ensureInclined(msg->header.frame_id)) return;
+  std::lock_guard<std::mutex> lock(mutex_);
   const LaserScan scan = fromMsg(*msg);
   const std::size_t calibrated = inclined_->calibration().size();
   if (calibrated != 0 && calibrated != scan.ranges.size())
     NODELET_WARN_THROTTLE(10.0, "situation: the inclined-laser calibration has %zu beams, scan_down %zu: "
                           "not applied; calibrate again", calibrated, scan.ranges.size());
-  if (calibration_scans_taken_.size() < calibration_wanted_) calibration_scans_taken_.push_back(scan);
-  calibration_cv_.notify_all();  // a calibration waits for the mount or for its scans
-  inclined_hazards_ = scanProblem(scan).empty() ? inclined_->compute(scan, pitch_)
-                                                : inclined_->compute(LaserScan(), pitch_);  // blind
+  inclined_hazards_ = scanProblem(scan).empty() ? inclined_->compute(scan, pitch_, roll_)
+                                                : inclined_->compute(LaserScan(), pitch_, roll_);  // blind
   slope_->apply(travel_, &inclined_hazards_);
   inclined_stamp_ = msg->header.stamp;
 }
 
 bool SituationNodelet::calibrateCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (driving_) {
+      res.message = "the robot is driving: calibrate standing still on flat ground";
+      return true;
+    }
+  }
+  // The scans come on a queue of the service's own: waiting for them on the nodelet's queue could
+  // wait behind this very callback, when the manager runs both on one thread (then no scan came).
+  std::vector<LaserScan> scans;
+  std::string frame;
+  const auto wanted = static_cast<std::size_t>(calibration_scans_);
+  ros::CallbackQueue queue;
+  ros::NodeHandle nh(getNodeHandle());
+  nh.setCallbackQueue(&queue);
+  ros::Subscriber sub = nh.subscribe<sensor_msgs::LaserScan>(
+      "scan_down", calibration_scans_, [&](const sensor_msgs::LaserScan::ConstPtr& m) {
+        if (scans.size() < wanted) scans.push_back(fromMsg(*m));
+        frame = m->header.frame_id;
+      });
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(calibration_timeout_);
+  while (scans.size() < wanted && std::chrono::steady_clock::now() < end && ros::ok())
+    queue.callAvailable(ros::WallDuration(0.05));
+  sub.shutdown();
+  if (scans.size() < wanted) {
+    res.message = "only " + std::to_string(scans.size()) + " of " + std::to_string(calibration_scans_) +
+                  " scans on scan_down within " + std::to_string(calibration_timeout_) + " s";
+    return true;
+  }
+  if (!ensureInclined(frame)) {
+    res.message = "no mount of " + frame + " in tf: cannot calibrate";
+    return true;
+  }
   std::unique_lock<std::mutex> lock(mutex_);
-  const auto timeout = std::chrono::duration<double>(calibration_timeout_);
-  if (!calibration_cv_.wait_for(lock, timeout, [this] { return inclined_ != nullptr; })) {
-    res.message = "no scan_down with its mount in tf within " + std::to_string(calibration_timeout_) + " s";
-    return true;
-  }
-  if (driving_) {
-    res.message = "the robot is driving: calibrate standing still on flat ground";
-    return true;
-  }
-  calibration_scans_taken_.clear();
-  calibration_wanted_ = static_cast<std::size_t>(calibration_scans_);
-  const bool got = calibration_cv_.wait_for(lock, timeout, [this] {
-    return calibration_scans_taken_.size() >= calibration_wanted_;
-  });
-  calibration_wanted_ = 0;
-  if (!got) {
-    res.message = "only " + std::to_string(calibration_scans_taken_.size()) + " of " +
-                  std::to_string(calibration_scans_) + " scans on scan_down within " +
-                  std::to_string(calibration_timeout_) + " s";
-    return true;
-  }
-  std::vector<double> offsets = InclinedLaserHazards::calibrate(*inclined_, calibration_scans_taken_, pitch_);
+  std::vector<double> offsets = InclinedLaserHazards::calibrate(*inclined_, scans, pitch_, roll_);
   double worst = 0.0;
   for (double c : offsets) worst = std::max(worst, std::abs(c));
   inclined_->setCalibration(std::move(offsets));
