@@ -46,11 +46,11 @@ InclinedLaserHazards::InclinedLaserHazards(const InclinedLaserParams& params, co
   params_.validate();
 }
 
-std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double pitch, double roll) const {
-  return heights(scan, pitch, roll, nullptr);
+std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double pitch) const {
+  return heights(scan, pitch, nullptr);
 }
 
-std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double pitch, double roll,
+std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double pitch,
                                                   std::vector<double>* lateral) const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const size_t n = scan.ranges.size();
@@ -58,9 +58,7 @@ std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double 
   if (lateral) lateral->assign(n, nan);
   if (n == 0 || !(scan.angle_increment > 0.0f)) return h;
   const bool calibrated = calibration_.size() == n;
-  // The beam's drop per metre of range in the level frame: cos(a) s - sin(a) s_roll.
-  const double s = std::sin(pitch) * std::cos(mount_.tilt) + std::cos(pitch) * std::sin(mount_.tilt) * std::cos(roll);
-  const double s_roll = std::cos(pitch) * std::sin(roll);
+  const double s = std::sin(mount_.tilt + pitch);
   const double inc = scan.angle_increment;
   // Only the beams within +-max_beam_angle; cos(a) by rotating one step at a time, which
   // stays within 1e-13 of std::cos over a scan and costs a fraction of it.
@@ -74,13 +72,12 @@ std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double 
     if (a >= -params_.max_beam_angle) {
       const float r = scan.ranges[i];
       const float d = scan.distance(i);  // -Inf becomes 0: an obstacle right at the sensor
-      const double drop = cos_a * s - sin_a * s_roll;
       if (r == INFINITY) {
         h[i] = -std::numeric_limits<double>::infinity();  // no floor within range: a deep fall
         // Where flat ground would have been: the hole is at least that far out.
-        if (lateral && drop > 0.0) (*lateral)[i] = mount_.height * sin_a / drop;
+        if (lateral && s > 0.0) (*lateral)[i] = mount_.height * sin_a / (cos_a * s);
       } else if (!std::isnan(d)) {
-        h[i] = mount_.height - d * drop - (calibrated ? calibration_[i] : 0.0);
+        h[i] = mount_.height - d * cos_a * s - (calibrated ? calibration_[i] : 0.0);
         if (lateral) (*lateral)[i] = d * sin_a;
       }
     }
@@ -91,10 +88,10 @@ std::vector<double> InclinedLaserHazards::heights(const LaserScan& scan, double 
   return h;
 }
 
-InclinedHazards InclinedLaserHazards::compute(const LaserScan& scan, double pitch, double roll) const {
+InclinedHazards InclinedLaserHazards::compute(const LaserScan& scan, double pitch) const {
   InclinedHazards out;
   std::vector<double> lateral;
-  const std::vector<double> h = heights(scan, pitch, roll, &lateral);
+  const std::vector<double> h = heights(scan, pitch, &lateral);
   std::array<double, 31> window;  // median_beams <= 31
   const int n = static_cast<int>(h.size());
   const int k = params_.median_beams / 2;
@@ -142,7 +139,7 @@ InclinedHazards InclinedLaserHazards::compute(const LaserScan& scan, double pitc
 }
 
 std::vector<double> InclinedLaserHazards::calibrate(const InclinedLaserHazards& uncalibrated,
-                                                    const std::vector<LaserScan>& scans, double pitch, double roll) {
+                                                    const std::vector<LaserScan>& scans, double pitch) {
   if (scans.empty()) return {};
   const size_t n = scans.front().ranges.size();
   std::vector<double> sum(n, 0.0);
@@ -150,7 +147,7 @@ std::vector<double> InclinedLaserHazards::calibrate(const InclinedLaserHazards& 
   InclinedLaserHazards raw(uncalibrated.params_, uncalibrated.mount_);
   for (const auto& scan : scans) {
     if (scan.ranges.size() != n) continue;
-    const std::vector<double> h = raw.heights(scan, pitch, roll);
+    const std::vector<double> h = raw.heights(scan, pitch);
     for (size_t i = 0; i < n; ++i)
       if (std::isfinite(h[i])) {
         sum[i] += h[i];

@@ -174,32 +174,6 @@ TEST(InclinedLaser, PitchCompensationSeesLevelGroundAsFlat) {
   EXPECT_LT(h0, -0.04);
 }
 
-TEST(InclinedLaser, RollCompensationSeesLevelGroundAsFlat) {
-  // Turning at a ramp's foot with one track still on it (worlds/test/ramp_passage.world, recorded
-  // in the simulator): rolled 5 deg (left side down) and pitched 6 deg nose down over the level floor.
-  const double roll = -5.0 * M_PI / 180.0, pitch = 6.0 * M_PI / 180.0;
-  LaserScan s = flatScan();
-  for (int i = 0; i < 682; ++i) {
-    const double a = s.angle_min + i * static_cast<double>(s.angle_increment);
-    const double drop = std::cos(a) * (std::sin(pitch) * std::cos(kTilt) + std::cos(pitch) * std::sin(kTilt) * std::cos(roll)) -
-                        std::sin(a) * std::cos(pitch) * std::sin(roll);
-    s.ranges[i] = std::abs(a) < 1.2 ? static_cast<float>(kHeight / drop) : NAN;
-  }
-  const InclinedHazards level = hazards().compute(s, pitch, roll);
-  EXPECT_FALSE(level.ditch || level.obstacle);
-  EXPECT_LT(level.deepest, 1e-5);
-  // With the pitch alone the floor on the raised (right) side reads low, a fall, and on the
-  // lowered side high: 0.33 m out (beam 0.7 rad) by 2.8 cm each.
-  const InclinedHazards pitch_only = hazards().compute(s, pitch);
-  EXPECT_GT(pitch_only.fall_right, 0.0);
-  EXPECT_DOUBLE_EQ(pitch_only.fall_left, 0.0);
-  EXPECT_LT(hazards().heights(s, pitch)[beam(s, -0.7)], -0.025);
-  EXPECT_GT(hazards().heights(s, pitch)[beam(s, 0.7)], 0.025);
-  const auto h = hazards().heights(s, pitch, roll);
-  EXPECT_NEAR(h[beam(s, 0.7)], 0.0, 1e-5);
-  EXPECT_NEAR(h[beam(s, -0.7)], 0.0, 1e-5);
-}
-
 TEST(InclinedLaser, FlatGroundCalibrationAbsorbsMountErrorsAndSurvivesAFile) {
   // The laser is really 1 cm lower than the URDF says: every beam reads a 1 cm "fall".
   LaserScan s = flatScan();

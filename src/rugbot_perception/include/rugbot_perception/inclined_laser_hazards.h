@@ -53,11 +53,7 @@ struct InclinedHazards {
  * Heights of the ground in front of the robot from the inclined laser by Eq. (1), written with
  * the tilt below the horizontal: h = h_LRFD - d_b cos(a) sin(b + pitch) - c_i, positive for an
  * obstacle and negative for a fall; c_i is beam i's flat-ground calibration and the robot's pitch
- * (REP 103: positive nose down) is added to the tilt as the paper prefers. The roll (REP 103:
- * positive left side up) is compensated the same way, the beam's drop taken in the level frame:
- * d [cos(a) (sin p cos b + cos p sin b cos r) - cos p sin(a) sin r], which is Eq. (1) at r = 0.
- * Rolled 5 deg (turning at a ramp's foot, one track still on it) the level floor 0.3 m to the
- * side would otherwise read 2.6 cm low on one side and high on the other. Severities follow
+ * (REP 103: positive nose down) is added to the tilt as the paper prefers. Severities follow
  * Remark 3.2. A beam with no return within range (+Inf) looking at where the floor should be
  * means there is no floor: a fall of severity 1; -Inf (too close) is an obstacle of severity 1;
  * NaN and out-of-range codes are ignored. Every beam gives the directional severities; only those
@@ -68,19 +64,19 @@ class InclinedLaserHazards {
   InclinedLaserHazards(const InclinedLaserParams& params, const InclinedLaserMount& mount);
 
   /** @brief Per-beam heights [m] by Eq. (1); NaN for beams not used or without a measurement. */
-  std::vector<double> heights(const LaserScan& scan, double pitch, double roll = 0.0) const;
+  std::vector<double> heights(const LaserScan& scan, double pitch) const;
   /**
    * @brief Severities per direction from the median-filtered heights. A direction without a
    * single usable beam is blind: an obstacle of severity 1, never a free path.
    */
-  InclinedHazards compute(const LaserScan& scan, double pitch, double roll = 0.0) const;
+  InclinedHazards compute(const LaserScan& scan, double pitch) const;
 
   /**
    * @brief Flat-ground calibration: the mean uncalibrated height of each beam over `scans`
    * taken standing on flat ground. Beams never measured keep 0.
    */
   static std::vector<double> calibrate(const InclinedLaserHazards& uncalibrated, const std::vector<LaserScan>& scans,
-                                       double pitch, double roll = 0.0);
+                                       double pitch);
   void setCalibration(std::vector<double> offsets) { calibration_ = std::move(offsets); }
   const std::vector<double>& calibration() const { return calibration_; }
   /** @brief Plain text, one offset [m] a line; throws std::runtime_error naming the file. */
@@ -93,7 +89,7 @@ class InclinedLaserHazards {
  private:
   /** heights(), and each used beam's lateral offset [m] where it meets the ground (the flat
    *  ground's for a beam without a return). */
-  std::vector<double> heights(const LaserScan& scan, double pitch, double roll, std::vector<double>* lateral) const;
+  std::vector<double> heights(const LaserScan& scan, double pitch, std::vector<double>* lateral) const;
 
   InclinedLaserParams params_;
   InclinedLaserMount mount_;

@@ -100,7 +100,7 @@ class SituationNodelet : public nodelet::Nodelet {
   InclinedLaserParams inclined_params_;
   std::vector<double> pending_calibration_;  // loaded from the file before the mount was known
   bool driving_ = false;
-  double pitch_ = 0.0, roll_ = 0.0;  // the IMU's, for Eq. (1)
+  double pitch_ = 0.0;
   AttitudeSeverity attitude_;
   bool stall_left_ = false, stall_right_ = false, stall_flipper_ = false;
   InclinedHazards inclined_hazards_;
@@ -379,7 +379,6 @@ void SituationNodelet::imuCb(const sensor_msgs::Imu::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   attitude_ = a;
   pitch_ = std::isfinite(pitch) ? pitch : 0.0;
-  roll_ = std::isfinite(roll) ? roll : 0.0;
 }
 
 void SituationNodelet::motorCb(const rugbot_msgs::MotorStatus::ConstPtr& msg) {
@@ -429,8 +428,8 @@ void SituationNodelet::inclinedScanCb(const sensor_msgs::LaserScan::ConstPtr& ms
   if (calibrated != 0 && calibrated != scan.ranges.size())
     NODELET_WARN_THROTTLE(10.0, "situation: the inclined-laser calibration has %zu beams, scan_down %zu: "
                           "not applied; calibrate again", calibrated, scan.ranges.size());
-  inclined_hazards_ = scanProblem(scan).empty() ? inclined_->compute(scan, pitch_, roll_)
-                                                : inclined_->compute(LaserScan(), pitch_, roll_);  // blind
+  inclined_hazards_ = scanProblem(scan).empty() ? inclined_->compute(scan, pitch_)
+                                                : inclined_->compute(LaserScan(), pitch_);  // blind
   slope_->apply(travel_, &inclined_hazards_);
   inclined_stamp_ = msg->header.stamp;
 }
@@ -470,7 +469,7 @@ bool SituationNodelet::calibrateCb(std_srvs::Trigger::Request&, std_srvs::Trigge
     return true;
   }
   std::unique_lock<std::mutex> lock(mutex_);
-  std::vector<double> offsets = InclinedLaserHazards::calibrate(*inclined_, scans, pitch_, roll_);
+  std::vector<double> offsets = InclinedLaserHazards::calibrate(*inclined_, scans, pitch_);
   double worst = 0.0;
   for (double c : offsets) worst = std::max(worst, std::abs(c));
   inclined_->setCalibration(std::move(offsets));
