@@ -22,12 +22,14 @@ catkin_package(
 ## Build ##
 ###########
 
-# ROS-free core: the base class, the selector, the supervisor and the behaviours. It sees only
-# rugbot_perception's include directory (its ROS-free core headers).
+# ROS-free core: the behaviours, their selector, the executive, the planners and the guard. It sees only
+# rugbot_perception's include directory (its ROS-free core headers; scripts/check_core_includes.py).
 add_library(${PROJECT_NAME}_core
   src/behaviour.cpp
   src/behaviour_selector.cpp
   src/supervisor.cpp
+  src/executive.cpp
+  src/exploration_planner.cpp
   src/track_drive.cpp
   src/collision_guard.cpp
   src/escape_planner.cpp
@@ -48,7 +50,8 @@ add_library(${PROJECT_NAME}_behaviours src/behaviours/plugins.cpp)
 target_include_directories(${PROJECT_NAME}_behaviours PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_behaviours ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
-add_library(${PROJECT_NAME}_nodelets src/nodelets/autonomy_nodelet.cpp src/nodelets/team_map_nodelet.cpp)
+add_library(${PROJECT_NAME}_nodelets src/nodelets/autonomy_nodelet.cpp src/nodelets/autonomy_config.cpp
+  src/nodelets/team_map_nodelet.cpp)
 target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS}
   ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${PCL_LIBRARIES})
@@ -64,6 +67,8 @@ if(CATKIN_ENABLE_TESTING)
     test/behaviour_selector_test.cpp
     test/obstacle_avoidance_test.cpp
     test/supervisor_test.cpp
+    test/executive_test.cpp
+    test/exploration_planner_test.cpp
     test/behaviours_test.cpp
     test/frontier_planner_test.cpp
     test/search_coverage_test.cpp

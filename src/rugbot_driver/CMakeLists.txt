@@ -31,7 +31,8 @@ catkin_package(
 ## Build ##
 ###########
 
-# ROS-free core: never sees the catkin include path, so a stray ROS include fails to compile.
+# ROS-free core: never sees the catkin include path (ROS headers are in /usr/include on Debian,
+# so that alone does not stop a ROS include; scripts/check_core_includes.py does).
 add_library(${PROJECT_NAME}_core
   src/track_drive.cpp
   src/track_odometry.cpp

@@ -40,6 +40,12 @@ inline Pose2D compose(const Pose2D& base, const Pose2D& local) {
   return Pose2D{base.x + c * local.x - s * local.y, base.y + s * local.x + c * local.y, normalizeAngle(base.yaw + local.yaw)};
 }
 
+/** @brief The inverse of the transform `t` (a pose in its parent): compose(inverse(t), compose(t, p)) == p. */
+inline Pose2D inverse(const Pose2D& t) {
+  const double c = std::cos(t.yaw), s = std::sin(t.yaw);
+  return Pose2D{-(c * t.x + s * t.y), s * t.x - c * t.y, normalizeAngle(-t.yaw)};
+}
+
 /**
  * The way the robot came: its odometry positions, one every `spacing` metres, newest last, at most
  * `length` metres of them. Back Off reverses along it, into space the robot has just driven through.
