@@ -114,7 +114,7 @@ octomap:                    # rugbot_perception/octomap
 
 autonomy:                   # rugbot_autonomy/autonomy
   rate: 10.0                # [Hz] watchdog: cycles run on every Situation, and at this rate without
-  stale_timeout: 0.5        # [s] without a Situation or scan: zero speed
+  stale_timeout: 0.5        # [s] without a Situation, scan or odometry (once each came): zero speed
   last_repeat_priority: 0.5 # LastRepeatPriority of Algorithm III.3
   default_behaviour: obstacle_avoidance
   odom_frame: odom
@@ -192,6 +192,8 @@ autonomy:                   # rugbot_autonomy/autonomy
     stuck_after: 2.0        # [s] the guard holding the robot (nothing, or under 2 cm/s), or an interruptible
                             # behaviour standing still, this long raises Stuck
     victim_radius: 0.4      # [m] found victims (not rejected) are kept off as discs this wide (0: off)
+    view_tolerance: 0.05    # [m] a newer scan supersedes a remembered point only where its beam there is valid
+                            # and reaches within this of it; an invalid beam (NaN, an error code) keeps it
     map_wall_radius: 2.5    # [m] the SLAM map's walls this near are kept off too where the latest scan does
                             # not look: the memory ends after memory_distance, the map does not (0: off)
     # What lies below the front laser's plane (a victim not yet found, a low box): the SwissRanger's

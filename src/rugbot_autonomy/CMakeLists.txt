@@ -51,7 +51,7 @@ target_include_directories(${PROJECT_NAME}_behaviours PRIVATE include ${catkin_I
 target_link_libraries(${PROJECT_NAME}_behaviours ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
 add_library(${PROJECT_NAME}_nodelets src/nodelets/autonomy_nodelet.cpp src/nodelets/autonomy_config.cpp
-  src/nodelets/team_map_nodelet.cpp)
+  src/nodelets/planner_thread.cpp src/nodelets/team_map_nodelet.cpp)
 target_include_directories(${PROJECT_NAME}_nodelets PRIVATE include ${catkin_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS}
   ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_nodelets ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${PCL_LIBRARIES})

@@ -12,9 +12,9 @@ void CollisionGuardParams::validate() const {
   if (!(min_x < max_x && min_y < max_y && margin >= 0.0 && horizon > 0.0 && step > 0.0 && step <= horizon &&
         memory > 0.0 && memory_distance > 0.0 && max_range > 0.0 && drift >= 0.0 && relearn_distance >= 0.0 &&
         relearn_radius > 0.0 && relearn_speed > 0.0 && teammate_margin >= 0.0 && victim_radius >= 0.0 &&
-        laser_overlap >= 0.0 && depth_hold >= 0.0))
+        laser_overlap >= 0.0 && depth_hold >= 0.0 && view_tolerance >= 0.0))
     throw std::invalid_argument("guard: footprint min < max, margin >= 0, drift >= 0, teammate_margin >= 0, "
-                                "victim_radius >= 0, laser_overlap >= 0, depth_hold >= 0, "
+                                "victim_radius >= 0, laser_overlap >= 0, depth_hold >= 0, view_tolerance >= 0, "
                                 "0 < step <= horizon, relearn_distance >= 0, memory, memory_distance, max_range, "
                                 "relearn_radius and relearn_speed > 0");
 }
@@ -66,7 +66,12 @@ bool CollisionGuard::inLatestView(double x, double y) const {
   // Only where this scan keeps what it sees (within max_range) does it have the say.
   if (sx * sx + sy * sy > params_.max_range * params_.max_range) return false;
   const double bearing = std::atan2(sy, sx);
-  return bearing >= fov_min && bearing <= fov_max;
+  if (!(bearing >= fov_min && bearing <= fov_max)) return false;
+  const long i = std::lround((bearing - scan.angle_min) / scan.angle_increment);
+  if (i < 0 || i >= static_cast<long>(scan.ranges.size())) return false;
+  // NaN (no measurement, an error code): the beam says nothing about what lies there.
+  const float d = scan.distance(static_cast<std::size_t>(i));
+  return !std::isnan(d) && d >= std::hypot(sx, sy) - params_.view_tolerance;
 }
 
 void CollisionGuard::dropWallsInView() {

@@ -52,6 +52,11 @@ void Executive::scanArrived(double now) {
   have_scan_ = true;
 }
 
+void Executive::odometryArrived(double now) {
+  last_odometry_ = now;
+  have_odometry_ = true;
+}
+
 std::vector<std::string> Executive::flagsSet() const {
   std::vector<std::string> names;
   for (std::size_t i = 0; i < rugbot_perception::kNumFlags; ++i)
@@ -61,8 +66,12 @@ std::vector<std::string> Executive::flagsSet() const {
 
 ExecutiveStep Executive::step(const ExecutiveInput& in, double now) {
   ExecutiveStep out;
-  // Stale when either the Situation or the scan behind it stopped coming.
-  supervisor_.sensorData(std::min(last_situation_, have_scan_ ? last_scan_ : last_situation_));
+  // Stale when the Situation, the scan behind it or the odometry the guard places things with
+  // stopped coming (each once it came: a stack without odometry runs unguarded, as it did).
+  double oldest = last_situation_;
+  if (have_scan_) oldest = std::min(oldest, last_scan_);
+  if (have_odometry_) oldest = std::min(oldest, last_odometry_);
+  supervisor_.sensorData(oldest);
   out.mode = supervisor_.update(now);
   const bool running = out.mode == Supervisor::Mode::kRunning;
   // The paper's PlannerTimer flag: raised every planner period, lowered once the planner ran.

@@ -478,3 +478,29 @@ TEST(CollisionGuard, WhereTheLatestScanLooksItHasTheSayOverTheMap) {
   guard.addScan(emptyScan(), Pose2D{-0.2, 0.0, M_PI}, 0.1);
   EXPECT_TRUE(guard.safe(g.command(0.4, 0.0), Pose2D{0.0, 0.0, M_PI}));
 }
+
+// Issue 40: a remembered obstacle is forgotten only where a valid beam passes it, never because
+// the beams at its bearing became invalid (a dazzled or failing laser returns NaN and error codes).
+TEST(CollisionGuard, AnObstacleIsForgottenOnlyWhereAValidBeamPassesIt) {
+  CollisionGuard guard;
+  TrackGeometry g;
+  const Pose2D pose{0.0, 0.0, 0.0}, laser{0.2, 0.0, 0.0};
+  LaserScan box = emptyScan();
+  for (int i = 330; i < 352; ++i) box.ranges[i] = 0.5f;  // 0.7 m ahead of base_link
+  guard.addScan(box, laser, 0.0);
+  ASSERT_FALSE(guard.safe(g.command(0.3, 0.0), pose));
+  LaserScan invalid = emptyScan();
+  for (int i = 300; i < 380; ++i) invalid.ranges[i] = (i % 2) ? NAN : 0.001f;  // NaN and below range_min
+  guard.addScan(invalid, laser, 0.1);
+  EXPECT_FALSE(guard.safe(g.command(0.3, 0.0), pose)) << "invalid beams say nothing: the box stays";
+  LaserScan nearer = emptyScan();
+  for (int i = 330; i < 352; ++i) nearer.ranges[i] = 0.3f;  // something in front hides it
+  guard.addScan(nearer, laser, 0.2);
+  guard.addScan(invalid, laser, 0.3);
+  std::size_t behind = 0;
+  for (const auto& p : guard.obstacles()) behind += std::abs(p.x - 0.7) < 0.02 ? 1 : 0;
+  EXPECT_GT(behind, 0u) << "hidden behind a nearer return, not seen: kept";
+  guard.addScan(emptyScan(), laser, 0.4);  // valid beams, nothing within range
+  EXPECT_TRUE(guard.safe(g.command(0.3, 0.0), pose)) << "a valid beam passed it: gone";
+  EXPECT_EQ(guard.points(), 0u);
+}

@@ -114,7 +114,7 @@ TEST(Executive, TeleopTakesOverOnceAndAutonomyResumesOnlyOnStart) {
   EXPECT_EQ(rig.cycle(5.1).mode, Mode::kRunning);
 }
 
-TEST(Executive, StaleSituationOrScanStandsTheRobotStill) {
+TEST(Executive, StaleSituationScanOrOdometryStandsTheRobotStill) {
   Rig rig;
   rig.exec->start(0.0);
   rig.exec->situation(Situation{}, 1.0);
@@ -134,6 +134,17 @@ TEST(Executive, StaleSituationOrScanStandsTheRobotStill) {
   rig.exec->scanArrived(2.8);
   rig.exec->situation(Situation{}, 2.8);
   EXPECT_EQ(rig.exec->step(ExecutiveInput{}, 2.8).mode, Mode::kRunning);
+  // Odometry too, once it came (issue 40): the guard places what it remembers by it.
+  rig.exec->odometryArrived(3.0);
+  rig.exec->scanArrived(3.6);
+  rig.exec->situation(Situation{}, 3.6);
+  const ExecutiveStep s2 = rig.exec->step(ExecutiveInput{}, 3.6);
+  EXPECT_EQ(s2.mode, Mode::kStale) << "odometry 0.6 s old";
+  EXPECT_DOUBLE_EQ(s2.command.left, 0.0);
+  rig.exec->odometryArrived(3.7);
+  rig.exec->scanArrived(3.7);
+  rig.exec->situation(Situation{}, 3.7);
+  EXPECT_EQ(rig.exec->step(ExecutiveInput{}, 3.7).mode, Mode::kRunning) << "and on again when it returns";
 }
 
 TEST(Executive, PlannerTimerRisesEveryPeriodAndFallsOnceItsBehaviourRan) {

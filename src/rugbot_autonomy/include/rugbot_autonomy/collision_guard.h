@@ -35,6 +35,11 @@ struct CollisionGuardParams {
   /// and each frame that missed it had cleared the last one's points (a mission's robot crept
   /// onto victim 3's head between the frames that stopped it)
   double depth_hold = 1.0;
+  /// [m] a remembered point is superseded by a newer scan only where that scan's beam at its
+  /// bearing is valid and reaches at least this close to it (the same wall seen again, or nothing
+  /// there any more). A beam that ends farther in front hides the point, and an invalid beam (NaN,
+  /// an error code) says nothing: the point is kept. Within this the newer return replaces it.
+  double view_tolerance = 0.05;
   void validate() const;
 };
 
@@ -193,9 +198,12 @@ class CollisionGuard {
       if (depth) z.resize(kept);
     }
   };
-  /** @brief Whether (x, y) in odom lies where the latest scan looks, within `max_range`. */
+  /**
+   * @brief Whether the latest scan vouches for (x, y) in odom: within its field of view and
+   * `max_range`, its beam there valid and reaching at least to within `view_tolerance` of it.
+   */
   bool inLatestView(double x, double y) const;
-  /** @brief Drops the map's walls where the latest scan looks. */
+  /** @brief Drops the map's walls the latest scan vouches for. */
   void dropWallsInView();
   /** @brief Drops memories too old or too far travelled. */
   void expire(double time);

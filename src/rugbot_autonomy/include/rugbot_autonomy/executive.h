@@ -12,7 +12,8 @@
 namespace rugbot_autonomy {
 
 struct ExecutiveParams {
-  double stale_timeout = 0.5;   ///< [s] without a Situation or scan, a running autonomy stands still
+  /// [s] without a Situation, a front scan or odometry this long, a running autonomy stands still
+  double stale_timeout = 0.5;
   double planner_period = 3.0;  ///< [s] the PlannerTimer flag is raised this long after the planner last ran
   double stuck_after = 2.0;     ///< [s] held by the collision guard this long raises Stuck
   double body_half_width = 0.32;  ///< [m] for the behaviours: the guard's box, flippers included
@@ -67,6 +68,8 @@ class Executive {
   void situation(const rugbot_perception::Situation& s, double now);
   /** @brief A fresh front scan at `now` [s]: once one came, a stale scan stales the autonomy too. */
   void scanArrived(double now);
+  /** @brief Fresh odometry at `now` [s]: once it came, stale odometry stales the autonomy too. */
+  void odometryArrived(double now);
 
   /** @brief One cycle at `now` [s]. */
   ExecutiveStep step(const ExecutiveInput& in, double now);
@@ -86,8 +89,8 @@ class Executive {
   CollisionGuard* guard_;
   Supervisor supervisor_;
   rugbot_perception::Situation situation_;
-  double last_situation_ = -1e300, last_scan_ = -1e300;
-  bool have_scan_ = false;
+  double last_situation_ = -1e300, last_scan_ = -1e300, last_odometry_ = -1e300;
+  bool have_scan_ = false, have_odometry_ = false;
   double planner_due_ = 0.0;     ///< when the PlannerTimer flag is next raised [s]
   double blocked_since_ = -1.0;  ///< when the robot was first held; < 0: it is not
   std::string help_;

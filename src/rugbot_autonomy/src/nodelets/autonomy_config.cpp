@@ -78,6 +78,7 @@ AutonomyConfig readAutonomyConfig(const ros::NodeHandle& pnh) {
   get(pnh, "guard/depth_vertical_fov", &c.depth_view.vertical_fov);
   get(pnh, "guard/depth_min_range", &c.depth_view.min_range);
   get(pnh, "guard/depth_hold", &g.depth_hold);
+  get(pnh, "guard/view_tolerance", &g.view_tolerance);
   get(pnh, "guard/obstacle_min_height", &c.steep.min_height);
   get(pnh, "guard/obstacle_max_height", &c.steep.max_height);
   get(pnh, "guard/obstacle_min_rise", &c.steep.min_rise);

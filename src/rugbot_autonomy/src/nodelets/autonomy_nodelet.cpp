@@ -1,24 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The paper's autonomy thread as a nodelet: each Situation runs a cycle of the Executive (who
 // drives, the selection, the collision guard) and sends its track command; the operator starts
-// and stops it, and teleop takes over at once. The motion planner thread runs the
-// ExplorationPlanner on each map (paper Fig. 7). This file holds parameters, tf, conversions
-// and the two threads; what they decide is in the core classes and their gtests.
+// and stops it, and teleop takes over at once. The motion planner thread (PlannerThread) runs
+// the ExplorationPlanner on each map (paper Fig. 7). This file holds tf, conversions and the
+// sensor callbacks; what they decide is in the core classes and their gtests.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <condition_variable>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
-#include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
 #include <pcl_conversions/pcl_conversions.h>
 #include <pluginlib/class_loader.hpp>
@@ -41,29 +36,23 @@
 #include "rugbot_autonomy/behaviour_selector.h"
 #include "rugbot_autonomy/collision_guard.h"
 #include "rugbot_autonomy/executive.h"
-#include "rugbot_autonomy/exploration_planner.h"
 #include "rugbot_perception/cloud_conversions.h"
 #include "rugbot_perception/cloud_filter.h"
 #include "rugbot_perception/conversions.h"
 #include "rugbot_perception/steep_obstacles.h"
 #include "autonomy_config.h"
+#include "planner_thread.h"
 #include "msg_conversions.h"
 
 namespace rugbot_autonomy {
 
 using rugbot_common::guarded;
 
-
 class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
  public:
   AutonomyNodelet() : loader_("rugbot_autonomy", "rugbot_autonomy::Behaviour") {}
   ~AutonomyNodelet() override {
-    {
-      std::lock_guard<std::mutex> lock(planner_mutex_);
-      shutting_down_ = true;
-    }
-    planner_cv_.notify_all();
-    if (planner_thread_.joinable()) planner_thread_.join();
+    planner_.reset();  // joins its thread, which calls into this nodelet
     timer_.stop();
     executive_.reset();
     selector_.reset();
@@ -84,7 +73,6 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   /** The found victims (not rejected) in the odometry frame now (if tf places their map). */
   std::vector<rugbot_perception::Point3> victimPositions() const;
   void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
-  void mapCb(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg);
   bool startCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool stopCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
@@ -93,22 +81,12 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   void watchdog(const ros::TimerEvent& e);
   /** One cycle of the executive at `now`; the callers guard it. */
   void cycle(const ros::Time& now);
-  /** The teammates' poses in `frame` now (those tf knows). */
-  std::vector<Pose2D> teammatePoses(const std::string& frame) const;
-  /** The operator's search area in `frame`, if one is set and tf places it. */
-  bool searchArea(const std::string& frame, SearchArea* area) const;
-  /** The teammates' maps tf places in `frame`. */
-  std::vector<PlacedGrid> teammateMaps(const std::string& frame);
   void publishCommand(const TrackCommand& cmd, const ros::Time& stamp);
-  void plannerLoop();
-  /** One planning run on `map`: the plan in the odometry frame goes to the cycles. */
-  void planOn(const nav_msgs::OccupancyGrid& map);
 
   // ROS communication
-  ros::Subscriber situation_sub_, scan_sub_, odom_sub_, map_sub_, teleop_sub_, depth_sub_, victims_sub_;
-  ros::Publisher cmd_pub_, state_pub_, trace_pub_, path_pub_, guard_pub_, searched_pub_;
+  ros::Subscriber situation_sub_, scan_sub_, odom_sub_, teleop_sub_, depth_sub_, victims_sub_;
+  ros::Publisher cmd_pub_, state_pub_, trace_pub_, guard_pub_;
   double guard_published_ = -1e300;  ///< when autonomy/guard_points was last sent [s]
-  std::vector<ros::Subscriber> teammate_map_subs_;
   ros::ServiceServer start_srv_, stop_srv_;
   ros::Timer timer_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
@@ -142,15 +120,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   rugbot_msgs::VictimArray::ConstPtr victims_;  ///< the tracker's latest list
   Plan plan_;                 ///< the planner thread's latest, in the odometry frame
   Pose2D odom_from_map_;      ///< of plan_
-  std::unique_ptr<ExplorationPlanner> exploration_;  ///< plan() on the planner thread only
-
-  // The motion planner thread's inputs, guarded by planner_mutex_ (never held while planning)
-  std::mutex planner_mutex_;
-  std::condition_variable planner_cv_;
-  std::thread planner_thread_;
-  bool shutting_down_ = false;
-  nav_msgs::OccupancyGrid::ConstPtr pending_map_;
-  std::map<std::string, nav_msgs::OccupancyGrid::ConstPtr> teammate_maps_;  ///< by topic
+  std::unique_ptr<PlannerThread> planner_;  ///< last: its thread calls into the state above
 };
 
 void AutonomyNodelet::onInit() {
@@ -158,7 +128,6 @@ void AutonomyNodelet::onInit() {
   ros::NodeHandle& pnh = getPrivateNodeHandle();
   try {
     config_ = readAutonomyConfig(pnh);
-    exploration_ = std::make_unique<ExplorationPlanner>(config_.exploration);
     guard_ = std::make_unique<CollisionGuard>(config_.guard, config_.geometry);
     selector_ = loadBehaviours(pnh, config_.default_behaviour, &loader_, &behaviours_, &behaviour_names_);
     executive_ = std::make_unique<Executive>(config_.executive, selector_.get(), guard_.get());
@@ -180,16 +149,13 @@ void AutonomyNodelet::onInit() {
   cmd_pub_ = nh.advertise<rugbot_msgs::TrackCommand>("track_cmd", 1);
   state_pub_ = nh.advertise<rugbot_msgs::AutonomyState>("autonomy/state", 1, /*latch=*/true);
   trace_pub_ = nh.advertise<rugbot_msgs::AutonomyTrace>("autonomy/trace", 10);
-  path_pub_ = nh.advertise<nav_msgs::Path>("autonomy/plan", 1, /*latch=*/true);
   guard_pub_ = nh.advertise<sensor_msgs::PointCloud2>("autonomy/guard_points", 1);
-  searched_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("autonomy/searched", 1);
   situation_sub_ = nh.subscribe<rugbot_msgs::Situation>(
       "situation", 1, guarded("autonomy: situation", &AutonomyNodelet::situationCb, this), ros::VoidConstPtr(),
       ros::TransportHints().tcpNoDelay());
   scan_sub_ = nh.subscribe<sensor_msgs::LaserScan>(
       "scan_front", 1, guarded("autonomy: scan_front", &AutonomyNodelet::scanCb, this));
   odom_sub_ = nh.subscribe<nav_msgs::Odometry>("odom", 5, guarded("autonomy: odom", &AutonomyNodelet::odomCb, this));
-  map_sub_ = nh.subscribe<nav_msgs::OccupancyGrid>("map", 1, guarded("autonomy: map", &AutonomyNodelet::mapCb, this));
   teleop_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>(
       "teleop/track_cmd", 1, guarded("autonomy: teleop/track_cmd", &AutonomyNodelet::teleopCb, this));
   if (config_.guard.victim_radius > 0.0)
@@ -198,20 +164,32 @@ void AutonomyNodelet::onInit() {
   if (!config_.depth_cloud.empty())
     depth_sub_ = nh.subscribe<sensor_msgs::PointCloud2>(
         config_.depth_cloud, 1, guarded("autonomy: " + config_.depth_cloud, &AutonomyNodelet::depthCb, this));
-  // The teammates' maps: a frontier one of them has mapped past is explored (their maps decide
-  // frontiers only; the way is planned on this robot's own map).
-  for (const std::string& topic : config_.teammate_maps)
-    teammate_map_subs_.push_back(nh.subscribe<nav_msgs::OccupancyGrid>(
-        topic, 1, guarded("autonomy: " + topic, [this, topic](const nav_msgs::OccupancyGrid::ConstPtr& m) {
-          std::lock_guard<std::mutex> lock(planner_mutex_);
-          teammate_maps_[topic] = m;
-        })));
   start_srv_ = nh.advertiseService("autonomy/start", &AutonomyNodelet::startCb, this);
   stop_srv_ = nh.advertiseService("autonomy/stop", &AutonomyNodelet::stopCb, this);
   // Cycles run on each Situation; the watchdog runs them when Situations stop coming, so stale
   // data still brings the robot to a stop.
   timer_ = nh.createTimer(ros::Duration(1.0 / config_.rate), guarded("autonomy: cycle", &AutonomyNodelet::watchdog, this));
-  planner_thread_ = std::thread(&AutonomyNodelet::plannerLoop, this);
+  // The motion planner thread: it takes the cycle's state under mutex_ and gives back the plan.
+  PlannerThread::Hooks hooks;
+  hooks.snapshot = [this](CycleSnapshot* now) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!have_pose_) return false;
+    now->pose = pose_;
+    now->views.swap(views_);
+    now->victims = victimPositions();
+    now->below = guard_->depthObstacles();
+    return true;
+  };
+  hooks.walls = [this](std::vector<rugbot_perception::Point3> walls) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    guard_->setMapWalls(walls);
+  };
+  hooks.plan = [this](Plan plan, const Pose2D& odom_from_map) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    plan_ = std::move(plan);
+    odom_from_map_ = odom_from_map;
+  };
+  planner_ = std::make_unique<PlannerThread>(config_, *tf_buffer_, nh, std::move(hooks));
   NODELET_INFO("autonomy: %zu behaviours loaded, stopped until autonomy/start", behaviours_.size());
 }
 
@@ -312,6 +290,7 @@ void AutonomyNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
   pose_.y = msg->pose.pose.position.y;
   pose_.yaw = tf2::getYaw(msg->pose.pose.orientation);
   have_pose_ = true;
+  executive_->odometryArrived(ros::Time::now().toSec());
   trail_.add(pose_);
   if (!config_.exploration.search) return;
   // A camera pose every few degrees or centimetres is enough for the coverage at its range.
@@ -322,125 +301,15 @@ void AutonomyNodelet::odomCb(const nav_msgs::Odometry::ConstPtr& msg) {
   }
 }
 
-void AutonomyNodelet::mapCb(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
-  {
-    std::lock_guard<std::mutex> lock(planner_mutex_);
-    pending_map_ = msg;
-  }
-  planner_cv_.notify_one();
-}
-
-void AutonomyNodelet::plannerLoop() {
-  while (true) {
-    nav_msgs::OccupancyGrid::ConstPtr map;
-    {
-      std::unique_lock<std::mutex> lock(planner_mutex_);
-      planner_cv_.wait(lock, [&] { return shutting_down_ || pending_map_; });
-      if (shutting_down_) return;
-      map.swap(pending_map_);
-    }
-    try {
-      const ros::WallTime started = ros::WallTime::now();
-      planOn(*map);
-      const double took = (ros::WallTime::now() - started).toSec();
-      // The cycles never wait for a plan; a slow one only leaves them an older plan.
-      if (took > 2.0) NODELET_WARN("autonomy: planning took %.1f s (wall)", took);
-    } catch (const std::exception& e) {
-      NODELET_WARN_THROTTLE(5.0, "autonomy: planner: %s", e.what());
-    }
-  }
-}
-
-void AutonomyNodelet::planOn(const nav_msgs::OccupancyGrid& map) {
-  const std::string& frame = map.header.frame_id;
-  // The odometry frame in the grid's: the map's frame moves under odometry as SLAM corrects it.
-  Pose2D odom_from_map;
-  if (frame != config_.odom_frame) odom_from_map = poseOf(tf_buffer_->lookupTransform(config_.odom_frame, frame, ros::Time(0)));
-  const Pose2D map_from_odom = inverse(odom_from_map);
-  const auto to_map = [&](const rugbot_perception::Point3& p) {
-    const Pose2D q = compose(map_from_odom, Pose2D{p.x, p.y, 0.0});
-    return rugbot_perception::Point3{q.x, q.y, p.z};
-  };
-  ExplorationInput in;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!have_pose_) return;
-    in.robot = compose(map_from_odom, pose_);
-    for (const Pose2D& v : views_) in.views.push_back(compose(map_from_odom, v));
-    views_.clear();
-    for (const auto& v : victimPositions()) in.victims.push_back(to_map(v));
-    for (const auto& b : guard_->depthObstacles()) in.below.push_back(to_map(b));
-  }
-  in.time = ros::Time::now().toSec();
-  in.teammates = teammatePoses(frame);
-  in.teammate_maps = teammateMaps(frame);
-  SearchArea area;
-  if (searchArea(frame, &area)) in.area = &area;
-  const GridMap grid = gridOf(map);
-  // The map's walls near the robot, for the guard: its own memory of the blind side ends with
-  // travel, and Back Off reverses into it (the victims it keeps off itself).
-  std::vector<rugbot_perception::Point3> walls;
-  if (config_.map_wall_radius > 0.0)
-    forEachOccupiedWithin(grid, in.robot.x, in.robot.y, config_.map_wall_radius, config_.exploration.planner.occupied_threshold,
-                          [&](double x, double y) {
-                            const Pose2D w = compose(odom_from_map, Pose2D{x, y, 0.0});
-                            walls.push_back(rugbot_perception::Point3{w.x, w.y, 0.0});
-                          });
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    guard_->setMapWalls(walls);
-  }
-  const Exploration ex = exploration_->plan(grid, in);
-  const FrontierPlan& fp = ex.plan;
-  if (ex.explored && searched_pub_.getNumSubscribers() > 0) searched_pub_.publish(gridMsg(*ex.explored, map.header));
-  if (ex.search_restarted)
-    NODELET_INFO("autonomy: the cameras have looked at all of the map the robot can reach (%zu of %zu free cells); "
-                 "searching it again",
-                 ex.looked_cells, ex.free_cells);
-  if (!fp.found)
-    NODELET_INFO_THROTTLE(10.0, "autonomy: no frontier to explore (%d reachable, %d blacklisted)", fp.frontiers,
-                          fp.blacklisted);
-  if (ex.new_goal) {
-    // The log tells what the search went for, and when.
-    if (fp.face)
-      NODELET_INFO("autonomy: goal (%.2f, %.2f) in %s, cost %.1f: a view into a pocket no path reaches, facing %.0f deg",
-                   fp.goal.x, fp.goal.y, frame.c_str(), fp.cost, *fp.face * 180.0 / M_PI);
-    else
-      NODELET_INFO("autonomy: goal (%.2f, %.2f) in %s, cost %.1f: a frontier", fp.goal.x, fp.goal.y, frame.c_str(),
-                   fp.cost);
-  }
-  Plan plan;
-  plan.valid = fp.found;
-  plan.stamp = ros::Time::now().toSec();
-  plan.goal = compose(odom_from_map, fp.goal);
-  if (fp.face) plan.face = normalizeAngle(odom_from_map.yaw + *fp.face);
-  nav_msgs::Path path;
-  path.header.stamp = ros::Time::now();
-  path.header.frame_id = config_.odom_frame;
-  for (const Pose2D& p : fp.path) {
-    plan.path.push_back(compose(odom_from_map, p));
-    geometry_msgs::PoseStamped ps;
-    ps.header = path.header;
-    ps.pose.position.x = plan.path.back().x;
-    ps.pose.position.y = plan.path.back().y;
-    ps.pose.orientation.w = 1.0;
-    path.poses.push_back(ps);
-  }
-  path_pub_.publish(path);
-  std::lock_guard<std::mutex> lock(mutex_);
-  plan_ = std::move(plan);
-  odom_from_map_ = odom_from_map;
-}
-
 void AutonomyNodelet::goalFailed(const Pose2D& goal_in_odom) {
-  exploration_->goalFailed(compose(inverse(odom_from_map_), goal_in_odom), ros::Time::now().toSec());
+  planner_->exploration().goalFailed(compose(inverse(odom_from_map_), goal_in_odom), ros::Time::now().toSec());
   NODELET_INFO("autonomy: frontier at (%.2f, %.2f) could not be reached; not chosen for %.0f s", goal_in_odom.x,
                goal_in_odom.y, config_.exploration.planner.blacklist_time);
 }
 
 void AutonomyNodelet::goalViewed(const Pose2D& goal_in_odom) {
   const Pose2D view = compose(inverse(odom_from_map_), goal_in_odom);
-  exploration_->goalViewed(view);
+  planner_->exploration().goalViewed(view);
   NODELET_INFO("autonomy: looked into a pocket from (%.2f, %.2f) in the map; not a goal again until the search "
                "starts over",
                view.x, view.y);
@@ -509,50 +378,6 @@ void AutonomyNodelet::watchdog(const ros::TimerEvent& e) {
   cycle(e.current_real);
 }
 
-std::vector<Pose2D> AutonomyNodelet::teammatePoses(const std::string& frame) const {
-  std::vector<Pose2D> poses;
-  for (const std::string& teammate : config_.teammate_frames) {
-    try {
-      poses.push_back(poseOf(tf_buffer_->lookupTransform(frame, teammate, ros::Time(0))));
-    } catch (const tf2::TransformException& e) {
-      NODELET_WARN_THROTTLE(10.0, "autonomy: teammate %s not placed (%s); not kept off", teammate.c_str(), e.what());
-    }
-  }
-  return poses;
-}
-
-bool AutonomyNodelet::searchArea(const std::string& frame, SearchArea* area) const {
-  if (config_.search_area.empty()) return false;
-  *area = SearchArea{config_.search_area[0], config_.search_area[1], config_.search_area[2], config_.search_area[3], Pose2D{}};
-  if (config_.search_area_frame.empty() || config_.search_area_frame == frame) return true;
-  try {
-    area->frame = poseOf(tf_buffer_->lookupTransform(frame, config_.search_area_frame, ros::Time(0)));
-    return true;
-  } catch (const tf2::TransformException& e) {
-    NODELET_WARN_THROTTLE(10.0, "autonomy: search area in %s not placed (%s); searching everywhere",
-                          config_.search_area_frame.c_str(), e.what());
-    return false;
-  }
-}
-
-std::vector<PlacedGrid> AutonomyNodelet::teammateMaps(const std::string& frame) {
-  std::map<std::string, nav_msgs::OccupancyGrid::ConstPtr> maps;
-  {
-    std::lock_guard<std::mutex> lock(planner_mutex_);
-    maps = teammate_maps_;
-  }
-  std::vector<PlacedGrid> placed;
-  for (const auto& [topic, m] : maps) {
-    if (!m) continue;
-    try {
-      placed.push_back(PlacedGrid{gridOf(*m), poseOf(tf_buffer_->lookupTransform(frame, m->header.frame_id, ros::Time(0)))});
-    } catch (const tf2::TransformException& e) {
-      NODELET_WARN_THROTTLE(10.0, "autonomy: teammate map %s not placed (%s); its frontiers count", topic.c_str(), e.what());
-    }
-  }
-  return placed;
-}
-
 void AutonomyNodelet::cycle(const ros::Time& stamp) {
   rugbot_msgs::AutonomyState::Ptr state(new rugbot_msgs::AutonomyState);
   rugbot_msgs::AutonomyTrace::Ptr trace(new rugbot_msgs::AutonomyTrace);
@@ -563,7 +388,7 @@ void AutonomyNodelet::cycle(const ros::Time& stamp) {
   last_cycle_ = now;
   guard_->setVictims(victimPositions());
   if (!config_.teammate_frames.empty() && executive_->mode() == Supervisor::Mode::kRunning)
-    guard_->setTeammates(teammatePoses(config_.odom_frame));
+    guard_->setTeammates(lookupPoses(*tf_buffer_, config_.teammate_frames, config_.odom_frame));
   // What the guard keeps the body off, for rviz: twice a second is enough to look at.
   std::vector<rugbot_perception::Point3> guard_points;
   const bool show_guard = guard_pub_.getNumSubscribers() > 0 && now - guard_published_ >= 0.5;
