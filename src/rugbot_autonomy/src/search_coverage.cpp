@@ -23,7 +23,9 @@ std::int64_t SearchCoverage::key(const GridMap& grid, int i, int j) const {
   grid.centreOf(i, j, &x, &y);
   const std::int64_t kx = static_cast<std::int64_t>(std::floor(x / grid.resolution));
   const std::int64_t ky = static_cast<std::int64_t>(std::floor(y / grid.resolution));
-  return (kx << 32) ^ (ky & 0xffffffff);
+  // Shifted as unsigned: a negative cell index shifted left is undefined before C++20 (UBSan).
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(kx) << 32) ^
+                                   (static_cast<std::uint64_t>(ky) & 0xffffffffu));
 }
 
 void SearchCoverage::look(const GridMap& grid, const Pose2D& view) {
