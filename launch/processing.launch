@@ -1,13 +1,13 @@
 <launch>
   <!-- The processing nodelets, loaded into an existing manager (image_proc.launch style). -->
-  <arg name="manager"/>
-  <arg name="bond" default="--no-bond"/>
+  <arg name="manager" doc="the nodelet manager to load the processing nodelets into"/>
+  <arg name="bond" default="--no-bond" doc="nodelet bond option (--no-bond: the nodelets outlive a restarted manager client)"/>
   <!-- autonomy:=false leaves the behaviours out (replay: nothing to drive). -->
-  <arg name="autonomy" default="true"/>
+  <arg name="autonomy" default="true" doc="load the behaviours (false for replay: nothing to drive)"/>
   <!-- frame_prefix:=robot2/ : one of several robots, whose tf frames all carry its prefix
        (robot2/base_link, robot2/odom, robot2/map ...). The nodelets' frames below are those of
        config/rugbot.yaml, prefixed. -->
-  <arg name="frame_prefix" default=""/>
+  <arg name="frame_prefix" default="" doc="one of several robots: its tf frames carry this prefix, e.g. robot2/"/>
   <group if="$(eval frame_prefix != '')">
     <param name="situation/base_frame" value="$(arg frame_prefix)base_link"/>
     <param name="ground_filter/base_frame" value="$(arg frame_prefix)base_link"/>

@@ -7,9 +7,9 @@
        bag:=FILE.bag
        namespaces:="robot1 robot2"  several robots in one bag: each one's topics under its
                      namespace (robot1/scan_front ...); replay.launch robot:=robot1 replays one -->
-  <arg name="bag"/>
-  <arg name="clouds" default="false"/>
-  <arg name="namespaces" default=""/>
+  <arg name="bag" doc="the bag file to write (required)"/>
+  <arg name="clouds" default="false" doc="record the 3D clouds too (about 250 MB more a sim minute)"/>
+  <arg name="namespaces" default="" doc="several robots in one bag, e.g. &quot;robot1 robot2&quot;: each one's topics under its namespace"/>
   <arg name="sensors" value="scan_front scan_down imu/data odom joint_states motor_status camera/image_raw thermal/image_raw co2"/>
   <arg if="$(arg clouds)" name="clouds_topics" value="swissranger/points stereo/points"/>
   <arg unless="$(arg clouds)" name="clouds_topics" value=""/>

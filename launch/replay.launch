@@ -7,14 +7,14 @@
        save:=DIR       on shutdown the SLAM saves its map and trajectory there (default: none)
        robot:=robot2   one robot of a team's bag (sim.launch robots:=2 record:=): its topics and
                        frames carry that name; the processing runs in its namespace -->
-  <arg name="bag"/>
-  <arg name="rate" default="1.0"/>
-  <arg name="exit_at_end" default="false"/>
-  <arg name="rviz" default="false"/>
-  <arg name="victims_report" default=""/>
-  <arg name="save" default=""/>
-  <arg name="robot" default=""/>
-  <arg name="manager" default="rugbot_manager"/>
+  <arg name="bag" doc="the bag to replay (required; launch/record.launch or sim.launch record:=)"/>
+  <arg name="rate" default="1.0" doc="playback speed"/>
+  <arg name="exit_at_end" default="false" doc="shut everything down when the bag ends"/>
+  <arg name="rviz" default="false" doc="an rviz window (needs a display)"/>
+  <arg name="victims_report" default="" doc="the victims report's folder (default: $ROS_HOME/rugbot/victims/&lt;time&gt;)"/>
+  <arg name="save" default="" doc="on shutdown the SLAM saves its map and trajectory in this folder (default: none)"/>
+  <arg name="robot" default="" doc="one robot of a team's bag, e.g. robot2: its topics and frames carry that name"/>
+  <arg name="manager" default="rugbot_manager" doc="the processing nodelet manager's name"/>
   <arg name="prefix" value="$(eval robot + '/' if robot else '')"/>
 
   <param name="/use_sim_time" value="true"/>

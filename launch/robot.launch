@@ -3,9 +3,9 @@
        port:=/dev/ttyUSB0  the Cube's serial adapter     baud:=115200
        The lasers', gyro's and cameras' own drivers (urg_node, an XSens driver, ...) publish
        scan_front, scan_down, imu/data and the clouds under the names of docs/architecture.md. -->
-  <arg name="port" default="/dev/ttyUSB0"/>
-  <arg name="baud" default="115200"/>
-  <arg name="manager" default="rugbot_manager"/>
+  <arg name="port" default="/dev/ttyUSB0" doc="the Cube's serial adapter"/>
+  <arg name="baud" default="115200" doc="the Cube's serial line speed"/>
+  <arg name="manager" default="rugbot_manager" doc="the processing nodelet manager's name"/>
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
   <include file="$(dirname)/robot_model.launch"/>
 

@@ -13,13 +13,13 @@
                            mapped alone (frontiers only; each robot plans its way on its own map)
        search_area:="[-8, -3, 0, 3]"  the part of the site its operator gives it, a box in world
                            [min_x, min_y, max_x, max_y]: it searches there first (default: all) -->
-  <arg name="name"/>
-  <arg name="profile" default=""/>
-  <arg name="search" default="false"/>
-  <arg name="victims_report" default=""/>
-  <arg name="teammates" default="[]"/>
-  <arg name="teammate_maps" default="[]"/>
-  <arg name="search_area" default="[]"/>
+  <arg name="name" doc="the namespace (e.g. robot2), and the prefix of its frames (required)"/>
+  <arg name="profile" default="" doc="a speed profile from config/profiles/ (default: none)"/>
+  <arg name="search" default="false" doc="the search mission's settings, config/search.yaml"/>
+  <arg name="victims_report" default="" doc="its victims report's folder (default: $ROS_HOME/rugbot/victims/&lt;time&gt;)"/>
+  <arg name="teammates" default="[]" doc="the other robots' base frames, e.g. &quot;[robot1/base_link]&quot;: kept off by the guard, dropped by the victim tracker"/>
+  <arg name="teammate_maps" default="[]" doc='their maps, e.g. "[/robot1/map]": frontiers they mapped are explored'/>
+  <arg name="search_area" default="[]" doc="its part of the site, a box in world [min_x, min_y, max_x, max_y]: searched first (default: all)"/>
 
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>
   <rosparam if="$(eval profile != '')" command="load" file="$(dirname)/../config/profiles/$(arg profile).yaml"/>

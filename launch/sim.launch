@@ -26,28 +26,28 @@
                           (replay.launch robot:=robot2 replays one).
        area1:="[-8, -3, 0, 3]" area2:=..  with robots:=2, each robot's search area, a box in
                           world [min_x, min_y, max_x, max_y]: it searches there first (default: all) -->
-  <arg name="world" default="$(dirname)/../worlds/orange_arena.world"/>
-  <arg name="driver" default="bullet"/>
-  <arg name="real_time_factor" default="1.0"/>
-  <arg name="cameras" default="true"/>
-  <arg name="seed" default="1"/>
-  <arg name="rviz" default="false"/>
-  <arg name="profile" default=""/>
-  <arg name="search" default="false"/>
-  <arg name="start_x" default=""/>
-  <arg name="start_y" default=""/>
-  <arg name="start_yaw" default=""/>
-  <arg name="record" default=""/>
-  <arg name="record_clouds" default="false"/>
-  <arg name="robots" default="1"/>
-  <arg name="start2_x" default=""/>
-  <arg name="start2_y" default=""/>
-  <arg name="start2_yaw" default=""/>
-  <arg name="area1" default="[]"/>
-  <arg name="area2" default="[]"/>
-  <arg name="victims_report" default=""/>
-  <arg name="manager" default="rugbot_manager"/>
-  <arg name="cube_port" default="/tmp/rugbot_$(anon cube_pty)"/>
+  <arg name="world" default="$(dirname)/../worlds/orange_arena.world" doc="the SDF world (default: the orange arena)"/>
+  <arg name="driver" default="bullet" doc="bullet (the simulator), kinematic (a physics-free base without sensors) or cube (hardware in the loop on a pty)"/>
+  <arg name="real_time_factor" default="1.0" doc="sim speed (0: as fast as the machine allows)"/>
+  <arg name="cameras" default="true" doc="SwissRanger, stereo, webcam and thermal (false: lasers, gyro, CO2 only)"/>
+  <arg name="seed" default="1" doc="every noise source of the simulator derives from it"/>
+  <arg name="rviz" default="false" doc="an rviz window (needs a display; use the screenshot tool off-screen)"/>
+  <arg name="profile" default="" doc="a speed profile from config/profiles/ over Table I's values (default: none)"/>
+  <arg name="search" default="false" doc="the search mission's settings (config/search.yaml)"/>
+  <arg name="start_x" default="" doc="the robot's start x [m] (default: the world's)"/>
+  <arg name="start_y" default="" doc="the robot's start y [m] (default: the world's)"/>
+  <arg name="start_yaw" default="" doc="the robot's start heading [rad] (default: the world's)"/>
+  <arg name="record" default="" doc="record the sensor topics (lz4) into this bag for replay.launch (default: no bag)"/>
+  <arg name="record_clouds" default="false" doc="the 3D clouds into the bag too (most of its size)"/>
+  <arg name="robots" default="1" doc="robots in the world, 1 or 2 (namespaces robot1, robot2)"/>
+  <arg name="start2_x" default="" doc="robot2's start x [m] (default: 0.8 m to robot1's right)"/>
+  <arg name="start2_y" default="" doc="robot2's start y [m]"/>
+  <arg name="start2_yaw" default="" doc="robot2's start heading [rad]"/>
+  <arg name="area1" default="[]" doc="with robots:=2, robot1's search area in world [min_x, min_y, max_x, max_y] (default: all)"/>
+  <arg name="area2" default="[]" doc="with robots:=2, robot2's search area (default: all)"/>
+  <arg name="victims_report" default="" doc="the victims report's folder (default: $ROS_HOME/rugbot/victims/&lt;time&gt;)"/>
+  <arg name="manager" default="rugbot_manager" doc="the processing nodelet manager's name"/>
+  <arg name="cube_port" default="/tmp/rugbot_$(anon cube_pty)" doc="with driver:=cube, the pseudo-terminal the simulated Cube's firmware serves"/>
 
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../config/rugbot.yaml"/>

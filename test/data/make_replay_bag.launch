@@ -3,7 +3,7 @@
        the opening of the yellow arena's victim 1 void, looking in; 6 sim seconds of what
        replay.launch needs for perception, mapping and victims. The SwissRanger at a quarter of its
        pixels and no webcam or stereo, so the committed bag stays small. -->
-  <arg name="bag"/>
+  <arg name="bag" doc="the bag to write (required)"/>
   <param name="/use_sim_time" value="true"/>
   <include file="$(dirname)/../../launch/robot_model.launch"/>
   <node pkg="nodelet" type="nodelet" name="base_manager" args="manager" output="screen"/>

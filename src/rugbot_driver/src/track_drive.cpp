@@ -47,7 +47,13 @@ bool clampValue(double* v, double lo, double hi, double fallback) {
 
 bool TrackDrive::clamp(TrackSpeeds* s, double current_flipper) const {
   const double vmax = params_.max_track_speed;
-  bool changed = clampValue(&s->left, -vmax, vmax, 0.0);
+  bool changed = false;
+  if (!std::isfinite(s->left) || !std::isfinite(s->right)) {
+    // Whole: one track zeroed and the other driven is a pivot nobody asked for (issue 40).
+    s->left = s->right = 0.0;
+    changed = true;
+  }
+  changed |= clampValue(&s->left, -vmax, vmax, 0.0);
   changed |= clampValue(&s->right, -vmax, vmax, 0.0);
   const double keep = std::min(std::max(current_flipper, params_.min_flipper), params_.max_flipper);
   changed |= clampValue(&s->flipper, params_.min_flipper, params_.max_flipper, keep);

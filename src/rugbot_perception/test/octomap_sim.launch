@@ -1,7 +1,7 @@
 <launch>
   <!-- The Bullet simulator in the orange arena with the depth filters and the OctoMap, sim time. -->
-  <arg name="start_x"/>
-  <arg name="start_y"/>
+  <arg name="start_x" doc="the robot's start x [m] (required)"/>
+  <arg name="start_y" doc="the robot's start y [m] (required)"/>
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../../../config/rugbot.yaml"/>
   <include file="$(dirname)/../../../launch/robot_model.launch"/>

@@ -1,10 +1,10 @@
 <launch>
   <!-- The situation nodelet on the Bullet simulator (lasers, gyro, odometry; no cameras) in a test
        world, in simulated time at real time, for the scenarios of situation_sim_*.test. -->
-  <arg name="world"/>
-  <arg name="start_x" default="0.0"/>
-  <arg name="start_y" default="0.0"/>
-  <arg name="start_yaw" default="0.0"/>
+  <arg name="world" doc="the test world (required)"/>
+  <arg name="start_x" default="0.0" doc="the robot's start x [m]"/>
+  <arg name="start_y" default="0.0" doc="the robot's start y [m]"/>
+  <arg name="start_yaw" default="0.0" doc="the robot's start heading [rad]"/>
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../../../config/rugbot.yaml"/>
   <include file="$(dirname)/../../../launch/robot_model.launch"/>

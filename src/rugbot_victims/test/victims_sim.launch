@@ -1,10 +1,10 @@
 <launch>
   <!-- The detectors and the tracker on the Bullet simulator in the yellow arena, the robot standing
        at a start pose of the scenario's choosing, every camera on, sim time at real time (world:=, default the yellow arena). -->
-  <arg name="start_x"/>
-  <arg name="start_y"/>
-  <arg name="start_yaw"/>
-  <arg name="world" default="$(dirname)/../../../worlds/yellow_arena.world"/>
+  <arg name="start_x" doc="the robot's start x [m] (required)"/>
+  <arg name="start_y" doc="the robot's start y [m] (required)"/>
+  <arg name="start_yaw" doc="the robot's start heading [rad] (required)"/>
+  <arg name="world" default="$(dirname)/../../../worlds/yellow_arena.world" doc="the arena"/>
   <param name="/use_sim_time" value="true"/>
   <rosparam command="load" file="$(dirname)/../../../config/rugbot.yaml"/>
   <!-- No SLAM here: the tracker keeps victims in odom. -->

@@ -38,8 +38,9 @@ class TrackDrive {
   BodyTwist toTwist(const TrackSpeeds& speeds) const;
 
   /**
-   * @brief Clamps a command to safe values: NaN or infinite speeds become 0, a NaN flipper
-   * angle keeps `current_flipper`, and values beyond the limits are cut to the limit.
+   * @brief Clamps a command to safe values: a NaN or infinite speed on either track stops both
+   * (never a pivot on the other), a NaN flipper angle keeps `current_flipper`, and values beyond
+   * the limits are cut to the limit.
    * @return true if anything was changed (the caller warns, throttled).
    */
   bool clamp(TrackSpeeds* speeds, double current_flipper) const;
