@@ -14,21 +14,10 @@
 
 using namespace rugbot_autonomy;
 using rugbot_autonomy::testing::draw;
+using rugbot_autonomy::testing::roomWithTwoFrontiers;
 using rugbot_autonomy::testing::smallPlanner;
 
 namespace {
-/** A room 1 m by 0.4 m, open (unknown) at both ends. */
-GridMap roomWithTwoFrontiers() {
-  return draw({
-      "############",
-      "?..........?",
-      "?..........?",
-      "?..........?",
-      "?..........?",
-      "############",
-  });
-}
-
 ExplorationParams small() {
   ExplorationParams p;
   p.planner = smallPlanner();

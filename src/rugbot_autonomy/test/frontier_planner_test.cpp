@@ -15,6 +15,7 @@
 using namespace rugbot_autonomy;
 
 using rugbot_autonomy::testing::draw;
+using rugbot_autonomy::testing::roomWithTwoFrontiers;
 using rugbot_autonomy::testing::smallPlanner;
 
 // Two openings to unknown space: a near one behind a wall gap too narrow for the robot, a far one
@@ -54,19 +55,6 @@ TEST(FrontierPlanner, ChoosesTheReachableFrontierNotTheNearestUnreachableOne) {
   }
 }
 
-namespace {
-/** @brief A room with frontiers left and right. */
-GridMap roomWithTwoFrontiers() {
-  return draw({
-      "############",
-      "?..........?",
-      "?..........?",
-      "?..........?",
-      "?..........?",
-      "############",
-  });
-}
-}  // namespace
 
 TEST(FrontierPlanner, AFailedGoalIsNotChosenTwice) {
   // Frontiers left and right of a room; the robot nearer the right one.

@@ -26,6 +26,18 @@ inline GridMap draw(const std::vector<std::string>& rows) {
   return g;
 }
 
+/** A room 1 m by 0.4 m with frontiers (unknown cells) at both ends. */
+inline GridMap roomWithTwoFrontiers() {
+  return draw({
+      "############",
+      "?..........?",
+      "?..........?",
+      "?..........?",
+      "?..........?",
+      "############",
+  });
+}
+
 /** A robot for draw()'s 0.1 m cells: a gap of 4 free cells passes, 2 do not. */
 inline FrontierPlannerParams smallPlanner() {
   FrontierPlannerParams p;
