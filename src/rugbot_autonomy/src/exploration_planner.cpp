@@ -79,11 +79,12 @@ Exploration ExplorationPlanner::plan(const GridMap& map, const ExplorationInput&
     out.new_goal = true;
     last_goal_ = out.plan.goal;
   }
+  out.looked_cells = coverage_ ? coverage_->cells() : 0;
+  if (out.plan.found || !coverage_ || out.plan.frontiers > 0) return out;
+  // Nothing left to explore: the free cells are counted only now, to judge a restart.
   out.free_cells = static_cast<std::size_t>(std::count_if(
       grid.cells.begin(), grid.cells.end(), [&](int8_t c) { return c >= 0 && c < params_.planner.occupied_threshold; }));
-  out.looked_cells = coverage_ ? coverage_->cells() : 0;
-  if (!out.plan.found && coverage_ && out.plan.frontiers == 0 && out.free_cells > 0 &&
-      out.looked_cells >= out.free_cells / 2) {
+  if (out.free_cells > 0 && out.looked_cells >= out.free_cells / 2) {
     // All looked at: a victim the detectors missed once (a still body, a view cut short) may be
     // found the next time. (Not on a map just begun, whose few cells have no reachable frontier.)
     coverage_->clear();

@@ -49,7 +49,7 @@ struct Exploration {
   bool new_goal = false;          ///< a goal a metre or more from the last new goal
   bool search_restarted = false;  ///< all the reachable map was looked at: the search starts over
   std::size_t looked_cells = 0;   ///< the cameras' coverage, before a restart
-  std::size_t free_cells = 0;     ///< of the grid
+  std::size_t free_cells = 0;     ///< of the grid, counted only when a restart was judged (else 0)
 };
 
 /**
