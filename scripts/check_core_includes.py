@@ -10,7 +10,8 @@ Exit status 1 when a core includes ROS."""
 import os
 import re
 import sys
-from xml.sax.saxutils import escape
+
+import junit_result
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 # Headers of ROS itself and of message, tf, plugin and conversion packages.
@@ -82,16 +83,9 @@ def main():
         cases.append((p, chains))
     print(f"{len(cases)} cores checked, {bad} with ROS includes")
     if results_dir:
-        os.makedirs(results_dir, exist_ok=True)
-        with open(os.path.join(results_dir, "core_includes.xml"), "w") as f:
-            f.write(f'<?xml version="1.0"?>\n<testsuite name="core_includes" tests="{len(cases)}" failures="{bad}">\n')
-            for p, chains in cases:
-                f.write(f'  <testcase classname="core_includes" name="{p}_core_is_ros_free">')
-                if chains:
-                    msg = "; ".join(" -> ".join(c) for c in chains)
-                    f.write(f'<failure message="{escape(msg, {chr(34): "&quot;"})}"/>')
-                f.write("</testcase>\n")
-            f.write("</testsuite>\n")
+        junit_result.write(results_dir, "core_includes",
+                           [(f"{p}_core_is_ros_free", "; ".join(" -> ".join(c) for c in chains) or None)
+                            for p, chains in cases])
     return 1 if bad else 0
 
 

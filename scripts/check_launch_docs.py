@@ -9,7 +9,8 @@ import glob
 import os
 import sys
 import xml.etree.ElementTree as ET
-from xml.sax.saxutils import escape
+
+import junit_result
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
@@ -39,14 +40,9 @@ def main():
         cases.append((rel, bad))
     print(f"{len(cases)} files checked, {missing} arguments without doc")
     if results_dir:
-        os.makedirs(results_dir, exist_ok=True)
         bad = [f"{rel}: {name}" for rel, names in cases for name in names]
-        with open(os.path.join(results_dir, "launch_docs.xml"), "w") as f:
-            f.write(f'<?xml version="1.0"?>\n<testsuite name="launch_docs" tests="1" failures="{1 if bad else 0}">\n')
-            f.write('  <testcase classname="launch_docs" name="every_launch_argument_has_a_doc">')
-            if bad:
-                f.write(f'<failure message="{escape("no doc= on " + "; ".join(bad), {chr(34): "&quot;"})}"/>')
-            f.write("</testcase>\n</testsuite>\n")
+        junit_result.write(results_dir, "launch_docs",
+                           [("every_launch_argument_has_a_doc", ("no doc= on " + "; ".join(bad)) if bad else None)])
     return 1 if missing else 0
 
 
