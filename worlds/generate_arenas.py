@@ -303,11 +303,135 @@ def victim_shapes():
     return w
 
 
+# The SLAM's simulated logs (scripts/sim-logs): large flat worlds, each with the route the robot
+# is driven along on ground truth, written beside it in routes.yaml. Each stresses what the real
+# logs test little: a loop longer than the laser sees (5.6 m) with corridors that look alike along
+# their length, a hall whose walls are mostly out of range, rooms that look the same.
+SLAM_GREY = (0.62, 0.6, 0.56)
+
+
+def slam_world(name, comment, start):
+    w = World(name, comment, SLAM_GREY, (start[0], start[1], 0, 0, 0, start[2]))
+    w.route = []
+    return w
+
+
+def door_gaps(w, x1, x2, y, doors, width):
+    """A wall along y from x1 to x2 with a gap of `width` centred on each x in `doors`."""
+    x = x1
+    for d in sorted(doors):
+        w.wall(x, y, d - width / 2, y)
+        x = d + width / 2
+    w.wall(x, y, x2, y)
+
+
+def corridor_loop():
+    """A 2 m corridor round a 20 x 12 m block (outer walls 24 x 16 m): a 72 m loop, driven twice.
+    Niches in the outer wall and pillars at the inner corners break the corridors' sameness only
+    every few metres, as doors do in a real building."""
+    w = slam_world("corridor_loop", "SLAM log world: a 2 m corridor round a 20 x 12 m block, 72 m a lap; niches "
+                   "0.5 m deep in the outer wall; the robot starts in the south-west corner facing +x.", (-11.0, -7.0, 0.0))
+    hx, hy = 12.0, 8.0
+    niches = {"south": [-6.0, 1.5, 7.0], "north": [-4.0, 3.0], "east": [-2.0, 3.5], "west": [1.0]}
+    door_gaps(w, -hx, hx, -hy, niches["south"], 1.2)
+    door_gaps(w, -hx, hx, hy, niches["north"], 1.2)
+    for x in niches["south"]:
+        w.wall(x - 0.6, -hy, x - 0.6, -hy - 0.5), w.wall(x + 0.6, -hy, x + 0.6, -hy - 0.5)
+        w.wall(x - 0.6, -hy - 0.5, x + 0.6, -hy - 0.5)
+    for x in niches["north"]:
+        w.wall(x - 0.6, hy, x - 0.6, hy + 0.5), w.wall(x + 0.6, hy, x + 0.6, hy + 0.5)
+        w.wall(x - 0.6, hy + 0.5, x + 0.6, hy + 0.5)
+    for side, xw in (("east", hx), ("west", -hx)):
+        y = -hy
+        for d in niches[side]:
+            w.wall(xw, y, xw, d - 0.6)
+            y = d + 0.6
+            s = 1 if xw > 0 else -1
+            w.wall(xw, d - 0.6, xw + s * 0.5, d - 0.6), w.wall(xw, d + 0.6, xw + s * 0.5, d + 0.6)
+            w.wall(xw + s * 0.5, d - 0.6, xw + s * 0.5, d + 0.6)
+        w.wall(xw, y, xw, hy)
+    w.outer(10.0, 6.0)  # the block
+    for cx, cy in ((-8.0, -6.25), (8.0, 6.25), (0.0, -6.25)):  # pillars against the block's face
+        w.box("pillar_%g_%g" % (cx, cy), (cx, cy, WALL_H / 2), (0.4, 0.4, WALL_H))
+    lap = [(11.0, -7.0), (11.0, 7.0), (-11.0, 7.0), (-11.0, -7.0)]
+    w.route = lap + lap
+    return w
+
+
+def big_hall():
+    """An 18 x 14 m hall with a 5 x 3 grid of 0.5 m pillars: from the middle lanes the walls are
+    beyond the laser's 5.6 m and the pillars, all alike, are what the scans hold. Driven in
+    lanes between the pillar rows, then back along the first lane."""
+    w = slam_world("big_hall", "SLAM log world: an 18 x 14 m hall, 0.5 m pillars at x = -6, -3, 0, 3, 6 and "
+                   "y = -3.5, 0, 3.5; the robot starts at (-7.5, -5.25) facing +x.", (-7.5, -5.25, 0.0))
+    w.outer(9.0, 7.0)
+    for x in (-6.0, -3.0, 0.0, 3.0, 6.0):
+        for y in (-3.5, 0.0, 3.5):
+            w.box("pillar_%g_%g" % (x, y), (x, y, WALL_H / 2), (0.5, 0.5, WALL_H))
+    w.box("crate_1", (-8.2, 6.2, 0.4), (0.8, 0.8, 0.8))
+    w.box("crate_2", (8.3, -2.0, 0.4), (0.6, 1.2, 0.8))
+    lanes = (-5.25, -1.75, 1.75, 5.25)
+    for k, y in enumerate(lanes):
+        xs = (-7.5, 7.5) if k % 2 == 0 else (7.5, -7.5)
+        w.route += [(xs[0], y), (xs[1], y)]
+    w.route += [(-7.5, 1.75), (-7.5, -5.25), (7.5, -5.25)]
+    return w
+
+
+def symmetric_building():
+    """A 26 m corridor with five identical 5 x 4 m rooms on each side, each with a 1.4 m door
+    in the middle of its corridor wall: every room, and the corridor every 5 m, looks the same.
+    The robot looks into rooms on the way out, comes back along the corridor and enters the
+    first room again: a loop closure must tell the rooms apart or be refused."""
+    w = slam_world("symmetric_building", "SLAM log world: a corridor y from -1 to 1, x from -13 to 13, five "
+                   "identical 5 x 4 m rooms each side (centres x = -10, -5, 0, 5, 10), 1.4 m doors; the robot "
+                   "starts at (-12, 0) facing +x.", (-12.0, 0.0, 0.0))
+    centres = (-10.0, -5.0, 0.0, 5.0, 10.0)
+    for side in (1, -1):
+        door_gaps(w, -13.0, 13.0, side * 1.0, centres, 1.4)
+        w.wall(-13.0, side * 5.0, 13.0, side * 5.0)
+        for x in (-12.5, -7.5, -2.5, 2.5, 7.5, 12.5):
+            w.wall(x, side * 1.0, x, side * 5.0)
+    w.wall(-13.0, -1.0, -13.0, 1.0)
+    w.wall(13.0, -1.0, 13.0, 1.0)
+    w.wall(-13.0, 1.0, -12.5, 1.0), w.wall(12.5, 1.0, 13.0, 1.0)
+    w.wall(-13.0, -1.0, -12.5, -1.0), w.wall(12.5, -1.0, 13.0, -1.0)
+
+    def visit(x, side):
+        return [(x, 0.0), (x, side * 3.0), (x, 0.0)]
+    for x, side in ((-10.0, 1), (-5.0, -1), (0.0, 1), (5.0, -1), (10.0, 1)):
+        w.route += visit(x, side)
+    w.route += [(12.0, 0.0), (-10.0, 0.0), (-10.0, 3.0), (-10.0, 0.0), (-12.0, 0.0)]
+    return w
+
+
+def slam_worlds():
+    return (corridor_loop(), big_hall(), symmetric_building())
+
+
+def write_routes(worlds, path):
+    """routes.yaml: per world, its start (x, y, yaw) and the waypoints [x, y] driven in order."""
+    lines = ["# The routes scripts/sim-logs drives, per world of this folder (its start, then each",
+             "# waypoint in turn). Generated by worlds/generate_arenas.py with the worlds; edit that script."]
+    for w in worlds:
+        lines.append("%s:" % w.name)
+        lines.append("  start: [%s]" % ", ".join("%.6g" % v for v in (w.start[0], w.start[1], w.start[5])))
+        lines.append("  waypoints:")
+        lines += ["    - [%s]" % ", ".join("%.6g" % v for v in p) for p in w.route]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
 def main():
     for w in (yellow(), orange(), red(), team(), team_site()):
         w.write(os.path.join(HERE, w.name + ".world"))
     for w in tests():
         w.write(os.path.join(HERE, "test", w.name + ".world"))
+    os.makedirs(os.path.join(HERE, "slam"), exist_ok=True)
+    slam = slam_worlds()
+    for w in slam:
+        w.write(os.path.join(HERE, "slam", w.name + ".world"))
+    write_routes(slam, os.path.join(HERE, "slam", "routes.yaml"))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// slam_bench [--data DIR] [--config FILE] [--scans N] [--no-mrpt]
-// The SLAM on every log under DIR (each folder one bag and its .relations: the real logs of
-// ../shared/data and any simulated ones), with the one parameter set of config/rugbot.yaml, against
+// slam_bench [--data DIR]... [--config FILE] [--scans N] [--no-mrpt]
+// The SLAM on every log under each DIR (each folder one bag and its .relations: the real logs of
+// ../shared/data, the default, and the simulated ones of scripts/sim-logs), with the one parameter set of config/rugbot.yaml, against
 // MRPT's ICP-SLAM (CMetricMapBuilderICP, Debian's libmrpt-slam-dev) on the same scans and odometry
 // in the same run: per log, each one's relation error (Kuemmerle et al. 2009) beside Cartographer's
 // published figure, and its wall-clock as a multiple of the log's real time. The bag is read into
@@ -151,14 +151,15 @@ RelationErrors report(const char* name, const Result& r, double log_seconds, con
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: slam_bench [--data ../shared/data] [--config config/rugbot.yaml] [--scans N] [--no-mrpt]\n");
+  std::fprintf(stderr, "usage: slam_bench [--data ../shared/data]... [--config config/rugbot.yaml] [--scans N] [--no-mrpt]\n");
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string data = "../shared/data", config;
+  std::vector<std::string> data;
+  std::string config;
   LogTopics topics;
   bool mrpt = true;
   for (int i = 1; i < argc; ++i) {
@@ -169,19 +170,26 @@ int main(int argc, char** argv) {
     }
     if (i + 1 >= argc) return usage();
     const std::string v = argv[++i];
-    if (a == "--data") data = v;
+    if (a == "--data") data.push_back(v);
     else if (a == "--config") config = v;
     else if (a == "--scans") topics.limit = std::stoul(v);
     else return usage();
   }
   try {
     const GraphSlamParams params = config.empty() ? GraphSlamParams{} : loadSlamConfig(config);
-    const std::vector<LogFiles> logs = findLogs(data);
-    if (logs.empty()) {
-      std::fprintf(stderr, "slam_bench: no log (a folder with NAME.bag and NAME.relations) under %s\n", data.c_str());
-      return 1;
+    if (data.empty()) data.push_back("../shared/data");
+    std::vector<LogFiles> logs;
+    std::string where;
+    for (const std::string& d : data) {
+      const std::vector<LogFiles> found = findLogs(d);
+      if (found.empty()) {
+        std::fprintf(stderr, "slam_bench: no log (a folder with NAME.bag and NAME.relations) under %s\n", d.c_str());
+        return 1;
+      }
+      logs.insert(logs.end(), found.begin(), found.end());
+      where += (where.empty() ? "" : " and ") + d;
     }
-    std::printf("slam_bench: %zu logs under %s, parameters of %s, one thread each\n", logs.size(), data.c_str(),
+    std::printf("slam_bench: %zu logs under %s, parameters of %s, one thread each\n", logs.size(), where.c_str(),
                 config.empty() ? "the compiled defaults" : config.c_str());
     struct Row {
       std::string name;
@@ -208,8 +216,12 @@ int main(int argc, char** argv) {
         theirs = runMrpt(log);
         row.mrpt = report("MRPT ICP-SLAM", theirs, seconds, relations, log, frame).translation_mean;
       }
+      // A log with both kinds of relation (the hospital; the simulated logs, which have no
+      // published figure) is scored on each kind apart.
       const auto c = kCartographer.find(f.name);
-      if (c == kCartographer.end() || std::isnan(c->second.global)) {
+      const bool published = c != kCartographer.end();
+      const bool both_kinds = !spanning(relations, true).empty() && !spanning(relations, false).empty();
+      if (published ? std::isnan(c->second.global) : !both_kinds) {
         if (c != kCartographer.end()) row.cartographer = c->second.local;
         if (c != kCartographer.end()) all_better = all_better && row.ours < row.cartographer;
         rows.push_back(row);
@@ -223,20 +235,24 @@ int main(int argc, char** argv) {
           sub.set = local ? "local" : "global";
           sub.ours = score(ours).translation_mean;
           sub.mrpt = mrpt ? score(theirs).translation_mean : NAN;
-          sub.cartographer = local ? c->second.local : c->second.global;
+          sub.cartographer = !published ? NAN : local ? c->second.local : c->second.global;
           std::printf("  %-24s %s relations (%zu, %s 30 s apart): translation %.4f m, Cartographer %.4f m\n", "",
                       sub.set.c_str(), part.size(), local ? "under" : "at least", sub.ours, sub.cartographer);
-          all_better = all_better && sub.ours < sub.cartographer;
+          if (published) all_better = all_better && sub.ours < sub.cartographer;
           rows.push_back(sub);
         }
       }
       all_fast = all_fast && row.multiple >= 75.0;
     }
-    std::printf("slam_bench: %-10s %-7s %10s %13s %10s %10s %8s\n", "log", "set", "GraphSlam", "Cartographer", "ratio", "MRPT",
+    std::printf("slam_bench: %-18s %-7s %10s %13s %10s %10s %8s\n", "log", "set", "GraphSlam", "Cartographer", "ratio", "MRPT",
                 "speed");
-    for (const Row& r : rows)
-      std::printf("slam_bench: %-10s %-7s %9.4fm %12.4fm %9.2fx %9.4fm %7.0fx\n", r.name.c_str(), r.set.c_str(), r.ours,
-                  r.cartographer, r.ours / r.cartographer, r.mrpt, r.multiple);
+    for (const Row& r : rows) {
+      char published[40] = "            -          -";
+      if (!std::isnan(r.cartographer))
+        std::snprintf(published, sizeof published, "%12.4fm %9.2fx", r.cartographer, r.ours / r.cartographer);
+      std::printf("slam_bench: %-18s %-7s %9.4fm %s %9.4fm %7.0fx\n", r.name.c_str(), r.set.c_str(), r.ours, published,
+                  r.mrpt, r.multiple);
+    }
     std::printf("slam_bench: %s Cartographer on every log with a published figure; %s at least 75x real time\n",
                 all_better ? "better than" : "NOT better than", all_fast ? "every log" : "NOT every log");
   } catch (const std::exception& e) {

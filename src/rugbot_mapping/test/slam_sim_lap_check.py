@@ -19,6 +19,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from rugbot_msgs.msg import TrackCommand
 
 from rugbot_mission import world_geometry
+from rugbot_mission.route import RouteFollower
 
 LASER_HEIGHT = 0.40  # [m] urdf laser_front
 
@@ -86,22 +87,19 @@ class Lap(unittest.TestCase):
 
     def drive(self, waypoints, track_width):
         """Turn to each waypoint on the spot, then drive to it steering on ground truth."""
-        for wx, wy in waypoints:
-            deadline = time.monotonic() + 90.0
-            rate = rospy.Rate(20)
-            while True:
-                with self.lock:
-                    x, y, th = self.truth[-1]
-                self.assertLess(time.monotonic(), deadline, "stuck at (%.2f, %.2f, %.2f) on the way to (%.1f, %.1f)"
-                                % (x, y, th, wx, wy))
-                dist = math.hypot(wx - x, wy - y)
-                if dist < 0.15:
-                    break
-                err = math.remainder(math.atan2(wy - y, wx - x) - th, 2 * math.pi)
-                w = max(-0.6, min(0.6, 2.0 * err))
-                v = 0.0 if abs(err) > 0.35 else min(0.3, 0.5 * dist + 0.05)
-                self.cmd_pub.publish(TrackCommand(left=v - w * track_width / 2, right=v + w * track_width / 2))
-                rate.sleep()
+        follower = RouteFollower(waypoints, track_width)
+        rate = rospy.Rate(20)
+        index, deadline = -1, 0.0
+        while not follower.done():
+            with self.lock:
+                x, y, th = self.truth[-1]
+            if follower.index != index:
+                index, deadline = follower.index, time.monotonic() + 90.0
+            self.assertLess(time.monotonic(), deadline, "stuck at (%.2f, %.2f, %.2f) on the way to (%.1f, %.1f)"
+                            % ((x, y, th) + tuple(follower.waypoints[index])))
+            left, right = follower.command(x, y, th)
+            self.cmd_pub.publish(TrackCommand(left=left, right=right))
+            rate.sleep()
         for _ in range(10):
             self.cmd_pub.publish(TrackCommand(left=0.0, right=0.0))
             rospy.sleep(0.05)
