@@ -164,6 +164,85 @@ TEST(SituationNodelet, APendingWarmVictimRaisesTheVictimFlags) {
   EXPECT_TRUE(answer->flags[rugbot_msgs::SituationFlag::DETECTED_VICTIM_WAITING_FOR_USER].set);
 }
 
+/**
+ * Publishes `down` (scan_down) and `front` (scan_front) until a Situation stamped with the front
+ * scan's stamp satisfies `ok`; returns the last one with that stamp (null if none came).
+ */
+template <typename Ok>
+rugbot_msgs::Situation::ConstPtr answerWith(const sensor_msgs::LaserScan& front, const sensor_msgs::LaserScan* down, Ok ok) {
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  rugbot_msgs::Situation::ConstPtr answer;
+  bool done = false;
+  ros::Subscriber sub = nh.subscribe<rugbot_msgs::Situation>("situation", 5, [&](const auto& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (m->header.stamp != front.header.stamp || done) return;
+    answer = m;
+    done = ok(*m);
+  });
+  ros::Publisher front_pub = nh.advertise<sensor_msgs::LaserScan>("scan_front", 1);
+  ros::Publisher down_pub = nh.advertise<sensor_msgs::LaserScan>("scan_down", 1);
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20.0);
+  while (ros::WallTime::now() < end) {
+    if (down) down_pub.publish(*down);
+    ros::WallDuration(0.02).sleep();
+    front_pub.publish(front);
+    ros::WallDuration(0.03).sleep();
+    std::lock_guard<std::mutex> lock(mutex);
+    if (done) break;
+  }
+  sub.shutdown();
+  return answer;
+}
+
+float obstacleAt(const rugbot_msgs::Situation& s, int direction) {
+  return s.flags[rugbot_msgs::SituationFlag::OBSTACLE].directional[direction];
+}
+
+// Last: it leaves the nodelet with an inclined laser, which the tests above do not have.
+TEST(SituationNodelet, AnInclinedLaserThatGoesSilentCountsAsBlind) {
+  using F = rugbot_msgs::SituationFlag;
+  sensor_msgs::LaserScan front;
+  front.header.frame_id = "laser_front";
+  front.angle_min = -2.0944f;
+  front.angle_increment = 4.1888f / 681;
+  front.range_min = 0.02f;
+  front.range_max = 5.6f;
+  front.ranges.assign(682, 4.0f);  // nothing near
+  // The inclined laser (situation.test's tf: 0.40 m up, 77 deg down) on flat ground: a beam at
+  // angle a meets it at 0.40 / (sin 77 deg cos a); the beams beyond 60 deg see nothing.
+  sensor_msgs::LaserScan down = front;
+  down.header.frame_id = "laser_down";
+  for (std::size_t k = 0; k < down.ranges.size(); ++k) {
+    const double a = down.angle_min + k * down.angle_increment;
+    down.ranges[k] = std::abs(a) < 1.05 ? static_cast<float>(0.40 / (std::sin(1.343903524) * std::cos(a))) : 0.0f;
+  }
+  const auto seesFlatGround = [](const rugbot_msgs::Situation& s) {
+    return !s.flags[F::DITCH].set && obstacleAt(s, F::FRONT) < 0.5f && obstacleAt(s, F::LEFT) < 0.5f &&
+           obstacleAt(s, F::RIGHT) < 0.5f;
+  };
+  down.header.stamp = ros::Time(300, 0);
+  front.header.stamp = ros::Time(300, 50000000);
+  auto answer = answerWith(front, &down, seesFlatGround);
+  ASSERT_TRUE(answer) << "no Situation to a front scan with the inclined laser on";
+  ASSERT_TRUE(seesFlatGround(*answer)) << "flat ground read as a hazard: obstacle front " << obstacleAt(*answer, F::FRONT);
+
+  // scan_down stops: a front scan 1 s after the last one (max_age 0.3 s) finds it blind.
+  front.header.stamp = ros::Time(301, 0);
+  answer = answerWith(front, nullptr, [](const rugbot_msgs::Situation&) { return true; });
+  ASSERT_TRUE(answer);
+  for (int d : {F::FRONT, F::LEFT, F::RIGHT})
+    EXPECT_FLOAT_EQ(obstacleAt(*answer, d), 1.0f) << "direction " << d << " read as free without the inclined laser";
+  EXPECT_TRUE(answer->flags[F::OBSTACLE].set);
+
+  // It comes back: the ground ahead is free again.
+  down.header.stamp = ros::Time(302, 0);
+  front.header.stamp = ros::Time(302, 50000000);
+  answer = answerWith(front, &down, seesFlatGround);
+  ASSERT_TRUE(answer);
+  EXPECT_TRUE(seesFlatGround(*answer)) << "still blind after scan_down came back";
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "situation_rostest");

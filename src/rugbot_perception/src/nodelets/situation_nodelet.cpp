@@ -515,11 +515,17 @@ void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) 
   if (want_markers && !layout_ready_) updateLayout(*msg);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (inclined_ && std::abs((msg->header.stamp - inclined_stamp_).toSec()) <= inclined_max_age_)
+    if (inclined_ && std::abs((msg->header.stamp - inclined_stamp_).toSec()) <= inclined_max_age_) {
       SituationBuilder::applyInclinedLaser(inclined_hazards_, &s);
-    else if (inclined_)
-      NODELET_WARN_THROTTLE(10.0, "situation: scan_down is %.2f s away from scan_front: ditches are not seen",
+    } else if (inclined_) {
+      // Fail closed: an inclined laser that has gone silent (or lags) sees nothing, and ground it
+      // does not see may hold a ditch. It counts as blind, as an unreadable scan does: an
+      // obstacle ahead and to both sides, so no behaviour drives on into unseen ground.
+      SituationBuilder::applyInclinedLaser(inclined_->compute(LaserScan(), pitch_), &s);
+      NODELET_WARN_THROTTLE(10.0, "situation: scan_down is %.2f s away from scan_front: the inclined laser "
+                            "counts as blind (an obstacle ahead and to the sides) until it is back",
                             (msg->header.stamp - inclined_stamp_).toSec());
+    }
     SituationBuilder::applyStuck(stuck_->stuck(), &s);
     SituationBuilder::applyAttitude(attitude_, &s);
     SituationBuilder::applyStall(stall_left_, stall_right_, stall_flipper_, &s);
