@@ -221,10 +221,22 @@ TEST(SituationNodelet, AnInclinedLaserThatGoesSilentCountsAsBlind) {
     return !s.flags[F::DITCH].set && obstacleAt(s, F::FRONT) < 0.5f && obstacleAt(s, F::LEFT) < 0.5f &&
            obstacleAt(s, F::RIGHT) < 0.5f;
   };
+  // First a 10 cm box ahead that only the inclined laser sees (the front laser's beams pass over
+  // it): once the Situation shows it, the nodelet has the inclined laser.
+  sensor_msgs::LaserScan box = down;
+  for (std::size_t k = 0; k < box.ranges.size(); ++k) {
+    const double a = box.angle_min + k * box.angle_increment;
+    if (std::abs(a) < 0.2) box.ranges[k] = static_cast<float>(0.30 / (std::sin(1.343903524) * std::cos(a)));
+  }
+  box.header.stamp = ros::Time(299, 0);
+  front.header.stamp = ros::Time(299, 50000000);
+  auto answer = answerWith(front, &box, [](const rugbot_msgs::Situation& s) { return obstacleAt(s, F::FRONT) >= 0.5f; });
+  ASSERT_TRUE(answer) << "no Situation to a front scan with the inclined laser on";
+  ASSERT_GE(obstacleAt(*answer, F::FRONT), 0.5f) << "the inclined laser's box ahead never showed";
   down.header.stamp = ros::Time(300, 0);
   front.header.stamp = ros::Time(300, 50000000);
-  auto answer = answerWith(front, &down, seesFlatGround);
-  ASSERT_TRUE(answer) << "no Situation to a front scan with the inclined laser on";
+  answer = answerWith(front, &down, seesFlatGround);
+  ASSERT_TRUE(answer);
   ASSERT_TRUE(seesFlatGround(*answer)) << "flat ground read as a hazard: obstacle front " << obstacleAt(*answer, F::FRONT);
 
   // scan_down stops: a front scan 1 s after the last one (max_age 0.3 s) finds it blind.
@@ -241,6 +253,13 @@ TEST(SituationNodelet, AnInclinedLaserThatGoesSilentCountsAsBlind) {
   answer = answerWith(front, &down, seesFlatGround);
   ASSERT_TRUE(answer);
   EXPECT_TRUE(seesFlatGround(*answer)) << "still blind after scan_down came back";
+
+  // A front scan that lags the inclined one (its ground filter waited): the inclined laser is
+  // alive and its newer scan applies.
+  front.header.stamp = ros::Time(301, 500000000);
+  answer = answerWith(front, nullptr, [](const rugbot_msgs::Situation&) { return true; });
+  ASSERT_TRUE(answer);
+  EXPECT_TRUE(seesFlatGround(*answer)) << "blind to a front scan older than the inclined laser's";
 }
 
 int main(int argc, char** argv) {

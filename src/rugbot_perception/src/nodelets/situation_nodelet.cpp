@@ -515,7 +515,11 @@ void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) 
   if (want_markers && !layout_ready_) updateLayout(*msg);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (inclined_ && std::abs((msg->header.stamp - inclined_stamp_).toSec()) <= inclined_max_age_) {
+    // How far the inclined laser's last scan lags this front scan. Negative is the front scan
+    // lagging (its ground filter waits for the attitude; 0.4 s seen under load): the inclined
+    // laser is alive and its newer view applies.
+    const double lag = inclined_ ? (msg->header.stamp - inclined_stamp_).toSec() : 0.0;
+    if (inclined_ && lag <= inclined_max_age_) {
       SituationBuilder::applyInclinedLaser(inclined_hazards_, &s);
     } else if (inclined_) {
       // Fail closed: an inclined laser that has gone silent (or lags) sees nothing, and ground it
@@ -523,8 +527,7 @@ void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) 
       // obstacle ahead and to both sides, so no behaviour drives on into unseen ground.
       SituationBuilder::applyInclinedLaser(inclined_->compute(LaserScan(), pitch_), &s);
       NODELET_WARN_THROTTLE(10.0, "situation: scan_down is %.2f s away from scan_front: the inclined laser "
-                            "counts as blind (an obstacle ahead and to the sides) until it is back",
-                            (msg->header.stamp - inclined_stamp_).toSec());
+                            "counts as blind (an obstacle ahead and to the sides) until it is back", lag);
     }
     SituationBuilder::applyStuck(stuck_->stuck(), &s);
     SituationBuilder::applyAttitude(attitude_, &s);
