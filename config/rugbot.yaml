@@ -38,7 +38,8 @@ situation:                  # rugbot_perception/situation
                             # foot), not a ditch or a step: tan 20 deg (0: off)
     slope_flat: 0.02        # [m] heights within this are flat ground
     beams: 682
-    max_age: 0.3            # [s] an inclined scan further from the front scan is not applied
+    max_age: 0.3            # [s] an inclined scan further behind the front scan is not applied ...
+    silent_after: 1.0       # [s] ... and none for this long: the inclined laser counts as blind (fail closed)
     calibration_scans: 20   # scans averaged by ~calibrate_inclined_laser
     calibration_timeout: 10.0  # [s] wall time to wait for them
     calibration_file: ""    # "" = $ROS_HOME/rugbot/inclined_laser_calibration.txt

@@ -239,8 +239,14 @@ TEST(SituationNodelet, AnInclinedLaserThatGoesSilentCountsAsBlind) {
   ASSERT_TRUE(answer);
   ASSERT_TRUE(seesFlatGround(*answer)) << "flat ground read as a hazard: obstacle front " << obstacleAt(*answer, F::FRONT);
 
-  // scan_down stops: a front scan 1 s after the last one (max_age 0.3 s) finds it blind.
-  front.header.stamp = ros::Time(301, 0);
+  // A scan behind (0.5 s: beyond max_age 0.3 s, short of silent_after 1 s): not applied, not blind.
+  front.header.stamp = ros::Time(300, 500000000);
+  answer = answerWith(front, nullptr, [](const rugbot_msgs::Situation&) { return true; });
+  ASSERT_TRUE(answer);
+  EXPECT_LT(obstacleAt(*answer, F::LEFT), 1.0f) << "blind half a second after the last inclined scan";
+
+  // scan_down stops: a front scan 1.5 s after the last one finds it blind.
+  front.header.stamp = ros::Time(301, 500000000);
   answer = answerWith(front, nullptr, [](const rugbot_msgs::Situation&) { return true; });
   ASSERT_TRUE(answer);
   for (int d : {F::FRONT, F::LEFT, F::RIGHT})
@@ -256,7 +262,7 @@ TEST(SituationNodelet, AnInclinedLaserThatGoesSilentCountsAsBlind) {
 
   // A front scan that lags the inclined one (its ground filter waited): the inclined laser is
   // alive and its newer scan applies.
-  front.header.stamp = ros::Time(301, 500000000);
+  front.header.stamp = ros::Time(301, 800000000);
   answer = answerWith(front, nullptr, [](const rugbot_msgs::Situation&) { return true; });
   ASSERT_TRUE(answer);
   EXPECT_TRUE(seesFlatGround(*answer)) << "blind to a front scan older than the inclined laser's";

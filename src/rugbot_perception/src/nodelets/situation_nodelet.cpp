@@ -72,6 +72,7 @@ class SituationNodelet : public nodelet::Nodelet {
   std::string base_frame_ = "base_link";
   double min_drive_speed_ = 0.0;  // [m/s] at or below this command the robot is not trying to move
   double inclined_max_age_ = 0.3;  // [s] an older inclined scan is not applied
+  double inclined_silent_after_ = 1.0;  // [s] no inclined scan for this long: the inclined laser is blind
   int front_beams_ = 682, inclined_beams_ = 682;  // what the config expects (warned, not refused)
   int calibration_scans_ = 20;
   double calibration_timeout_ = 10.0;  // [s] wall time for the calibration scans to arrive
@@ -220,6 +221,7 @@ void SituationNodelet::onInit() {
     pnh.param("front_laser/beams", front_beams_, front_beams_);
     pnh.param("inclined_laser/beams", inclined_beams_, inclined_beams_);
     pnh.param("inclined_laser/max_age", inclined_max_age_, inclined_max_age_);
+    pnh.param("inclined_laser/silent_after", inclined_silent_after_, inclined_silent_after_);
     pnh.param("inclined_laser/calibration_scans", calibration_scans_, calibration_scans_);
     pnh.param("inclined_laser/calibration_timeout", calibration_timeout_, calibration_timeout_);
     pnh.param("inclined_laser/calibration_file", calibration_file_, std::string());
@@ -230,6 +232,8 @@ void SituationNodelet::onInit() {
     victim_params_.validate();
     if (calibration_scans_ < 1) throw std::invalid_argument("inclined_laser/calibration_scans must be >= 1");
     if (!(inclined_max_age_ > 0.0)) throw std::invalid_argument("inclined_laser/max_age must be > 0");
+    if (!(inclined_silent_after_ >= inclined_max_age_))
+      throw std::invalid_argument("inclined_laser/silent_after must be >= inclined_laser/max_age");
   } catch (const std::exception& e) {
     NODELET_FATAL("situation: bad parameter in %s: %s; no situation will be published",
                   pnh.getNamespace().c_str(), e.what());
@@ -521,13 +525,17 @@ void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) 
     const double lag = inclined_ ? (msg->header.stamp - inclined_stamp_).toSec() : 0.0;
     if (inclined_ && lag <= inclined_max_age_) {
       SituationBuilder::applyInclinedLaser(inclined_hazards_, &s);
-    } else if (inclined_) {
-      // Fail closed: an inclined laser that has gone silent (or lags) sees nothing, and ground it
-      // does not see may hold a ditch. It counts as blind, as an unreadable scan does: an
-      // obstacle ahead and to both sides, so no behaviour drives on into unseen ground.
+    } else if (inclined_ && lag > inclined_silent_after_) {
+      // Fail closed: an inclined laser that has gone silent sees nothing, and ground it does not
+      // see may hold a ditch. It counts as blind, as an unreadable scan does: an obstacle ahead
+      // and to both sides, so no behaviour drives on into unseen ground.
       SituationBuilder::applyInclinedLaser(inclined_->compute(LaserScan(), pitch_), &s);
-      NODELET_WARN_THROTTLE(10.0, "situation: scan_down is %.2f s away from scan_front: the inclined laser "
-                            "counts as blind (an obstacle ahead and to the sides) until it is back", lag);
+      NODELET_WARN_THROTTLE(10.0, "situation: no scan_down for %.2f s: the inclined laser counts as blind (an "
+                            "obstacle ahead and to the sides) until it is back", lag);
+    } else if (inclined_) {
+      // A scan or two behind (0.3 s seen at twice real time under load): too old to apply, and
+      // the laser is not silent yet.
+      NODELET_WARN_THROTTLE(10.0, "situation: scan_down is %.2f s behind scan_front: not applied", lag);
     }
     SituationBuilder::applyStuck(stuck_->stuck(), &s);
     SituationBuilder::applyAttitude(attitude_, &s);
