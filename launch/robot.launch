@@ -11,6 +11,8 @@
 
   <node pkg="nodelet" type="nodelet" name="base_manager" args="manager" output="screen" required="true"/>
   <node pkg="nodelet" type="nodelet" name="cube" args="load rugbot_driver/cube base_manager" output="screen">
+    <!-- cmd_vel is the autonomy's (a stock teleop takes over as teleop); the base's own is base/cmd_vel. -->
+    <remap from="cmd_vel" to="base/cmd_vel"/>
     <param name="port" value="$(arg port)"/>
     <param name="baud" value="$(arg baud)"/>
   </node>

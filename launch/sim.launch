@@ -61,11 +61,19 @@
   <node pkg="nodelet" type="nodelet" name="base_manager" args="manager" output="screen" required="true"/>
   <node if="$(eval driver == 'kinematic')" pkg="nodelet" type="nodelet" name="base"
         args="load rugbot_driver/kinematic_base base_manager" output="screen">
+    <!-- cmd_vel is the autonomy's (a stock teleop's Twist takes over as teleop): the base's own is
+         base/cmd_vel, so nothing reaches the tracks past the autonomy (docs/safety.md). -->
+    <remap from="cmd_vel" to="base/cmd_vel"/>
     <param name="publish_clock" value="true"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
   </node>
   <node if="$(eval driver in ('bullet', 'cube'))" pkg="nodelet" type="nodelet" name="sim"
         args="load rugbot_driver/simulator base_manager" output="screen">
+    <!-- cmd_vel is the autonomy's (a stock teleop's Twist takes over as teleop): the base's own is
+         base/cmd_vel, so nothing reaches the tracks past the autonomy (docs/safety.md). -->
+    <remap from="cmd_vel" to="base/cmd_vel"/>
+    <remap from="robot1/cmd_vel" to="robot1/base/cmd_vel"/>
+    <remap from="robot2/cmd_vel" to="robot2/base/cmd_vel"/>
     <rosparam command="load" file="$(dirname)/../config/simulator.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -82,6 +90,7 @@
   </node>
   <node if="$(eval driver == 'cube')" pkg="nodelet" type="nodelet" name="cube"
         args="load rugbot_driver/cube base_manager" output="screen">
+    <remap from="cmd_vel" to="base/cmd_vel"/>
     <param name="port" value="$(arg cube_port)"/>
   </node>
 

@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS rugbot_common
-  roscpp nodelet pluginlib rugbot_msgs rugbot_perception sensor_msgs std_srvs nav_msgs tf2 tf2_ros tf2_eigen
+  roscpp nodelet pluginlib rugbot_msgs rugbot_perception sensor_msgs geometry_msgs std_srvs nav_msgs tf2 tf2_ros tf2_eigen
   pcl_conversions)
 # The guard's depth obstacles use perception's cloud filter (PCL, Eigen) in the nodelet.
 find_package(PCL REQUIRED COMPONENTS common)

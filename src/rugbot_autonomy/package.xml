@@ -15,6 +15,7 @@
   <depend>rugbot_msgs</depend>
   <depend>rugbot_perception</depend>
   <depend>sensor_msgs</depend>
+  <depend>geometry_msgs</depend>
   <depend>std_srvs</depend>
   <depend>nav_msgs</depend>
   <depend>tf2</depend>

@@ -2,8 +2,10 @@
 // Wiring of the autonomy nodelet: stopped at launch, start, Eq. (2)/(3) from a Situation,
 // teleop override, stale data, stop.
 #include <algorithm>
+#include <cmath>
 #include <mutex>
 
+#include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rugbot_msgs/AutonomyState.h>
@@ -19,6 +21,7 @@ class AutonomyTest : public ::testing::Test {
   AutonomyTest() {
     situation_pub_ = nh_.advertise<rugbot_msgs::Situation>("situation", 1);
     teleop_pub_ = nh_.advertise<rugbot_msgs::TrackCommand>("teleop/track_cmd", 1);
+    cmd_vel_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     cmd_sub_ = nh_.subscribe<rugbot_msgs::TrackCommand>("track_cmd", 10, [this](const auto& m) {
       std::lock_guard<std::mutex> lock(mutex_);
       cmd_ = *m;
@@ -69,7 +72,7 @@ class AutonomyTest : public ::testing::Test {
   ~AutonomyTest() override { cmd_sub_.shutdown(); state_sub_.shutdown(); trace_sub_.shutdown(); }
 
   ros::NodeHandle nh_;
-  ros::Publisher situation_pub_, teleop_pub_;
+  ros::Publisher situation_pub_, teleop_pub_, cmd_vel_pub_;
   ros::Subscriber cmd_sub_, state_sub_, trace_sub_;
   rugbot_msgs::AutonomyTrace trace_;
   std::mutex mutex_;
@@ -121,6 +124,27 @@ TEST_F(AutonomyTest, OperatorStartsStopsAndTeleopTakesOver) {
   EXPECT_EQ(cmd_.left, 0.0);
   EXPECT_EQ(cmd_.right, 0.0);
 
+  ASSERT_TRUE(call("autonomy/stop"));
+  EXPECT_TRUE(waitFor([&] { return state_.mode == State::STOPPED; }, 10.0));
+}
+
+TEST_F(AutonomyTest, AStockTeleopsTwistTakesOverAsTeleop) {
+  using State = rugbot_msgs::AutonomyState;
+  ASSERT_TRUE(call("autonomy/start"));
+  ASSERT_TRUE(waitFor([&] { return state_.mode == State::RUNNING && cmds_ > 2; }, 10.0));
+  // teleop_twist_keyboard's Twist: 0.2 m/s ahead turning 0.5 rad/s left, on tracks 0.42 m apart
+  // (config/rugbot.yaml): 0.2 -+ 0.5 * 0.21.
+  geometry_msgs::Twist twist;
+  twist.linear.x = 0.2;
+  twist.angular.z = 0.5;
+  ASSERT_TRUE(waitFor([&] {
+    cmd_vel_pub_.publish(twist);
+    return state_.mode == State::TELEOP && std::abs(cmd_.left - (0.2 - 0.5 * 0.21)) < 1e-9;
+  }, 10.0)) << "cmd_vel did not take over: mode " << int(state_.mode) << ", left " << cmd_.left;
+  EXPECT_NEAR(cmd_.right, 0.2 + 0.5 * 0.21, 1e-9);
+  EXPECT_TRUE(std::isnan(cmd_.flipper)) << "a Twist moved the flippers";
+  // Autonomy yields to it as to teleop/track_cmd, until autonomy/start.
+  EXPECT_FALSE(waitFor([&] { return state_.mode != State::TELEOP; }, 0.5));
   ASSERT_TRUE(call("autonomy/stop"));
   EXPECT_TRUE(waitFor([&] { return state_.mode == State::STOPPED; }, 10.0));
 }

@@ -76,25 +76,40 @@ TEST(SituationNodelet, FrontObstacleGivesObstacleFlag) {
                       .directional[rugbot_msgs::SituationFlag::LEFT], 1.0f);
 }
 
-/** Publishes `scan` until a Situation stamped with its stamp comes back; returns it (null on timeout). */
-rugbot_msgs::Situation::ConstPtr answerTo(const sensor_msgs::LaserScan& scan) {
+/**
+ * Publishes `down` (scan_down) and `front` (scan_front) until a Situation stamped with the front
+ * scan's stamp satisfies `ok`; returns the last one with that stamp (null if none came).
+ */
+template <typename Ok>
+rugbot_msgs::Situation::ConstPtr answerWith(const sensor_msgs::LaserScan& front, const sensor_msgs::LaserScan* down, Ok ok) {
   ros::NodeHandle nh;
   std::mutex mutex;
   rugbot_msgs::Situation::ConstPtr answer;
+  bool done = false;
   ros::Subscriber sub = nh.subscribe<rugbot_msgs::Situation>("situation", 5, [&](const auto& m) {
     std::lock_guard<std::mutex> lock(mutex);
-    if (m->header.stamp == scan.header.stamp) answer = m;
+    if (m->header.stamp != front.header.stamp || done) return;
+    answer = m;
+    done = ok(*m);
   });
-  ros::Publisher pub = nh.advertise<sensor_msgs::LaserScan>("scan_front", 1);
+  ros::Publisher front_pub = nh.advertise<sensor_msgs::LaserScan>("scan_front", 1);
+  ros::Publisher down_pub = nh.advertise<sensor_msgs::LaserScan>("scan_down", 1);
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20.0);
   while (ros::WallTime::now() < end) {
-    pub.publish(scan);
-    ros::WallDuration(0.05).sleep();
+    if (down) down_pub.publish(*down);
+    ros::WallDuration(0.02).sleep();
+    front_pub.publish(front);
+    ros::WallDuration(0.03).sleep();
     std::lock_guard<std::mutex> lock(mutex);
-    if (answer) break;
+    if (done) break;
   }
   sub.shutdown();
   return answer;
+}
+
+/** Publishes `scan` until a Situation stamped with its stamp comes back; returns it (null on timeout). */
+rugbot_msgs::Situation::ConstPtr answerTo(const sensor_msgs::LaserScan& scan) {
+  return answerWith(scan, nullptr, [](const rugbot_msgs::Situation&) { return true; });
 }
 
 TEST(SituationNodelet, UnreadableAndMismatchedScansAreBlockedAndTheNodeletGoesOn) {
@@ -164,37 +179,6 @@ TEST(SituationNodelet, APendingWarmVictimRaisesTheVictimFlags) {
   EXPECT_TRUE(answer->flags[rugbot_msgs::SituationFlag::DETECTED_VICTIM_WAITING_FOR_USER].set);
 }
 
-/**
- * Publishes `down` (scan_down) and `front` (scan_front) until a Situation stamped with the front
- * scan's stamp satisfies `ok`; returns the last one with that stamp (null if none came).
- */
-template <typename Ok>
-rugbot_msgs::Situation::ConstPtr answerWith(const sensor_msgs::LaserScan& front, const sensor_msgs::LaserScan* down, Ok ok) {
-  ros::NodeHandle nh;
-  std::mutex mutex;
-  rugbot_msgs::Situation::ConstPtr answer;
-  bool done = false;
-  ros::Subscriber sub = nh.subscribe<rugbot_msgs::Situation>("situation", 5, [&](const auto& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (m->header.stamp != front.header.stamp || done) return;
-    answer = m;
-    done = ok(*m);
-  });
-  ros::Publisher front_pub = nh.advertise<sensor_msgs::LaserScan>("scan_front", 1);
-  ros::Publisher down_pub = nh.advertise<sensor_msgs::LaserScan>("scan_down", 1);
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20.0);
-  while (ros::WallTime::now() < end) {
-    if (down) down_pub.publish(*down);
-    ros::WallDuration(0.02).sleep();
-    front_pub.publish(front);
-    ros::WallDuration(0.03).sleep();
-    std::lock_guard<std::mutex> lock(mutex);
-    if (done) break;
-  }
-  sub.shutdown();
-  return answer;
-}
-
 float obstacleAt(const rugbot_msgs::Situation& s, int direction) {
   return s.flags[rugbot_msgs::SituationFlag::OBSTACLE].directional[direction];
 }
@@ -241,13 +225,13 @@ TEST(SituationNodelet, AnInclinedLaserThatGoesSilentCountsAsBlind) {
 
   // A scan behind (0.5 s: beyond max_age 0.3 s, short of silent_after 1 s): not applied, not blind.
   front.header.stamp = ros::Time(300, 500000000);
-  answer = answerWith(front, nullptr, [](const rugbot_msgs::Situation&) { return true; });
+  answer = answerTo(front);
   ASSERT_TRUE(answer);
   EXPECT_LT(obstacleAt(*answer, F::LEFT), 1.0f) << "blind half a second after the last inclined scan";
 
   // scan_down stops: a front scan 1.5 s after the last one finds it blind.
   front.header.stamp = ros::Time(301, 500000000);
-  answer = answerWith(front, nullptr, [](const rugbot_msgs::Situation&) { return true; });
+  answer = answerTo(front);
   ASSERT_TRUE(answer);
   for (int d : {F::FRONT, F::LEFT, F::RIGHT})
     EXPECT_FLOAT_EQ(obstacleAt(*answer, d), 1.0f) << "direction " << d << " read as free without the inclined laser";
@@ -263,7 +247,7 @@ TEST(SituationNodelet, AnInclinedLaserThatGoesSilentCountsAsBlind) {
   // A front scan that lags the inclined one (its ground filter waited): the inclined laser is
   // alive and its newer scan applies.
   front.header.stamp = ros::Time(301, 800000000);
-  answer = answerWith(front, nullptr, [](const rugbot_msgs::Situation&) { return true; });
+  answer = answerTo(front);
   ASSERT_TRUE(answer);
   EXPECT_TRUE(seesFlatGround(*answer)) << "blind to a front scan older than the inclined laser's";
 }

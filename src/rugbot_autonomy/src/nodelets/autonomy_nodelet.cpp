@@ -8,11 +8,13 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <pcl_conversions/pcl_conversions.h>
@@ -74,6 +76,8 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   std::vector<rugbot_perception::Point3> victimPositions() const;
   void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
   void teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg);
+  /** A stock teleop's Twist (teleop_twist_keyboard, teleop_twist_joy): the same take-over. */
+  void cmdVelCb(const geometry_msgs::Twist::ConstPtr& msg);
   bool startCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool stopCb(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   /** The state for `mode` now, published at once by stop and teleop; the caller holds mutex_. */
@@ -84,7 +88,7 @@ class AutonomyNodelet : public nodelet::Nodelet, public PlanFeedback {
   void publishCommand(const TrackCommand& cmd, const ros::Time& stamp);
 
   // ROS communication
-  ros::Subscriber situation_sub_, scan_sub_, odom_sub_, teleop_sub_, depth_sub_, victims_sub_;
+  ros::Subscriber situation_sub_, scan_sub_, odom_sub_, teleop_sub_, cmd_vel_sub_, depth_sub_, victims_sub_;
   ros::Publisher cmd_pub_, state_pub_, trace_pub_, guard_pub_;
   double guard_published_ = -1e300;  ///< when autonomy/guard_points was last sent [s]
   ros::ServiceServer start_srv_, stop_srv_;
@@ -158,6 +162,10 @@ void AutonomyNodelet::onInit() {
   odom_sub_ = nh.subscribe<nav_msgs::Odometry>("odom", 5, guarded("autonomy: odom", &AutonomyNodelet::odomCb, this));
   teleop_sub_ = nh.subscribe<rugbot_msgs::TrackCommand>(
       "teleop/track_cmd", 1, guarded("autonomy: teleop/track_cmd", &AutonomyNodelet::teleopCb, this));
+  // A stock teleop publishes cmd_vel. The full stack's launch files give the base drivers their
+  // own base/cmd_vel, so a Twist comes here and takes over as teleop does, never past the
+  // autonomy to the base (docs/safety.md).
+  cmd_vel_sub_ = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 1, guarded("autonomy: cmd_vel", &AutonomyNodelet::cmdVelCb, this));
   if (config_.guard.victim_radius > 0.0)
     victims_sub_ = nh.subscribe<rugbot_msgs::VictimArray>(
         "victims", 1, guarded("autonomy: victims", &AutonomyNodelet::victimsCb, this));
@@ -326,6 +334,16 @@ void AutonomyNodelet::teleopCb(const rugbot_msgs::TrackCommand::ConstPtr& msg) {
   }
   cmd_pub_.publish(*msg);  // at once, not at the next cycle
   if (state) state_pub_.publish(state);
+}
+
+void AutonomyNodelet::cmdVelCb(const geometry_msgs::Twist::ConstPtr& msg) {
+  const TrackCommand c = config_.geometry.command(msg->linear.x, msg->angular.z);
+  rugbot_msgs::TrackCommand::Ptr out(new rugbot_msgs::TrackCommand);
+  out->header.stamp = ros::Time::now();
+  out->left = c.left;
+  out->right = c.right;
+  out->flipper = std::numeric_limits<double>::quiet_NaN();  // a Twist says nothing of the flippers: they keep their angle
+  teleopCb(out);
 }
 
 rugbot_msgs::AutonomyState::Ptr AutonomyNodelet::stateNow(std::uint8_t mode) const {

@@ -6,6 +6,7 @@ keyframes a short way apart, and global ones between visits of the same place a 
 apart (slam_bench tells them apart by their span, 30 s)."""
 import bisect
 import math
+import os
 
 
 def relative(a, b):
@@ -73,6 +74,9 @@ def relations(stamps, poses, step=0.5, turn=0.5, neighbours=2, revisit_after=60.
 
 
 def write_relations(path, rels):
-    with open(path, "w") as f:
+    """Writes the file whole or not at all (a temporary file renamed): a reader never sees half."""
+    tmp = path + ".part"
+    with open(tmp, "w") as f:
         for t1, t2, (x, y, yaw) in rels:
             f.write("%.6f %.6f %.6f %.6f 0.000000 0.000000 0.000000 %.6f\n" % (t1, t2, x, y, yaw))
+    os.replace(tmp, path)
