@@ -11,6 +11,18 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
 
+/** The front laser's scan (682 beams over 240 deg, the config's), every beam at `range` [m]. */
+sensor_msgs::LaserScan frontScan(float range) {
+  sensor_msgs::LaserScan scan;
+  scan.header.frame_id = "laser_front";
+  scan.angle_min = -2.0944f;
+  scan.angle_increment = 4.1888f / 681;
+  scan.range_min = 0.02f;
+  scan.range_max = 5.6f;
+  scan.ranges.assign(682, range);
+  return scan;
+}
+
 TEST(SituationNodelet, FrontObstacleGivesObstacleFlag) {
   ros::NodeHandle nh;
   std::mutex mutex;
@@ -20,13 +32,7 @@ TEST(SituationNodelet, FrontObstacleGivesObstacleFlag) {
     msg = m;
   });
   ros::Publisher pub = nh.advertise<sensor_msgs::LaserScan>("scan_front", 1);
-  sensor_msgs::LaserScan scan;
-  scan.header.frame_id = "laser_front";
-  scan.angle_min = -2.0944f;
-  scan.angle_increment = 4.1888f / 681;
-  scan.range_min = 0.02f;
-  scan.range_max = 5.6f;
-  scan.ranges.assign(682, 4.0f);
+  sensor_msgs::LaserScan scan = frontScan(4.0f);
   scan.ranges[341] = 0.40f;  // front ramp: (0.60 - 0.40) / (0.60 - 0.28)
   // Publish until a Situation comes back: the first scans may go out before the connections.
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20.0);
@@ -160,14 +166,8 @@ TEST(SituationNodelet, APendingWarmVictimRaisesTheVictimFlags) {
   v.last_seen = ros::Time(200, 0);
   a.victims.push_back(v);
   victims.publish(a);
-  sensor_msgs::LaserScan scan;
-  scan.header.frame_id = "laser_front";
+  sensor_msgs::LaserScan scan = frontScan(4.0f);
   scan.header.stamp = ros::Time(200, 500000000);
-  scan.angle_min = -2.0944f;
-  scan.angle_increment = 4.1888f / 681;
-  scan.range_min = 0.02f;
-  scan.range_max = 5.6f;
-  scan.ranges.assign(682, 4.0f);
   rugbot_msgs::Situation::ConstPtr answer;
   for (int i = 0; i < 40 && !(answer && answer->flags[rugbot_msgs::SituationFlag::IR_DETECTED_VICTIM].set); ++i) {
     scan.header.stamp += ros::Duration(0.001);
@@ -186,20 +186,16 @@ float obstacleAt(const rugbot_msgs::Situation& s, int direction) {
 // Last: it leaves the nodelet with an inclined laser, which the tests above do not have.
 TEST(SituationNodelet, AnInclinedLaserThatGoesSilentCountsAsBlind) {
   using F = rugbot_msgs::SituationFlag;
-  sensor_msgs::LaserScan front;
-  front.header.frame_id = "laser_front";
-  front.angle_min = -2.0944f;
-  front.angle_increment = 4.1888f / 681;
-  front.range_min = 0.02f;
-  front.range_max = 5.6f;
-  front.ranges.assign(682, 4.0f);  // nothing near
-  // The inclined laser (situation.test's tf: 0.40 m up, 77 deg down) on flat ground: a beam at
-  // angle a meets it at 0.40 / (sin 77 deg cos a); the beams beyond 60 deg see nothing.
+  sensor_msgs::LaserScan front = frontScan(4.0f);  // nothing near
+  // The inclined laser (situation.test's tf: 0.40 m up, 77 deg down): a beam at angle a meets a
+  // surface `depth` below the laser at depth / (sin 77 deg cos a). On flat ground (0.40 m
+  // below) the beams beyond 60 deg see nothing.
+  const auto meets = [](double depth, double a) { return static_cast<float>(depth / (std::sin(1.343903524) * std::cos(a))); };
   sensor_msgs::LaserScan down = front;
   down.header.frame_id = "laser_down";
   for (std::size_t k = 0; k < down.ranges.size(); ++k) {
     const double a = down.angle_min + k * down.angle_increment;
-    down.ranges[k] = std::abs(a) < 1.05 ? static_cast<float>(0.40 / (std::sin(1.343903524) * std::cos(a))) : 0.0f;
+    down.ranges[k] = std::abs(a) < 1.05 ? meets(0.40, a) : 0.0f;
   }
   const auto seesFlatGround = [](const rugbot_msgs::Situation& s) {
     return !s.flags[F::DITCH].set && obstacleAt(s, F::FRONT) < 0.5f && obstacleAt(s, F::LEFT) < 0.5f &&
@@ -210,7 +206,7 @@ TEST(SituationNodelet, AnInclinedLaserThatGoesSilentCountsAsBlind) {
   sensor_msgs::LaserScan box = down;
   for (std::size_t k = 0; k < box.ranges.size(); ++k) {
     const double a = box.angle_min + k * box.angle_increment;
-    if (std::abs(a) < 0.2) box.ranges[k] = static_cast<float>(0.30 / (std::sin(1.343903524) * std::cos(a)));
+    if (std::abs(a) < 0.2) box.ranges[k] = meets(0.30, a);
   }
   box.header.stamp = ros::Time(299, 0);
   front.header.stamp = ros::Time(299, 50000000);

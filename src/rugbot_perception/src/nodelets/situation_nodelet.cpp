@@ -519,23 +519,25 @@ void SituationNodelet::frontScanCb(const sensor_msgs::LaserScan::ConstPtr& msg) 
   if (want_markers && !layout_ready_) updateLayout(*msg);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    // How far the inclined laser's last scan lags this front scan. Negative is the front scan
-    // lagging (its ground filter waits for the attitude; 0.4 s seen under load): the inclined
-    // laser is alive and its newer view applies.
-    const double lag = inclined_ ? (msg->header.stamp - inclined_stamp_).toSec() : 0.0;
-    if (inclined_ && lag <= inclined_max_age_) {
-      SituationBuilder::applyInclinedLaser(inclined_hazards_, &s);
-    } else if (inclined_ && lag > inclined_silent_after_) {
-      // Fail closed: an inclined laser that has gone silent sees nothing, and ground it does not
-      // see may hold a ditch. It counts as blind, as an unreadable scan does: an obstacle ahead
-      // and to both sides, so no behaviour drives on into unseen ground.
-      SituationBuilder::applyInclinedLaser(inclined_->compute(LaserScan(), pitch_), &s);
-      NODELET_WARN_THROTTLE(10.0, "situation: no scan_down for %.2f s: the inclined laser counts as blind (an "
-                            "obstacle ahead and to the sides) until it is back", lag);
-    } else if (inclined_) {
-      // A scan or two behind (0.3 s seen at twice real time under load): too old to apply, and
-      // the laser is not silent yet.
-      NODELET_WARN_THROTTLE(10.0, "situation: scan_down is %.2f s behind scan_front: not applied", lag);
+    if (inclined_) {
+      // How far the inclined laser's last scan lags this front scan. Negative is the front scan
+      // lagging (its ground filter waits for the attitude; 0.4 s seen under load): the inclined
+      // laser is alive and its newer view applies.
+      const double lag = (msg->header.stamp - inclined_stamp_).toSec();
+      if (lag <= inclined_max_age_) {
+        SituationBuilder::applyInclinedLaser(inclined_hazards_, &s);
+      } else if (lag > inclined_silent_after_) {
+        // Fail closed: an inclined laser that has gone silent sees nothing, and ground it does
+        // not see may hold a ditch. It counts as blind, as an unreadable scan does: an obstacle
+        // ahead and to both sides, so no behaviour drives on into unseen ground.
+        SituationBuilder::applyInclinedLaser(inclined_->compute(LaserScan(), pitch_), &s);
+        NODELET_WARN_THROTTLE(10.0, "situation: no scan_down for %.2f s: the inclined laser counts as blind (an "
+                              "obstacle ahead and to the sides) until it is back", lag);
+      } else {
+        // A scan or two behind (0.3 s seen at twice real time under load): too old to apply, and
+        // the laser is not silent yet.
+        NODELET_WARN_THROTTLE(10.0, "situation: scan_down is %.2f s behind scan_front: not applied", lag);
+      }
     }
     SituationBuilder::applyStuck(stuck_->stuck(), &s);
     SituationBuilder::applyAttitude(attitude_, &s);
