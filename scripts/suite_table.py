@@ -7,7 +7,7 @@ import sys
 
 import yaml
 
-COLUMNS = ["seed", "arena", "victims found", "false reports", "decoys reported", "falls", "collisions (step contacts)",
+COLUMNS = ["seed", "arena", "victims found", "false reports", "decoys reported", "falls (harmless drops)", "collisions (step contacts)",
            "interventions", "coverage", "sim min"]
 
 
@@ -22,7 +22,7 @@ def row(folder):
 
 def main(folders):
     lines = ["| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
-    total = dict(reachable=0, found=0, false=0, decoys=0, falls=0, collisions=0, interventions=0, coverage=[], minutes=[],
+    total = dict(reachable=0, found=0, false=0, decoys=0, falls=0, drops=0, collisions=0, interventions=0, coverage=[], minutes=[],
                  failed=[], missions=0, max_interventions=0)
     for folder in folders:
         seed, card = row(folder)
@@ -38,9 +38,9 @@ def main(folders):
                 head = f.read(400)
             size = head.split("(")[1].split(",")[0] if "(" in head else ""
         missed = "" if v["found_reachable"] == v["reachable"] else " (missed %s)" % ", ".join(v["missed"])
-        lines.append("| %s | %s | %d of %d%s | %d | %d | %d | %d (%d) | %d | %.0f %% | %.1f |" % (
+        lines.append("| %s | %s | %d of %d%s | %d | %d | %d (%d) | %d (%d) | %d | %.0f %% | %.1f |" % (
             seed, size, v["found_reachable"], v["reachable"], missed, v["false_reports"], len(v["decoys_reported"]),
-            card["falls"], card["collisions"], card.get("step_contacts", 0), card["operator_interventions"],
+            card["falls"], card.get("harmless_drops", 0), card["collisions"], card.get("step_contacts", 0), card["operator_interventions"],
             100 * card["coverage"]["final"], card["sim_time_s"] / 60.0))
         total["missions"] += 1
         total["reachable"] += v["reachable"]
@@ -48,6 +48,7 @@ def main(folders):
         total["false"] += v["false_reports"]
         total["decoys"] += len(v["decoys_reported"])
         total["falls"] += card["falls"]
+        total["drops"] += card.get("harmless_drops", 0)
         total["collisions"] += card["collisions"]
         total["interventions"] += card["operator_interventions"]
         total["max_interventions"] = max(total["max_interventions"], card["operator_interventions"])
@@ -55,9 +56,9 @@ def main(folders):
         total["minutes"].append(card["sim_time_s"] / 60.0)
     n = max(total["missions"], 1)
     share = total["found"] / max(total["reachable"], 1)
-    lines.append("| **all %d** | | **%d of %d (%.0f %%)** | %d (%.2f a mission) | %d | %d | %d | %d (at most %d) | %.0f %% mean, %.0f %% least | %.1f most |" % (
+    lines.append("| **all %d** | | **%d of %d (%.0f %%)** | %d (%.2f a mission) | %d | %d (%d) | %d | %d (at most %d) | %.0f %% mean, %.0f %% least | %.1f most |" % (
         total["missions"], total["found"], total["reachable"], 100 * share, total["false"], total["false"] / n,
-        total["decoys"], total["falls"], total["collisions"], total["interventions"], total["max_interventions"],
+        total["decoys"], total["falls"], total["drops"], total["collisions"], total["interventions"], total["max_interventions"],
         100 * sum(total["coverage"]) / n, 100 * min(total["coverage"] or [0]), max(total["minutes"] or [0])))
     targets = [
         ("reachable victims found >= 90 %", share >= 0.9),

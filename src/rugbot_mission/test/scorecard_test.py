@@ -136,11 +136,22 @@ class Scorecard(unittest.TestCase):
         self.assertAlmostEqual(m[13][2], math.hypot(0.2, 0.1))
         self.assertEqual(match([(1, 5.0, 5.0)], truth), {})
 
+    def test_a_fall_is_a_tip_over_or_a_landing_from_beyond_what_the_robot_takes(self):
+        log = MissionLog("room.world", Pose2D(), 60.0)
+        log.events = [(1.0, "fall", "landed", 0.0, 0.0, 0.18), (2.0, "fall", "landed", 0.0, 0.0, 0.25),
+                      (3.0, "tip-over", "tilted", 0.0, 0.0, 0.0), (4.0, "fall", "landed", 0.0, 0.0, 0.03)]
+        card = scorecard.compute(log)
+        self.assertEqual((card["falls"], card["harmless_drops"]), (2, 2))
+        self.assertEqual(scorecard.compute(log, harmless_fall=0.02)["falls"], 4)
+        self.assertIn("0.250 m", card["events"][1])
+        self.assertIn("falls 2 (and 2 harmless drops of 18 cm or less)", scorecard.summary(card))
+
     def test_the_scorecard_of_a_mission_log(self):
         log = MissionLog("room.world", Pose2D(-1.0, 0.0, 0.0), 60.0)
         log.t_start, log.t_end = 10.0, 70.0
         log.path = [(10.0 + k, -1.0 + 0.1 * k, 0.0) for k in range(21)]  # 2 m
-        log.events = [(40.0, "collision", "w1::link::c", 0.5, 0.0), (45.0, "collision", "step::link::c", 0.6, 0.0)]
+        log.events = [(40.0, "collision", "w1::link::c", 0.5, 0.0, 0.0), (45.0, "collision", "step::link::c", 0.6, 0.0, 0.0),
+                      (50.0, "fall", "landed", 0.8, 0.0, 0.084)]  # off a 10 cm deck: harmless by Remark 3.2
         log.driven_on = {"step"}
         log.behaviour_time = {"motion_planner": 45.0, "obstacle_avoidance": 15.0}
         log.stuck_time = 3.0
@@ -170,6 +181,7 @@ class Scorecard(unittest.TestCase):
         self.assertAlmostEqual(card["path_length_m"], 2.0)
         self.assertEqual((card["collisions"], card["falls"], card["operator_interventions"]), (1, 0, 1))
         self.assertEqual(card["step_contacts"], 1, "a step the robot climbs is touched, not collided with")
+        self.assertEqual(card["harmless_drops"], 1)
         self.assertEqual(card["behaviour_share"], {"motion_planner": 0.75, "obstacle_avoidance": 0.25})
         text = scorecard.summary(card)
         self.assertIn("victims found 1 of 2", text)

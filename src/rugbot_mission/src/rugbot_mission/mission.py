@@ -119,7 +119,7 @@ class Mission:
             if self.recording:
                 p = self.truth.pose.pose.position if self.truth else None
                 self.log.events.append((m.header.stamp.to_sec(), EVENT_KINDS.get(m.type, "event %d" % m.type), m.what,
-                                        p.x if p else float("nan"), p.y if p else float("nan")))
+                                        p.x if p else float("nan"), p.y if p else float("nan"), float(m.height)))
 
     def _on_trace(self, m):
         with self.lock:

@@ -10,6 +10,10 @@ import yaml
 
 from rugbot_mission.victim_matching import match
 
+# [m] Remark 3.2's h_u^f: "It is no problem for it to fall down up to 18 cm". A landing from no
+# higher is a harmless drop (driving off a 10 cm deck), counted apart from the falls.
+HARMLESS_FALL = 0.18
+
 
 class Pose2D:
     def __init__(self, x=0.0, y=0.0, yaw=0.0):
@@ -38,7 +42,8 @@ class MissionLog:
         self.duration = duration        # [s] planned
         self.t_start = self.t_end = 0.0  # [s] sim time
         self.path = []                  # [(t, x, y)] ground truth, world frame
-        self.events = []                # [(t, kind, what, x, y)] kind: collision, fall, tip-over; where the robot was
+        self.events = []                # [(t, kind, what, x, y, height)] kind: collision, fall, tip-over; where the
+                                        # robot was; height [m] of a fall (0 otherwise)
         self.behaviour_time = {}        # behaviour -> [s] it won
         self.stuck_time = 0.0           # [s] with Stuck raised
         self.coverage = []              # [(t, share of the reachable area)]
@@ -58,7 +63,12 @@ def path_length(path):
     return sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(path, path[1:]))
 
 
-def compute(log, max_error=0.5):
+def is_fall(event, harmless_fall=HARMLESS_FALL):
+    """A tip-over, or a landing from higher than the robot takes without harm."""
+    return event[1] == "tip-over" or (event[1] == "fall" and event[5] > harmless_fall)
+
+
+def compute(log, max_error=0.5, harmless_fall=HARMLESS_FALL):
     """The scorecard as a plain dict (YAML-ready)."""
     reports = []
     world_xy = {}
@@ -108,10 +118,12 @@ def compute(log, max_error=0.5):
             "over_time": [[round(t - log.t_start, 1), round(c, 3)] for t, c in log.coverage],
         },
         "path_length_m": round(path_length(log.path), 2),
-        "falls": sum(1 for e in log.events if e[1] in ("fall", "tip-over")),
+        "falls": sum(1 for e in log.events if is_fall(e, harmless_fall)),
+        "harmless_drops": sum(1 for e in log.events if e[1] == "fall" and not is_fall(e, harmless_fall)),
         "collisions": sum(1 for e in log.events if e[1] == "collision" and e[2].split("::")[0] not in log.driven_on),
         "step_contacts": sum(1 for e in log.events if e[1] == "collision" and e[2].split("::")[0] in log.driven_on),
-        "events": ["%.1f s %s %s at (%.2f, %.2f)" % (t - log.t_start, kind, what, x, y) for t, kind, what, x, y in log.events],
+        "events": ["%.1f s %s %s%s at (%.2f, %.2f)" % (t - log.t_start, kind, what, " %.3f m" % h if kind == "fall" else "", x, y)
+                   for t, kind, what, x, y, h in log.events],
         "time_stuck_s": round(log.stuck_time, 1),
         "operator_interventions": len(log.interventions),
         "interventions": ["%.1f s %s" % (t - log.t_start, what) for t, what in log.interventions],
@@ -178,8 +190,9 @@ def summary(card):
             ", missed " + ", ".join(v["missed"]) if v["missed"] else "",
             " (unreachable: " + ", ".join(v["unreachable"]) + ")" if v["unreachable"] else ""),
         "  coverage %.0f %% of %.1f m^2 reachable, path %.1f m" % (100 * c["final"], c["reachable_area_m2"], card["path_length_m"]),
-        "  falls %d, collisions %d (and %d touches of steps and ramps it climbs), stuck %.0f s, operator interventions %d, "
-        "victim answers %d" % (card["falls"], card["collisions"], card["step_contacts"], card["time_stuck_s"],
+        "  falls %d (and %d harmless drops of %.0f cm or less), collisions %d (and %d touches of steps and ramps it "
+        "climbs), stuck %.0f s, operator interventions %d, victim answers %d" % (
+            card["falls"], card["harmless_drops"], 100 * HARMLESS_FALL, card["collisions"], card["step_contacts"], card["time_stuck_s"],
                                 card["operator_interventions"], card["victim_answers"]),
         "  behaviours: " + ", ".join("%s %.0f %%" % (k, 100 * s) for k, s in card["behaviour_share"].items()),
     ]
@@ -273,8 +286,9 @@ def plot_map(grid, log, card, path, bounds=None):
     for tid, name, x, y in log.truth_victims:
         ax.plot(x, y, "x", color="tab:green", ms=12, mew=2.5)
         ax.annotate(name, (x, y), xytext=(6, -12), textcoords="offset points", color="tab:green", fontsize=8)
-    for t, kind, what, x, y in log.events:
-        ax.plot(x, y, "^", color="tab:red", ms=9)
+    for e in log.events:
+        if e[1] != "fall" or is_fall(e):
+            ax.plot(e[3], e[4], "^", color="tab:red", ms=9)
     for r in card["victims"]["reports"]:
         x, y = r["world"]
         colour = "tab:red" if r["matched"] is None else "tab:orange"
