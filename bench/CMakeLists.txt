@@ -48,3 +48,8 @@ find_package(mrpt-slam REQUIRED)
 add_executable(slam_bench src/slam_bench.cpp)
 target_include_directories(slam_bench PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(slam_bench ${catkin_LIBRARIES} mrpt::slam)
+
+# The loop closer's correlative search by branch and bound against the exhaustive one, on a real log.
+add_executable(correlative_search_bench src/correlative_search_bench.cpp)
+target_include_directories(correlative_search_bench PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(correlative_search_bench ${catkin_LIBRARIES})

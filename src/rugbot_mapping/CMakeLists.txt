@@ -22,6 +22,7 @@ add_library(${PROJECT_NAME}_core
   src/relation_metric.cpp
   src/pose_graph.cpp
   src/graph_slam.cpp
+  src/correlative_search.cpp
   src/icp_matcher.cpp
   src/odometry_buffer.cpp
   src/slam_params.cpp

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rugbot_mapping/correlative_search.h"
+
 namespace rugbot_mapping {
 
 void GraphSlamParams::validate() const {
@@ -180,49 +182,10 @@ Pose2D GraphSlam::matchFrontEnd(const ScanPoints& scan, const Pose2D& prior, dou
 
 bool GraphSlam::correlativeSearch(const OccupancyGrid& coarse, const ScanPoints& scan, const Pose2D& guess, double window,
                                   double angle_window, Pose2D* best, double* share) const {
-  // Brute force over the window at the coarse map's cell size, 0.02 rad in angle: how many hit
-  // endpoints land on occupied cells. The occupied cells are copied once into a byte grid with a
-  // margin of the window, so the inner loop is one load per endpoint and offset.
-  const double res = coarse.resolution();
-  const int steps = static_cast<int>(window / res);
-  const int w = coarse.width() + 2 * steps, h = coarse.height() + 2 * steps;
-  std::vector<uint8_t> occupied(static_cast<std::size_t>(w) * h, 0);
-  for (int j = 0; j < coarse.height(); ++j)
-    for (int i = 0; i < coarse.width(); ++i)
-      occupied[static_cast<std::size_t>(j + steps) * w + i + steps] = coarse.logOdds(i, j) > 0.0f;
-  double best_score = -1.0;
-  int best_spread = 0;
-  std::vector<int> cells;
-  for (double da = -angle_window; da <= angle_window + 1e-9; da += 0.02) {
-    const double th = guess.theta + da, c = std::cos(th), s = std::sin(th);
-    cells.clear();
-    for (std::size_t k = 0; k < scan.x.size(); ++k) {
-      if (!scan.hit[k]) continue;
-      int i, j;
-      coarse.cellOf(guess.x + c * scan.x[k] - s * scan.y[k], guess.y + s * scan.x[k] + c * scan.y[k], &i, &j);
-      if (i < 0 || j < 0 || i >= coarse.width() || j >= coarse.height()) continue;  // outside: never occupied
-      cells.push_back((j + steps) * w + i + steps);
-    }
-    for (int dy = -steps; dy <= steps; ++dy)
-      for (int dx = -steps; dx <= steps; ++dx) {
-        const int offset = dy * w + dx;
-        int score = 0;
-        for (int cell : cells) score += occupied[cell + offset];
-        // Ties go to the offset nearest the guess: along a corridor every offset scores the
-        // same, and the first one found would drag the pose to the window's edge.
-        const int spread = dx * dx + dy * dy;
-        if (score > best_score || (score == best_score && spread < best_spread)) {
-          best_score = score;
-          best_spread = spread;
-          *best = Pose2D{guess.x + dx * res, guess.y + dy * res, th};
-        }
-      }
-  }
-  if (share) {
-    const auto hits = std::count(scan.hit.begin(), scan.hit.end(), true);
-    *share = hits ? best_score / static_cast<double>(hits) : 0.0;
-  }
-  return best_score > 0.0;
+  const CorrelativeMatch m = CorrelativeSearch(coarse, window).search(scan, guess, angle_window);
+  if (share) *share = m.share;
+  if (m.score >= 0) *best = m.pose;
+  return m.found();
 }
 
 namespace {

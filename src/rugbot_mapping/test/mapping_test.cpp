@@ -9,6 +9,7 @@
 #include <string>
 #include <random>
 
+#include "rugbot_mapping/correlative_search.h"
 #include "rugbot_mapping/icp_matcher.h"
 #include "rugbot_mapping/occupancy_grid.h"
 #include "rugbot_mapping/relation_metric.h"
@@ -117,6 +118,68 @@ TEST(ScanMatcher, RecoversKnownOffsetsInARoom) {
     EXPECT_NEAR(got.theta, truth.theta, 0.01);
     EXPECT_GT(score, 0.6);
   }
+}
+
+// The loop closer's search: branch and bound must give exactly the exhaustive search's answer,
+// ties included (a wall alone scores the same all along it), at the loop's coarse 0.1 m cells.
+TEST(CorrelativeSearch, BranchAndBoundGivesExactlyTheExhaustiveAnswer) {
+  std::mt19937 rng(7);
+  GridParams coarse;
+  coarse.resolution = 0.1;
+  OccupancyGrid room(coarse);
+  room.insertHits(ScanSlam::points(roomScan(Pose2D{}, 360, 2 * M_PI, &rng), 20.0, 20.0), Pose2D{}, 0.3);
+  std::uniform_real_distribution<double> off(-0.8, 0.8), turn(-0.3, 0.3);
+  for (int k = 0; k < 12; ++k) {
+    const Pose2D truth{0.5 * off(rng), 0.5 * off(rng), turn(rng)};
+    const Pose2D guess{truth.x + off(rng), truth.y + off(rng), truth.theta + 0.5 * turn(rng)};
+    const ScanPoints scan = ScanSlam::points(roomScan(truth, 180, 2 * M_PI, &rng), 20.0, 20.0);
+    for (double window : {0.0, 0.3, 1.0}) {
+      const CorrelativeSearch search(room, window);
+      const CorrelativeMatch fast = search.branchAndBound(scan, guess, 0.4), all = search.exhaustive(scan, guess, 0.4);
+      const CorrelativeMatch picked = search.search(scan, guess, 0.4);
+      EXPECT_EQ(picked.score, all.score);
+      EXPECT_EQ(picked.pose.x, all.pose.x);
+      EXPECT_EQ(picked.pose.theta, all.pose.theta);
+      EXPECT_EQ(fast.score, all.score) << "case " << k << ", window " << window;
+      EXPECT_EQ(fast.pose.x, all.pose.x);
+      EXPECT_EQ(fast.pose.y, all.pose.y);
+      EXPECT_EQ(fast.pose.theta, all.pose.theta);
+      EXPECT_DOUBLE_EQ(fast.share, all.share);
+      if (window == 1.0) {
+        EXPECT_TRUE(fast.found());
+        EXPECT_NEAR(fast.pose.x, truth.x, 0.15) << "case " << k;
+        EXPECT_NEAR(fast.pose.y, truth.y, 0.15);
+      }
+    }
+  }
+  // A 2 m piece of a 8 m wall: every offset along it scores the same, and the one nearest the guess wins.
+  auto wallOf = [](double half_length) {
+    ScanPoints w;
+    for (double x = -half_length; x <= half_length + 1e-9; x += 0.05) {
+      w.x.push_back(x);
+      w.y.push_back(1.05);
+      w.hit.push_back(true);
+    }
+    return w;
+  };
+  const ScanPoints wall = wallOf(1.0);
+  OccupancyGrid line(coarse);
+  line.insertHits(wallOf(4.0), Pose2D{}, 0.2);
+  const CorrelativeSearch search(line, 1.5);
+  const Pose2D guess{0.33, -0.12, 0.0};
+  const CorrelativeMatch fast = search.branchAndBound(wall, guess, 0.1), all = search.exhaustive(wall, guess, 0.1);
+  EXPECT_EQ(fast.score, all.score);
+  EXPECT_EQ(fast.pose.x, all.pose.x);
+  EXPECT_EQ(fast.pose.y, all.pose.y);
+  EXPECT_EQ(fast.pose.theta, all.pose.theta);
+  EXPECT_NEAR(fast.pose.x, guess.x, 1e-9) << "along the wall the guess stays";
+  EXPECT_NEAR(fast.pose.y, 0.0, 0.1 + 1e-9) << "across it the wall is found, to a cell";
+  // Nothing occupied: nothing found, by either.
+  OccupancyGrid empty(coarse);
+  empty.insert(ScanPoints{{1.0}, {0.0}, {false}}, Pose2D{});
+  EXPECT_FALSE(CorrelativeSearch(empty, 1.5).branchAndBound(wall, guess, 0.1).found());
+  EXPECT_FALSE(CorrelativeSearch(empty, 0.5).search(wall, guess, 0.1).found());
+  EXPECT_FALSE(CorrelativeSearch(empty, 0.5).exhaustive(wall, guess, 0.1).found());
 }
 
 TEST(IcpMatcher, RecoversKnownOffsetsInARoomToAMillimetre) {
