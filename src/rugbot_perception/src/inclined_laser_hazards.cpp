@@ -119,9 +119,7 @@ InclinedHazards InclinedLaserHazards::compute(const LaserScan& scan, double pitc
     // A beam without a flat-ground place (pitched past the vertical) counts as in the way.
     const bool in_swath = !(std::abs(lateral[i]) > params_.swath_half_width);
     if (in_swath) {
-      // Remark 3.2: a fall up to h_u^f is "no problem" for the Rugbot; its severity shows it (and
-      // rises from h_l^f), but only one it should not take, severity 1, is a Ditch for Back Off.
-      out.ditch |= -v >= params_.fall_max;
+      out.ditch |= -v >= params_.fall_min;
       out.deepest = std::max(out.deepest, -v);
     }
     out.highest = std::max(out.highest, v);

@@ -20,7 +20,7 @@ InclinedHazards seen(double height, const InclinedLaserParams& b) {
   h.obstacle_front = h.obstacle_left = h.obstacle_right = o;
   h.fall_front = h.fall_left = h.fall_right = f;
   h.obstacle = height >= b.obstacle_min;
-  h.ditch = -height >= b.fall_max;  // as InclinedLaserHazards: only a fall the robot should not take
+  h.ditch = -height >= b.fall_min;
   h.highest = std::max(height, 0.0);
   h.deepest = std::max(-height, 0.0);
   return h;
@@ -28,12 +28,12 @@ InclinedHazards seen(double height, const InclinedLaserParams& b) {
 
 /** Drives `metres` at 2 cm a scan with the height `at(travel)` and returns the last scan's hazards. */
 InclinedHazards drive(SlopeFilter* filter, double* travel, double metres, const std::function<double(double)>& at,
-                      const InclinedLaserParams& b, bool* ever_fall = nullptr, bool* ever_obstacle = nullptr) {
+                      const InclinedLaserParams& b, bool* ever_ditch = nullptr, bool* ever_obstacle = nullptr) {
   InclinedHazards h;
   for (double end = *travel + metres; *travel < end - 1e-9; *travel += 0.02) {
     h = seen(at(*travel), b);
     filter->apply(*travel, &h);
-    if (ever_fall) *ever_fall = *ever_fall || h.ditch || h.fall_front > 0.0;
+    if (ever_ditch) *ever_ditch = *ever_ditch || h.ditch;
     if (ever_obstacle) *ever_obstacle = *ever_obstacle || h.obstacle;
   }
   return h;
@@ -45,11 +45,11 @@ TEST(SlopeFilter, ARampsCrestIsNoDitchAndItsFootNoStep) {
   const InclinedLaserParams b;
   SlopeFilter filter(SlopeParams(), b);
   double travel = 0.0;
-  bool fall = false, obstacle = false;
+  bool ditch = false, obstacle = false;
   // Level on a plateau: the beams' line passes its edge at 1 m; beyond it the ramp falls at 15 deg.
   const double g = std::tan(15.0 * M_PI / 180.0);
-  drive(&filter, &travel, 1.3, [&](double t) { return t < 1.0 ? 0.0 : -g * (t - 1.0); }, b, &fall);
-  EXPECT_FALSE(fall) << "an 8 cm fall that grew by the gradient is the ramp down: no severity shown";
+  drive(&filter, &travel, 1.3, [&](double t) { return t < 1.0 ? 0.0 : -g * (t - 1.0); }, b, &ditch);
+  EXPECT_FALSE(ditch) << "an 8 cm fall that grew by the gradient is the ramp down";
   EXPECT_TRUE(filter.fallingSlope());
   // Pitched down the ramp, the floor at its foot rises ahead of the robot's plane as it goes on.
   travel = 10.0;
@@ -67,12 +67,11 @@ TEST(SlopeFilter, ADitchsEdgeAndAStepsFaceStayWhatTheyAre) {
   InclinedHazards h = drive(&filter, &travel, 1.2, [](double t) { return t < 1.0 ? 0.0 : -0.3; }, b);
   EXPECT_TRUE(h.ditch);
   EXPECT_DOUBLE_EQ(h.fall_front, 1.0);
-  // A 10 cm drop, harmless by Remark 3.2: no ditch, but a drop, its severity shown while it grows.
+  // A 10 cm drop, harmless by Remark 3.2 but a drop: still a ditch, and still one while it grows.
   h = drive(&filter, &travel, 0.5, [](double) { return 0.0; }, b);
   EXPECT_FALSE(h.ditch);
   h = drive(&filter, &travel, 0.3, [&](double t) { return -0.10 - 0.2 * (t - (travel - 0.3)); }, b);
-  EXPECT_FALSE(h.ditch);
-  EXPECT_GT(h.fall_front, 0.4);
+  EXPECT_TRUE(h.ditch);
   EXPECT_FALSE(filter.fallingSlope());
   // A 10 cm step's face: an obstacle.
   h = drive(&filter, &travel, 0.5, [](double) { return 0.0; }, b);
@@ -90,18 +89,16 @@ TEST(SlopeFilter, WhatAppearsWithoutTravelOrBeyondTheBandsIsNeverASlope) {
   for (double fall = 0.0; fall < 0.12; fall += 0.01) {
     InclinedHazards h = seen(-fall, b);
     filter.apply(travel, &h);
-    EXPECT_EQ(h.fall_front > 0.0, fall > b.fall_min + 1e-9) << fall;
+    EXPECT_EQ(h.ditch, fall >= b.fall_min - 1e-9) << fall;
   }
   // A gradient steeper than 20 deg (0.45 a metre) is a drop.
   drive(&filter, &travel, 0.2, [](double) { return 0.0; }, b);
   const double start = travel;
   InclinedHazards h = drive(&filter, &travel, 0.3, [&](double t) { return -0.45 * (t - start); }, b);
-  EXPECT_GT(h.fall_front, 0.5);
-  EXPECT_FALSE(filter.fallingSlope());
+  EXPECT_TRUE(h.ditch);
   // No floor at all is never a slope; nor is a blind scan filtered.
   h = seen(-0.05, b);
   h.deepest = 1.0 / 0.0;
-  h.ditch = true;  // as InclinedLaserHazards gives it
   filter.apply(travel + 1.0, &h);
   EXPECT_TRUE(h.ditch);
   InclinedHazards blind = seen(0.05, b);

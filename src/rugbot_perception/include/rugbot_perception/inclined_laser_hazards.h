@@ -43,7 +43,7 @@ struct InclinedHazards {
   double obstacle_front = 0.0, obstacle_left = 0.0, obstacle_right = 0.0;
   double fall_front = 0.0, fall_left = 0.0, fall_right = 0.0;
   bool obstacle = false;  ///< some beam saw a step up of at least obstacle_min
-  bool ditch = false;     ///< a beam in the swath saw a drop of at least fall_max (or no floor at all)
+  bool ditch = false;     ///< a beam in the swath saw a drop of at least fall_min (or no floor at all)
   bool blind = false;     ///< a direction had no usable beam: its obstacle severity is 1
   double highest = 0.0;   ///< [m] the highest rise of the median-filtered heights (0: none)
   double deepest = 0.0;   ///< [m] the deepest fall in the swath, positive (0: none; no floor: infinity)
@@ -57,8 +57,7 @@ struct InclinedHazards {
  * Remark 3.2. A beam with no return within range (+Inf) looking at where the floor should be
  * means there is no floor: a fall of severity 1; -Inf (too close) is an obstacle of severity 1;
  * NaN and out-of-range codes are ignored. Every beam gives the directional severities; only those
- * meeting the ground within swath_half_width of the centre line give DITCH (see there), and only
- * for a fall the Rugbot should not take: deeper than h_u^f, where the severity reaches 1.
+ * meeting the ground within swath_half_width of the centre line give DITCH (see there).
  */
 class InclinedLaserHazards {
  public:

@@ -24,8 +24,6 @@ struct SlopeParams {
  * ground was last flat is a slope; apply() then clears its severities and its flag. A height
  * that appears without travel (turning in place) is never a slope. Beyond fall_max (what Remark
  * 3.2 calls harmless) or obstacle_max (what the robot should attempt) it is never one either.
- * A fall raises DITCH only from fall_max, so on the fall side the filter clears the severities
- * (the ramp down shown as no hazard), never a flag.
  */
 class SlopeFilter {
  public:
