@@ -12,7 +12,9 @@ namespace {
 
 constexpr double kAngleStep = 0.02;  // [rad]
 constexpr int kMinBranchSteps = 10;  // offsets either way below which search() tries them all
-constexpr double kBlockCost = 8.0;   // a pyramid cell against one hit at one offset (measured, roughly)
+// A pyramid cell (its copy, four reads a level) against one hit at one offset: set by builds
+// alternated on the hospital and FR079 logs (a speed choice only: both searches give one answer).
+constexpr double kBlockCost = 8.0;
 
 /** The smallest d*d over the integers in [lo, hi]. */
 int nearestSquare(int lo, int hi) { return lo <= 0 && hi >= 0 ? 0 : std::min(lo * lo, hi * hi); }
