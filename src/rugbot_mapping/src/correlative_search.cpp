@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <tuple>
 
 namespace rugbot_mapping {
@@ -46,29 +47,37 @@ std::vector<CorrelativeSearch::Heading> CorrelativeSearch::headings(const ScanPo
   return out;
 }
 
-CorrelativeSearch::Pyramid CorrelativeSearch::pyramid(const std::vector<Heading>& headings, int levels) const {
-  Pyramid p;
-  int i0 = grid_.width(), i1 = -1, j0 = grid_.height(), j1 = -1;
-  for (const Heading& h : headings)
+CorrelativeSearch::HitBounds CorrelativeSearch::hitBounds(const std::vector<Heading>& headings) {
+  HitBounds b;
+  int i0 = std::numeric_limits<int>::max(), i1 = -1, j0 = std::numeric_limits<int>::max(), j1 = -1;
+  for (const Heading& h : headings) {
+    b.hits += h.i.size();
     for (std::size_t k = 0; k < h.i.size(); ++k) {
       i0 = std::min(i0, h.i[k]), i1 = std::max(i1, h.i[k]);
       j0 = std::min(j0, h.j[k]), j1 = std::max(j1, h.j[k]);
     }
-  if (i1 < 0) i0 = i1 = j0 = j1 = 0;  // no hit on the grid: nothing ever scores
+  }
+  if (i1 >= 0) b = HitBounds{i0, i1, j0, j1, b.hits};  // else no hit on the grid: nothing ever scores
+  return b;
+}
+
+int CorrelativeSearch::pyramidReach() const { return steps_ + (1 << (levels_ - 1)); }
+
+CorrelativeSearch::Pyramid CorrelativeSearch::pyramid(const std::vector<Heading>& headings, const HitBounds& b) const {
+  Pyramid p;
   // Offsets reach steps_ below the hits, and a top block's max 2^top - 1 beyond +steps_ above them.
-  const int reach = steps_ + (1 << (levels - 1));
-  p.x0 = i0 - steps_;
-  p.y0 = j0 - steps_;
-  p.width = i1 + reach - p.x0 + 1;
-  p.height = j1 + reach - p.y0 + 1;
-  p.levels.resize(levels);
+  p.x0 = b.i0 - steps_;
+  p.y0 = b.j0 - steps_;
+  p.width = b.i1 + pyramidReach() - p.x0 + 1;
+  p.height = b.j1 + pyramidReach() - p.y0 + 1;
+  p.levels.resize(levels_);
   std::vector<uint8_t>& occupied = p.levels[0];
   occupied.assign(static_cast<std::size_t>(p.width) * p.height, 0);
   for (int y = 0; y < p.height; ++y)
     for (int x = 0; x < p.width; ++x)
       occupied[static_cast<std::size_t>(y) * p.width + x] = grid_.logOdds(x + p.x0, y + p.y0) > 0.0f;  // 0 outside
   // Level d from level d-1: the max of four blocks of half the size; beyond the far edge is free.
-  for (int d = 1; d < levels; ++d) {
+  for (int d = 1; d < levels_; ++d) {
     const int half = 1 << (d - 1);
     const std::vector<uint8_t>& below = p.levels[d - 1];
     std::vector<uint8_t>& level = p.levels[d];
@@ -135,33 +144,23 @@ CorrelativeMatch CorrelativeSearch::exhaustive(const ScanPoints& scan, const Pos
   for (int j = 0; j < grid_.height(); ++j)
     for (int i = 0; i < grid_.width(); ++i)
       occupied[static_cast<std::size_t>(j + steps_) * w + i + steps_] = grid_.logOdds(i, j) > 0.0f;
+  const std::vector<Heading> hs = headings(scan, guess, angle_window);
   Best best;
-  double best_theta = guess.theta;
   std::vector<int> cells;
-  int heading = 0;
-  for (double da = -angle_window; da <= angle_window + 1e-9; da += kAngleStep, ++heading) {
-    const double th = guess.theta + da, c = std::cos(th), s = std::sin(th);
+  for (int heading = 0; heading < static_cast<int>(hs.size()); ++heading) {
+    const Heading& hd = hs[heading];
     cells.clear();
-    for (std::size_t k = 0; k < scan.x.size(); ++k) {
-      if (!scan.hit[k]) continue;
-      int i, j;
-      grid_.cellOf(guess.x + c * scan.x[k] - s * scan.y[k], guess.y + s * scan.x[k] + c * scan.y[k], &i, &j);
-      if (i < 0 || j < 0 || i >= grid_.width() || j >= grid_.height()) continue;  // outside: never occupied
-      cells.push_back((j + steps_) * w + i + steps_);
-    }
+    for (std::size_t k = 0; k < hd.i.size(); ++k) cells.push_back((hd.j[k] + steps_) * w + hd.i[k] + steps_);
     for (int dy = -steps_; dy <= steps_; ++dy)
       for (int dx = -steps_; dx <= steps_; ++dx) {
         const int offset = dy * w + dx;
         int score = 0;
         for (int cell : cells) score += occupied[cell + offset];
-        if (best.beatenBy(score, dx * dx + dy * dy, heading, dy, dx)) {
-          best = Best{score, dx * dx + dy * dy, heading, dy, dx};
-          best_theta = th;
-        }
+        if (best.beatenBy(score, dx * dx + dy * dy, heading, dy, dx)) best = Best{score, dx * dx + dy * dy, heading, dy, dx};
       }
   }
-  if (heading == 0) return {};
-  return toMatch(best, guess, best_theta, grid_.resolution(), scan);
+  if (hs.empty()) return {};
+  return toMatch(best, guess, hs[best.heading].theta, grid_.resolution(), scan);
 }
 
 CorrelativeMatch CorrelativeSearch::search(const ScanPoints& scan, const Pose2D& guess, double angle_window) const {
@@ -172,31 +171,24 @@ CorrelativeMatch CorrelativeSearch::search(const ScanPoints& scan, const Pose2D&
   // hits over a wide area (the hospital's) is cheaper tried out: by this estimate of both costs.
   if (steps_ < kMinBranchSteps) return exhaustive(scan, guess, angle_window);
   const std::vector<Heading> hs = headings(scan, guess, angle_window);
-  int i0 = grid_.width(), i1 = -1, j0 = grid_.height(), j1 = -1;
-  double hits = 0.0;
-  for (const Heading& h : hs) {
-    hits += static_cast<double>(h.i.size());
-    for (std::size_t k = 0; k < h.i.size(); ++k) {
-      i0 = std::min(i0, h.i[k]), i1 = std::max(i1, h.i[k]);
-      j0 = std::min(j0, h.j[k]), j1 = std::max(j1, h.j[k]);
-    }
-  }
-  const double reach = 2.0 * steps_ + (1 << (levels_ - 1));
-  const double area = (i1 - i0 + 1 + reach) * (j1 - j0 + 1 + reach);
+  const HitBounds b = hitBounds(hs);
+  // The pyramid's cells (as pyramid() lays them out) against every hit at every offset.
+  const double area = (b.i1 - b.i0 + 1.0 + steps_ + pyramidReach()) * (b.j1 - b.j0 + 1.0 + steps_ + pyramidReach());
   const double offsets = (2.0 * steps_ + 1) * (2.0 * steps_ + 1);
-  if (hits * offsets < kBlockCost * levels_ * area) return exhaustive(scan, guess, angle_window);
-  return branchAndBound(hs, guess, scan);
+  if (static_cast<double>(b.hits) * offsets < kBlockCost * levels_ * area) return exhaustive(scan, guess, angle_window);
+  return branchAndBound(hs, b, guess, scan);
 }
 
 CorrelativeMatch CorrelativeSearch::branchAndBound(const ScanPoints& scan, const Pose2D& guess,
                                                    double angle_window) const {
-  return branchAndBound(headings(scan, guess, angle_window), guess, scan);
+  const std::vector<Heading> hs = headings(scan, guess, angle_window);
+  return branchAndBound(hs, hitBounds(hs), guess, scan);
 }
 
-CorrelativeMatch CorrelativeSearch::branchAndBound(const std::vector<Heading>& hs, const Pose2D& guess,
-                                                   const ScanPoints& scan) const {
+CorrelativeMatch CorrelativeSearch::branchAndBound(const std::vector<Heading>& hs, const HitBounds& bounds,
+                                                   const Pose2D& guess, const ScanPoints& scan) const {
   if (hs.empty()) return {};
-  const Pyramid p = pyramid(hs, levels_);
+  const Pyramid p = pyramid(hs, bounds);
   // A block: offsets [dx, dx + 2^level) x [dy, dy + 2^level), clipped to +-steps_; bound >= every score in it.
   struct Block {
     int heading, level, dx, dy, bound;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -59,9 +60,18 @@ class CorrelativeSearch {
     std::vector<std::vector<int>> cells;  ///< per heading, the hits as indices into a level
     int score(int heading, int level, int dx, int dy) const;
   };
+  /** The cells the headings' hits cover, and how many hits there are (all 0 when none is on the grid). */
+  struct HitBounds {
+    int i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+    std::size_t hits = 0;
+  };
   std::vector<Heading> headings(const ScanPoints& scan, const Pose2D& guess, double angle_window) const;
-  Pyramid pyramid(const std::vector<Heading>& headings, int levels) const;
-  CorrelativeMatch branchAndBound(const std::vector<Heading>& headings, const Pose2D& guess, const ScanPoints& scan) const;
+  static HitBounds hitBounds(const std::vector<Heading>& headings);
+  /** @brief How far above the hits a pyramid reaches: +steps_ and a top block's 2^top - 1 cells. */
+  int pyramidReach() const;
+  Pyramid pyramid(const std::vector<Heading>& headings, const HitBounds& bounds) const;
+  CorrelativeMatch branchAndBound(const std::vector<Heading>& headings, const HitBounds& bounds, const Pose2D& guess,
+                                  const ScanPoints& scan) const;
 
   const OccupancyGrid& grid_;
   int steps_;   ///< offsets from -steps_ to +steps_ cells in x and y

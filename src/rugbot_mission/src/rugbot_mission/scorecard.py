@@ -120,6 +120,7 @@ def compute(log, max_error=0.5, harmless_fall=HARMLESS_FALL):
         "path_length_m": round(path_length(log.path), 2),
         "falls": sum(1 for e in log.events if is_fall(e, harmless_fall)),
         "harmless_drops": sum(1 for e in log.events if e[1] == "fall" and not is_fall(e, harmless_fall)),
+        "harmless_fall_m": harmless_fall,
         "collisions": sum(1 for e in log.events if e[1] == "collision" and e[2].split("::")[0] not in log.driven_on),
         "step_contacts": sum(1 for e in log.events if e[1] == "collision" and e[2].split("::")[0] in log.driven_on),
         "events": ["%.1f s %s %s%s at (%.2f, %.2f)" % (t - log.t_start, kind, what, " %.3f m" % h if kind == "fall" else "", x, y)
@@ -192,8 +193,8 @@ def summary(card):
         "  coverage %.0f %% of %.1f m^2 reachable, path %.1f m" % (100 * c["final"], c["reachable_area_m2"], card["path_length_m"]),
         "  falls %d (and %d harmless drops of %.0f cm or less), collisions %d (and %d touches of steps and ramps it "
         "climbs), stuck %.0f s, operator interventions %d, victim answers %d" % (
-            card["falls"], card["harmless_drops"], 100 * HARMLESS_FALL, card["collisions"], card["step_contacts"], card["time_stuck_s"],
-                                card["operator_interventions"], card["victim_answers"]),
+            card["falls"], card["harmless_drops"], 100 * card["harmless_fall_m"], card["collisions"], card["step_contacts"],
+            card["time_stuck_s"], card["operator_interventions"], card["victim_answers"]),
         "  behaviours: " + ", ".join("%s %.0f %%" % (k, 100 * s) for k, s in card["behaviour_share"].items()),
     ]
     return "\n".join(lines)
@@ -287,7 +288,7 @@ def plot_map(grid, log, card, path, bounds=None):
         ax.plot(x, y, "x", color="tab:green", ms=12, mew=2.5)
         ax.annotate(name, (x, y), xytext=(6, -12), textcoords="offset points", color="tab:green", fontsize=8)
     for e in log.events:
-        if e[1] != "fall" or is_fall(e):
+        if e[1] != "fall" or is_fall(e, card["harmless_fall_m"]):
             ax.plot(e[3], e[4], "^", color="tab:red", ms=9)
     for r in card["victims"]["reports"]:
         x, y = r["world"]

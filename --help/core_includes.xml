@@ -1,0 +1,2 @@
+<?xml version='1.0' encoding='utf-8'?>
+<testsuite name="core_includes" tests="6" failures="0"><testcase classname="core_includes" name="rugbot_autonomy_core_is_ros_free" /><testcase classname="core_includes" name="rugbot_driver_core_is_ros_free" /><testcase classname="core_includes" name="rugbot_mapping_core_is_ros_free" /><testcase classname="core_includes" name="rugbot_operator_core_is_ros_free" /><testcase classname="core_includes" name="rugbot_perception_core_is_ros_free" /><testcase classname="core_includes" name="rugbot_victims_core_is_ros_free" /></testsuite>
